@@ -1,0 +1,67 @@
+# asymov — a C++ task-and-motion planner for teams of robots (aSyMov, Gravot, Cambon & Alami).
+cmake_minimum_required(VERSION 3.25)
+project(asymov VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(ASYMOV_WERROR "Treat warnings as errors (on under CI)" OFF)
+option(ASYMOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASYMOV_BUILD_TESTS "Build the test suite" ON)
+option(ASYMOV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+if(DEFINED ENV{CI})
+  set(ASYMOV_WERROR ON)
+endif()
+
+include(cmake/AsymovWarnings.cmake)
+
+# --- Dependencies (all from Debian 12 packages; see deploy/install-deps.sh) ---------------------
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+# OMPL ships no imported target; wrap it (and drop the Boost libraries its config names, see
+# ../shared/notes/dependencies.md "OMPL link error").
+add_library(asymov_ompl INTERFACE)
+add_library(asymov::ompl ALIAS asymov_ompl)
+target_include_directories(asymov_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(asymov_ompl INTERFACE ${OMPL_LIBRARIES})
+
+if(ASYMOV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(ASYMOV_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Directory of the XML QoS profiles, compiled into the transport library as the default.
+set(ASYMOV_PROFILES_DIR "${CMAKE_SOURCE_DIR}/deploy/profiles")
+
+add_subdirectory(idl)
+add_subdirectory(services)
+add_subdirectory(task_worker)
+add_subdirectory(roadmap_worker)
+add_subdirectory(coordinator)
+if(ASYMOV_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

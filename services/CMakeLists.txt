@@ -1,0 +1,7 @@
+# The shared libraries, one folder per concern. Order follows dependencies.
+add_subdirectory(core)
+add_subdirectory(transport)
+add_subdirectory(symbolic)
+add_subdirectory(geometry)
+add_subdirectory(roadmap)
+add_subdirectory(plan)
