@@ -6,8 +6,8 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libfcl-dev libccd-dev libompl-dev liboctomap-dev
-  libboost-filesystem-dev libboost-system-dev
+  libeigen3-dev libfcl-dev libccd-dev libompl-dev liboctomap-dev libassimp-dev liburdfdom-dev
+  libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2 procps

@@ -1,1 +1,67 @@
-# (filled in by the task_worker work)
+# asymov-task: command-line front end of the symbolic engine (plan / validate / bench).
+# The DDS task worker (asymov-task-worker) is not built yet.
+add_executable(asymov-task
+  src/task_main.cpp
+  src/plan_command.cpp
+  src/bench_command.cpp
+)
+target_include_directories(asymov-task PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(asymov-task PRIVATE
+  ASYMOV_DEFAULT_IPC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc")
+target_link_libraries(asymov-task PRIVATE asymov::symbolic asymov::core CLI11::CLI11 asymov::warnings)
+
+if(ASYMOV_BUILD_TESTS)
+  set(_ipc ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc)
+  set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  # CLI runs on small and medium IPC problems (the bench command covers all of them).
+  foreach(_case
+      "blocks:domain.pddl:probBLOCKS-8-0.pddl:ehc"
+      "briefcaseworld:domain.pddl:pfile3.pddl:ehc"
+      "miconic-simpleadl:domain.pddl:s10-0.pddl:ehc"
+      "elevators-sat08-strips:p01-domain.pddl:p01.pddl:wastar"
+      "gripper:domain.pddl:prob05.pddl:gbfs"
+      "logistics00:domain.pddl:problogistics-8-0.pddl:ehc"
+      "depot:domain.pddl:pfile3.pddl:ehc"
+      "rovers:domain.pddl:p05.pddl:ehc"
+      "satellite:domain.pddl:p05-pfile5.pddl:ehc")
+    string(REPLACE ":" ";" _parts "${_case}")
+    list(GET _parts 0 _dom)
+    list(GET _parts 1 _dfile)
+    list(GET _parts 2 _pfile)
+    list(GET _parts 3 _search)
+    add_test(NAME asymov_task_plan_${_dom}_${_pfile}
+             COMMAND asymov-task plan ${_ipc}/${_dom}/${_dfile} ${_ipc}/${_dom}/${_pfile}
+                     --search ${_search} --time-limit 60)
+  endforeach()
+  set(_expect ${_fixtures}/expect_exit.cmake)
+  set(_gripper ${_ipc}/gripper/domain.pddl|${_ipc}/gripper/prob01.pddl)
+  add_test(NAME asymov_task_validate_rejects_broken_plan
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=12
+                   "-DARGS=validate|${_gripper}|${_fixtures}/gripper_prob01_broken.plan"
+                   "-DMATCH=step 2 \\(pick ball3 rooma left\\): precondition not satisfied: \\(free left\\)"
+                   -P ${_expect})
+  add_test(NAME asymov_task_validate_accepts_plan
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=0
+                   "-DARGS=validate|${_gripper}|${_fixtures}/gripper_prob01.plan"
+                   "-DMATCH=plan valid: 11 steps, cost = 11" -P ${_expect})
+  add_test(NAME asymov_task_input_error_exit_code
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=30
+                   "-DARGS=plan|${_fixtures}/bad_domain.pddl|${_ipc}/gripper/prob01.pddl"
+                   "-DMATCH=bad_domain.pddl:7:48: wrong arity for predicate 'at-robby'.*bad_domain.pddl:8:19: undefined predicate 'at-robbie'"
+                   -P ${_expect})
+  add_test(NAME asymov_task_plan_writes_valid_plan_file
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=0
+                   "-DARGS=plan|${_ipc}/miconic-simpleadl/domain.pddl|${_ipc}/miconic-simpleadl/s5-0.pddl|-o|${CMAKE_CURRENT_BINARY_DIR}/s5-0.plan"
+                   "-DMATCH=; cost = [0-9]+ \\(unit cost\\)" -P ${_expect})
+  add_test(NAME asymov_task_validate_own_plan_file
+           COMMAND asymov-task validate ${_ipc}/miconic-simpleadl/domain.pddl ${_ipc}/miconic-simpleadl/s5-0.pddl
+                   ${CMAKE_CURRENT_BINARY_DIR}/s5-0.plan)
+  set_tests_properties(asymov_task_validate_own_plan_file PROPERTIES DEPENDS asymov_task_plan_writes_valid_plan_file)
+  add_test(NAME asymov_task_unsolvable_exit_code
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=10
+                   "-DARGS=plan|${_ipc}/gripper/domain.pddl|${_fixtures}/gripper_unsolvable.pddl" -P ${_expect})
+  add_test(NAME asymov_task_time_limit_exit_code
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=20
+                   "-DARGS=plan|${_ipc}/blocks/domain.pddl|${_ipc}/blocks/probBLOCKS-14-0.pddl|--time-limit|0"
+                   -P ${_expect})
+endif()

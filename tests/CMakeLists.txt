@@ -1,1 +1,6 @@
 # Cross-library and multi-process tests (library unit tests live beside each library).
+foreach(dir transport hybrid)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,1 +1,48 @@
-# (filled in by the plan work)
+# asymov::plan — the plan model (JSON file, SVG picture) and its independent validator.
+add_library(asymov_plan
+  src/plan_file.cpp
+  src/plan_json.cpp
+  src/plan_svg.cpp
+  src/trajectory.cpp
+  src/fcl_body.cpp
+  src/fact_timeline.cpp
+  src/world_timeline.cpp
+  src/plan_validator.cpp
+  src/plan_builder.cpp
+)
+add_library(asymov::plan ALIAS asymov_plan)
+target_include_directories(asymov_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov_plan
+  PUBLIC asymov::core nlohmann_json::nlohmann_json
+  PRIVATE asymov::warnings fcl octomap)
+# Pose2/Shape are header-only parts of asymov::geometry; the validator deliberately does not use its
+# CollisionWorld (it builds its own FCL objects), so only the headers are needed, not the library.
+target_include_directories(asymov_plan PUBLIC ${PROJECT_SOURCE_DIR}/services/geometry/include)
+# Symbolic validity and the facts behind conditional obstacles come from asymov::symbolic.
+if(TARGET asymov::symbolic)
+  target_link_libraries(asymov_plan PRIVATE asymov::symbolic)
+  target_compile_definitions(asymov_plan PRIVATE ASYMOV_PLAN_HAVE_SYMBOLIC=1)
+endif()
+
+if(ASYMOV_BUILD_TESTS)
+  add_executable(plan_test
+    test/plan_fixture.cpp
+    test/plan_json_test.cpp
+    test/plan_svg_test.cpp
+    test/trajectory_test.cpp
+    test/plan_validator_test.cpp
+  )
+  target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main)
+  target_compile_definitions(plan_test PRIVATE
+    ASYMOV_PLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  gtest_discover_tests(plan_test)
+  # The validator on the real benchmark scenes (needs asymov::geometry's scene loader).
+  if(TARGET asymov::geometry)
+    add_executable(plan_scene_test test/plan_scene_test.cpp)
+    target_link_libraries(plan_scene_test PRIVATE asymov::plan asymov::geometry asymov::warnings GTest::gtest_main)
+    target_compile_definitions(plan_scene_test PRIVATE ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+    gtest_discover_tests(plan_scene_test)
+  endif()
+endif()

@@ -1,1 +1,26 @@
-# (filled in by the transport work)
+# asymov::transport — DDS plumbing: participants from XML profiles, typed publisher/subscriber,
+# request/reply (RpcClient/RpcServer), worker presence, shared-memory cleanup.
+add_library(asymov_transport
+  src/transport_options.cpp
+  src/participant.cpp
+  src/rpc_types.cpp
+  src/rpc_client.cpp
+  src/rpc_server.cpp
+  src/presence.cpp
+  src/shm_cleanup.cpp
+)
+add_library(asymov::transport ALIAS asymov_transport)
+target_include_directories(asymov_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov_transport
+  PUBLIC asymov::core asymov::idl fastrtps fastcdr spdlog::spdlog Threads::Threads
+  PRIVATE CLI11::CLI11 asymov::warnings)
+target_compile_definitions(asymov_transport PRIVATE ASYMOV_PROFILES_DIR="${ASYMOV_PROFILES_DIR}")
+
+if(ASYMOV_BUILD_TESTS)
+  add_executable(transport_options_test test/transport_options_test.cpp test/shm_cleanup_test.cpp
+                                        test/participant_test.cpp)
+  target_link_libraries(transport_options_test PRIVATE asymov::transport CLI11::CLI11 asymov::warnings
+                                                       GTest::gtest_main)
+  gtest_discover_tests(transport_options_test)
+endif()

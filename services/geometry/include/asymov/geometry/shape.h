@@ -15,7 +15,8 @@ struct Offset3 {
 struct Shape {
   enum class Kind { kBox, kCylinder, kSphere, kMesh, kOcTree };
   Kind kind = Kind::kBox;
-  // Box: full extents; cylinder: size_x = radius, size_z = height (axis along z); sphere: size_x = radius.
+  // Box: full extents; cylinder: size_x = radius, size_z = height (axis along z); sphere: size_x = radius;
+  // mesh: per-axis scale factors of the file's vertices (0 = 1); OctoMap: unused.
   double size_x = 0.0, size_y = 0.0, size_z = 0.0;
   // Centre of the primitive (box/cylinder/sphere) or origin of the mesh/OctoMap, in the body frame.
   Offset3 offset;

@@ -1,0 +1,46 @@
+// `asymov`: plan a task-and-motion problem (embedded services) or validate a plan file.
+#include <CLI/CLI.hpp>
+
+#include "asymov/core/exit_codes.h"
+#include "planner_app.h"
+
+int main(int argc, char** argv) {
+  using asymov::coordinator::PlanCommandOptions;
+  CLI::App app{"asymov — aSyMov task-and-motion planner for teams of robots"};
+  app.require_subcommand(1);
+  PlanCommandOptions po;
+  auto* plan = app.add_subcommand("plan", "plan SCENE DOMAIN PROBLEM (embedded coordinator + services)");
+  plan->add_option("scene", po.scene, "scene YAML")->required()->check(CLI::ExistingFile);
+  plan->add_option("domain", po.domain, "PDDL domain")->required()->check(CLI::ExistingFile);
+  plan->add_option("problem", po.problem, "PDDL problem")->required()->check(CLI::ExistingFile);
+  plan->add_option("-o,--output", po.output, "plan file (JSON)");
+  plan->add_option("--svg", po.svg, "write a picture of the plan (SVG)");
+  plan->add_option("--seed", po.seed, "random seed");
+  plan->add_option("--time-limit", po.time_limit, "seconds");
+  plan->add_option("--initial-nodes", po.initial_nodes, "nodes grown per roadmap when it is created");
+  plan->add_flag("--trace", po.trace, "print every geometric validation on stderr");
+  plan->add_flag("--quiet", po.quiet, "no progress lines, no plan on stdout");
+  plan->add_flag("--json-stats", po.json_stats, "print statistics as JSON on stdout");
+  plan->add_flag("--no-backprop", po.no_backprop, "ablation: back-propagation off");
+  plan->add_flag("--no-learning", po.no_learning, "ablation: learning actions off");
+  plan->add_flag("--no-lazy", po.no_lazy, "ablation: least-commitment choice off (random element)");
+  plan->add_flag("--no-blocker-hint", po.no_blocker_hint, "ablation: blocker-aware priorities off");
+  std::string plan_file;
+  bool quiet = false;
+  auto* validate = app.add_subcommand("validate", "validate PLAN.json independently");
+  validate->add_option("plan", plan_file, "plan file (JSON)")->required();
+  validate->add_flag("--quiet", quiet);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : asymov::kExitInputError;
+  }
+  try {
+    if (*plan) return asymov::coordinator::runPlan(po);
+    return asymov::coordinator::runValidate(plan_file, quiet);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return asymov::kExitInternalError;
+  }
+}

@@ -1,0 +1,24 @@
+// PlannerApp: the `asymov` command line — plan (the embedded default: coordinator search, roadmap
+// and task services in one process) and validate (the independent plan checker).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace asymov::coordinator {
+
+struct PlanCommandOptions {
+  std::string scene, domain, problem, output = "plan.json", svg;
+  std::uint64_t seed = 1;
+  double time_limit = 60;
+  bool quiet = false, json_stats = false;
+  bool trace = false;
+  bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false;
+  int initial_nodes = 150;
+};
+
+// Each returns a process exit code (asymov/core/exit_codes.h).
+int runPlan(const PlanCommandOptions& options);
+int runValidate(const std::string& plan_file, bool quiet);
+
+}  // namespace asymov::coordinator

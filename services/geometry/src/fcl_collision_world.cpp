@@ -1,0 +1,292 @@
+// FCL backend of CollisionWorld: broadphase against the static environment, shape-pair narrow phase
+// between bodies (with xy bounding-circle and AABB rejection first), distances through fcl::distance.
+#include "fcl_collision_world.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "asymov/geometry/fcl_shapes.h"
+
+namespace asymov::geometry::internal {
+namespace {
+
+std::atomic<std::uint64_t> next_world_uid{1};
+
+struct CollideData {
+  bool collided = false;
+  std::uint64_t checks = 0;
+  // When set, record every static obstacle hit instead of stopping at the first one.
+  std::vector<std::size_t>* hits = nullptr;
+};
+
+bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* data = static_cast<CollideData*>(cdata);
+  if (data->collided && data->hits == nullptr) return true;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  ++data->checks;
+  if (fcl::collide(o1, o2, request, result) > 0) {
+    data->collided = true;
+    if (data->hits != nullptr) {
+      // The static object carries its owner index as user data; the query object carries none.
+      void* owner = o1->getUserData() != nullptr ? o1->getUserData() : o2->getUserData();
+      if (owner != nullptr) data->hits->push_back(reinterpret_cast<std::size_t>(owner) - 1);
+    }
+  }
+  return data->collided && data->hits == nullptr;
+}
+
+struct DistanceData {
+  double min_distance = std::numeric_limits<double>::max();
+  std::uint64_t checks = 0;
+};
+
+bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata, double& dist) {
+  auto* data = static_cast<DistanceData*>(cdata);
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  ++data->checks;
+  fcl::distance(o1, o2, request, result);
+  data->min_distance = std::min(data->min_distance, std::max(0.0, result.min_distance));
+  dist = data->min_distance;
+  return data->min_distance <= 0.0;
+}
+
+}  // namespace
+
+// Per-thread query objects: one CollisionObject per shape of every body, sharing the world's geometry.
+struct FclCollisionWorld::Scratch {
+  std::uint64_t uid = 0;
+  std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> objects;
+};
+
+StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const Scene& scene) {
+  std::shared_ptr<FclCollisionWorld> world(new FclCollisionWorld());
+  world->uid_ = next_world_uid.fetch_add(1);
+  if (Status s = world->buildBodies(scene); !s.isOk()) return s;
+
+  // Static environment.
+  world->static_manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+  std::size_t owner = 0;
+  std::vector<fcl::CollisionObjectd*> registered;
+  for (const auto& o : scene.obstacles) {
+    if (!o.absent_when.empty()) continue;
+    for (const auto& shape : o.shapes) {
+      auto geometry = makeFclGeometry(shape);
+      if (!geometry.isOk()) return invalidArgument("obstacle '" + o.name + "': " + geometry.status().message());
+      auto object = std::make_unique<fcl::CollisionObjectd>(*geometry, offsetTransform(shape.offset));
+      object->computeAABB();
+      object->setUserData(reinterpret_cast<void*>(owner + 1));
+      registered.push_back(object.get());
+      world->static_objects_.push_back(std::move(object));
+      world->static_owner_.push_back(owner);
+    }
+    ++owner;
+  }
+  world->static_manager_->registerObjects(registered);
+  world->static_manager_->setup();
+
+  // Body geometry.
+  std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometryd>>> base_geometry(world->bodies_.size());
+  for (std::size_t i = 0; i < world->bodies_.size(); ++i) {
+    const auto& info = world->bodies_[i];
+    BodyGeometry body;
+    body.zmin = std::numeric_limits<double>::max();
+    body.zmax = std::numeric_limits<double>::lowest();
+    for (std::size_t k = 0; k < info.shapes.size(); ++k) {
+      const Shape& shape = info.shapes[k];
+      ShapeGeometry sg;
+      // Composed bodies reuse the geometry of their parts (files are read once).
+      if (info.kind == BodyKind::kComposed) {
+        const auto& robot_shapes = world->bodies_[static_cast<std::size_t>(info.robot)].shapes;
+        sg.geometry = k < robot_shapes.size() ? base_geometry[static_cast<std::size_t>(info.robot)][k]
+                                              : base_geometry[static_cast<std::size_t>(info.object)][k - robot_shapes.size()];
+        sg.robot = k < robot_shapes.size() ? info.robot : kNoBody;
+      } else {
+        auto geometry = makeFclGeometry(shape);
+        if (!geometry.isOk()) return invalidArgument("body '" + info.name + "': " + geometry.status().message());
+        sg.geometry = *geometry;
+        sg.robot = info.kind == BodyKind::kRobot ? static_cast<BodyId>(i) : kNoBody;
+      }
+      base_geometry[i].push_back(sg.geometry);
+      sg.local = offsetTransform(shape.offset);
+      // Body-frame AABB of the shape's local AABB (rotated about z).
+      const auto& aabb = sg.geometry->aabb_local;
+      const fcl::Vector3d centre = sg.local * aabb.center();
+      const double lx = aabb.width() / 2, ly = aabb.height() / 2;
+      const double c = std::fabs(std::cos(shape.offset.yaw)), s = std::fabs(std::sin(shape.offset.yaw));
+      sg.cx = centre.x();
+      sg.cy = centre.y();
+      sg.hx = c * lx + s * ly;
+      sg.hy = s * lx + c * ly;
+      sg.zmin = centre.z() - aabb.depth() / 2;
+      sg.zmax = centre.z() + aabb.depth() / 2;
+      body.radius = std::max(body.radius, std::hypot(std::fabs(sg.cx) + sg.hx, std::fabs(sg.cy) + sg.hy));
+      body.zmin = std::min(body.zmin, sg.zmin);
+      body.zmax = std::max(body.zmax, sg.zmax);
+      body.shapes.push_back(std::move(sg));
+    }
+    world->geometries_.push_back(std::move(body));
+  }
+  // Grasp overlap permissions: a robot shape whose part is an overlap part of grasp (robot, object).
+  for (const auto& g : scene.grasps) {
+    const BodyId robot = world->robotBody(g.robot), object = world->objectBody(g.object);
+    for (std::size_t i = 0; i < world->bodies_.size(); ++i) {
+      auto& body = world->geometries_[i];
+      for (std::size_t k = 0; k < body.shapes.size(); ++k) {
+        auto& sg = body.shapes[k];
+        const auto& part = world->bodies_[i].shapes[k].part;
+        if (sg.robot == robot && std::find(g.overlap_parts.begin(), g.overlap_parts.end(), part) != g.overlap_parts.end()) {
+          sg.may_overlap.push_back(object);
+        }
+      }
+    }
+  }
+  return std::shared_ptr<const CollisionWorld>(std::move(world));
+}
+
+FclCollisionWorld::Scratch& FclCollisionWorld::scratch() const {
+  thread_local std::vector<std::unique_ptr<Scratch>> cache;
+  for (auto& s : cache) {
+    if (s->uid == uid_) return *s;
+  }
+  if (cache.size() >= 8) cache.erase(cache.begin());
+  auto s = std::make_unique<Scratch>();
+  s->uid = uid_;
+  s->objects.resize(geometries_.size());
+  for (std::size_t i = 0; i < geometries_.size(); ++i) {
+    for (const auto& sg : geometries_[i].shapes) s->objects[i].push_back(std::make_unique<fcl::CollisionObjectd>(sg.geometry));
+  }
+  cache.push_back(std::move(s));
+  return *cache.back();
+}
+
+FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose) {
+  const double x = pose.x + c * s.cx - sn * s.cy, y = pose.y + sn * s.cx + c * s.cy;
+  const double ac = std::fabs(c), as = std::fabs(sn);
+  const double hx = ac * s.hx + as * s.hy, hy = as * s.hx + ac * s.hy;
+  return {x - hx, x + hx, y - hy, y + hy, s.zmin, s.zmax};
+}
+
+bool FclCollisionWorld::insideBounds(BodyId body, const Pose2& pose) const {
+  if (!validId(body)) return false;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (const auto& sg : geometries_[static_cast<std::size_t>(body)].shapes) {
+    const WorldBox b = worldBox(sg, c, s, pose);
+    if (b.xmin < bounds_.xmin || b.xmax > bounds_.xmax || b.ymin < bounds_.ymin || b.ymax > bounds_.ymax) return false;
+  }
+  return true;
+}
+
+bool FclCollisionWorld::staticQuery(BodyId body, const Pose2& pose, std::vector<std::string>* names) const {
+  if (static_objects_.empty()) return false;
+  auto& objects = scratch().objects[static_cast<std::size_t>(body)];
+  const auto& shapes = geometries_[static_cast<std::size_t>(body)].shapes;
+  const fcl::Transform3d base = poseTransform(pose);
+  CollideData data;
+  std::vector<std::size_t> hits;
+  if (names != nullptr) data.hits = &hits;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    auto& object = *objects[k];
+    object.setTransform(base * shapes[k].local);
+    object.computeAABB();
+    static_manager_->collide(&object, &data, collideCallback);
+    if (data.collided && names == nullptr) break;
+  }
+  addChecks(data.checks);
+  if (names != nullptr) {
+    std::sort(hits.begin(), hits.end());
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+    for (std::size_t h : hits) names->push_back(static_obstacle_names_[h]);
+  }
+  return data.collided;
+}
+
+bool FclCollisionWorld::isStaticValid(BodyId body, const Pose2& pose) const {
+  if (!insideBounds(body, pose)) return false;
+  return !staticQuery(body, pose, nullptr);
+}
+
+std::vector<std::string> FclCollisionWorld::staticCollisions(BodyId body, const Pose2& pose) const {
+  std::vector<std::string> names;
+  if (validId(body)) staticQuery(body, pose, &names);
+  return names;
+}
+
+bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb, bool allow_grasp_overlap) const {
+  if (!validId(a) || !validId(b)) return false;
+  const auto& ga = geometries_[static_cast<std::size_t>(a)];
+  const auto& gb = geometries_[static_cast<std::size_t>(b)];
+  if (std::hypot(pa.x - pb.x, pa.y - pb.y) > ga.radius + gb.radius) return false;
+  if (ga.zmax < gb.zmin || gb.zmax < ga.zmin) return false;
+  const double ca = std::cos(pa.yaw), sa = std::sin(pa.yaw), cb = std::cos(pb.yaw), sb = std::sin(pb.yaw);
+  const fcl::Transform3d ta = poseTransform(pa), tb = poseTransform(pb);
+  const BodyKind kind_a = bodyKind(a), kind_b = bodyKind(b);
+  std::uint64_t checks = 0;
+  bool collided = false;
+  for (const auto& sa_geom : ga.shapes) {
+    const bool a_may = allow_grasp_overlap && kind_b == BodyKind::kObject &&
+                       std::find(sa_geom.may_overlap.begin(), sa_geom.may_overlap.end(), b) != sa_geom.may_overlap.end();
+    if (a_may) continue;
+    const WorldBox box_a = worldBox(sa_geom, ca, sa, pa);
+    for (const auto& sb_geom : gb.shapes) {
+      const bool b_may = allow_grasp_overlap && kind_a == BodyKind::kObject &&
+                         std::find(sb_geom.may_overlap.begin(), sb_geom.may_overlap.end(), a) != sb_geom.may_overlap.end();
+      if (b_may) continue;
+      const WorldBox box_b = worldBox(sb_geom, cb, sb, pb);
+      if (box_a.xmax < box_b.xmin || box_b.xmax < box_a.xmin || box_a.ymax < box_b.ymin || box_b.ymax < box_a.ymin ||
+          box_a.zmax < box_b.zmin || box_b.zmax < box_a.zmin) {
+        continue;
+      }
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      ++checks;
+      if (fcl::collide(sa_geom.geometry.get(), ta * sa_geom.local, sb_geom.geometry.get(), tb * sb_geom.local, request,
+                       result) > 0) {
+        collided = true;
+        break;
+      }
+    }
+    if (collided) break;
+  }
+  addChecks(checks);
+  return collided;
+}
+
+double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const {
+  if (!validId(body) || static_objects_.empty()) return std::numeric_limits<double>::max();
+  auto& objects = scratch().objects[static_cast<std::size_t>(body)];
+  const auto& shapes = geometries_[static_cast<std::size_t>(body)].shapes;
+  const fcl::Transform3d base = poseTransform(pose);
+  DistanceData data;
+  for (std::size_t k = 0; k < shapes.size() && data.min_distance > 0.0; ++k) {
+    auto& object = *objects[k];
+    object.setTransform(base * shapes[k].local);
+    object.computeAABB();
+    static_manager_->distance(&object, &data, distanceCallback);
+  }
+  addChecks(data.checks);
+  return data.min_distance;
+}
+
+double FclCollisionWorld::bodyDistance(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb) const {
+  if (!validId(a) || !validId(b)) return std::numeric_limits<double>::max();
+  const fcl::Transform3d ta = poseTransform(pa), tb = poseTransform(pb);
+  double best = std::numeric_limits<double>::max();
+  std::uint64_t checks = 0;
+  for (const auto& s1 : geometries_[static_cast<std::size_t>(a)].shapes) {
+    for (const auto& s2 : geometries_[static_cast<std::size_t>(b)].shapes) {
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      ++checks;
+      fcl::distance(s1.geometry.get(), ta * s1.local, s2.geometry.get(), tb * s2.local, request, result);
+      best = std::min(best, std::max(0.0, result.min_distance));
+    }
+  }
+  addChecks(checks);
+  return best;
+}
+
+}  // namespace asymov::geometry::internal

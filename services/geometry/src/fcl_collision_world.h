@@ -1,0 +1,58 @@
+// FclCollisionWorld: the FCL backend of CollisionWorld. Static obstacles live in a
+// DynamicAABBTreeCollisionManager; body queries use per-thread scratch CollisionObjects, so every
+// query is const and thread safe.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <fcl/fcl.h>
+
+#include "asymov/geometry/collision_world.h"
+
+namespace asymov::geometry::internal {
+
+class FclCollisionWorld final : public CollisionWorld {
+ public:
+  static StatusOr<std::shared_ptr<const CollisionWorld>> build(const Scene& scene);
+
+  bool isStaticValid(BodyId body, const Pose2& pose) const override;
+  bool collide(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb, bool allow_grasp_overlap) const override;
+  double staticClearance(BodyId body, const Pose2& pose) const override;
+  double bodyDistance(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb) const override;
+  bool insideBounds(BodyId body, const Pose2& pose) const override;
+  std::vector<std::string> staticCollisions(BodyId body, const Pose2& pose) const override;
+
+ private:
+  struct ShapeGeometry {
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    fcl::Transform3d local;     // shape frame in the body frame
+    double cx = 0, cy = 0;      // body-frame xy AABB centre
+    double hx = 0, hy = 0;      // body-frame xy AABB half extents
+    double zmin = 0, zmax = 0;  // z range
+    BodyId robot = kNoBody;     // the robot this shape belongs to (robots, robot part of composed)
+    std::vector<BodyId> may_overlap;  // objects this shape may overlap under allow_grasp_overlap
+  };
+  struct BodyGeometry {
+    std::vector<ShapeGeometry> shapes;
+    double radius = 0;  // xy bounding circle about the body origin
+    double zmin = 0, zmax = 0;
+  };
+  struct WorldBox {  // a shape's world-frame AABB
+    double xmin, xmax, ymin, ymax, zmin, zmax;
+  };
+  struct Scratch;
+
+  FclCollisionWorld() = default;
+  Scratch& scratch() const;
+  static WorldBox worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose);
+  bool staticQuery(BodyId body, const Pose2& pose, std::vector<std::string>* names) const;
+
+  std::vector<BodyGeometry> geometries_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> static_objects_;
+  std::vector<std::size_t> static_owner_;  // static object -> index in static_obstacle_names_
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> static_manager_;
+  std::uint64_t uid_ = 0;
+};
+
+}  // namespace asymov::geometry::internal

@@ -1,0 +1,77 @@
+// ActionValidator: the "validate action" module of aSyMov (§2.3 Fig. 1, §4): can a symbolic action,
+// assumed applicable by the task planner, be applied in the 3D world from a given geometric state?
+// Motions search the body's roadmap for a collision-free path to ANY element of the target's
+// accessibility list, against the other bodies as placed in the geometric state; the choice is lazy
+// and least-commitment (the nearest reachable element, i.e. the fewest collision checks; staying put
+// when that is allowed). Grasp/ungrasp switch roadmaps at the same configuration without new
+// collision tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "asymov/core/deadline.h"
+#include "asymov/hybrid/action_meaning.h"
+#include "asymov/hybrid/geometric_state.h"
+#include "asymov/hybrid/world_model.h"
+
+namespace asymov::hybrid {
+
+// The poses a blocked motion needs free (its path once the blockers are gone): back-propagation keeps
+// re-instantiated bodies out of it — "where can the box be put down so that it no longer blocks".
+struct Corridor {
+  geometry::BodyId body = geometry::kNoBody;
+  std::vector<geometry::Pose2> poses;
+};
+
+// Why an action could not be applied (drives learning actions and the blocker hint).
+struct ValidationFailure {
+  enum class Reason { kNone, kNoCandidates, kNoStaticPath, kBlocked, kGraspMismatch, kBadPlacement, kUnsupported };
+  Reason reason = Reason::kNone;
+  std::string roadmap_body;               // roadmap whose growth may help (no candidates / no path)
+  std::vector<std::string> blockers;      // bodies whose removal would free the path
+  std::vector<geometry::BodyId> blocking_obstacles;  // conditional obstacles in the way (a closed door)
+  Corridor corridor;                      // the path that would be free without the blockers
+  std::string message;
+};
+
+struct ValidatorStats {
+  std::uint64_t motion_queries = 0;
+  std::uint64_t collision_checks = 0;
+};
+
+class ActionValidator {
+ public:
+  ActionValidator(WorldModel& model, const std::vector<ActionMeaning>& meanings) : model_(model), meanings_(meanings) {}
+
+  // New geometric states (at most max_results, most lazy first) for the child of `sym` by `action`,
+  // from geometric state `gs`; motions avoid the targets listed in `excluded` (back-propagation asks
+  // for other elements of the accessibility list). Empty on failure (then `failure` says why).
+  std::vector<GeometricState> apply(const symbolic::State& sym, symbolic::ActionId action, const GeometricState& gs,
+                                    const std::vector<geometry::Pose2>& excluded, int max_results,
+                                    const Deadline& deadline, ValidationFailure* failure,
+                                    const Corridor* keep_clear = nullptr);
+
+  const ValidatorStats& stats() const { return stats_; }
+  // Are all motion validations lazy (least commitment)? Off: the target is picked at random.
+  void setLeastCommitment(bool on) { least_commitment_ = on; }
+
+ private:
+  std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
+                                          const std::vector<geometry::Pose2>& excluded, int max_results,
+                                          const Deadline& deadline, ValidationFailure* failure,
+                                          const Corridor* keep_clear);
+  // Accessibility list of the motion target: roadmap nodes (inserted if needed).
+  std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
+                                             roadmap::Roadmap& map, const GeometricState& gs,
+                                             const std::vector<geometry::PlacedBody>& others,
+                                             const std::vector<geometry::BodyId>& allow, const Corridor* keep_clear);
+  bool checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const;
+
+  WorldModel& model_;
+  const std::vector<ActionMeaning>& meanings_;
+  ValidatorStats stats_;
+  bool least_commitment_ = true;
+};
+
+}  // namespace asymov::hybrid

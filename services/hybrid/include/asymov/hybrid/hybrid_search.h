@@ -1,0 +1,70 @@
+// HybridSearch: aSyMov's forward state-space search (§2.3, §3, §4). A state is symbolic facts +
+// geometric positions + a LIST of valid geometric states. Close to hill climbing: the most promising
+// successor (FF relaxed-plan heuristic, paths assumed valid) is validated geometrically first, and
+// when it fails the search backtracks to the best candidate of the whole frontier. Before giving up
+// on an action it back-propagates: earlier motions are re-instantiated with other elements of their
+// accessibility lists, without changing the symbolic plan, and impossible combinations are recorded.
+// Learning actions grow the roadmaps when their estimated cost beats searching on; the heuristic is
+// dynamic (actions that failed geometrically cost more until the roadmaps grow).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asymov/core/deadline.h"
+#include "asymov/core/status.h"
+#include "asymov/hybrid/action_validator.h"
+#include "asymov/hybrid/world_model.h"
+#include "asymov/symbolic/heuristic.h"
+
+namespace asymov::hybrid {
+
+struct SearchSettings {
+  bool back_propagation = true;
+  bool learning = true;
+  bool least_commitment = true;
+  bool blocker_hint = true;          // beyond the paper: prefer moving what blocked a failed motion
+  int max_geometric_states = 12;     // per hybrid state
+  int backprop_depth = 12;           // how many earlier actions may be re-instantiated
+  int backprop_budget = 60;          // validations per back-propagation
+  int learning_nodes = 100;          // nodes added by one learning action
+  int max_learning_actions = 40;
+  double learning_cost = 2.0;        // estimated cost (in heuristic units) of one learning action
+  double failure_penalty = 2.0;      // dynamic heuristic: extra cost per geometric failure
+  bool trace = false;                // print every validation on stderr
+};
+
+// One step of the solution: the ground action and the geometric state after it.
+struct SolutionStep {
+  symbolic::ActionId action;
+  GeometricState after;
+};
+
+struct SearchStats {
+  std::uint64_t expansions = 0, generated = 0, evaluations = 0, validations = 0;
+  std::uint64_t geometric_failures = 0, back_propagations = 0, backprop_successes = 0;
+  std::uint64_t learning_actions = 0, nogoods = 0;
+  std::size_t roadmap_nodes = 0;
+  double seconds = 0;
+  double best_h = 0;
+};
+
+struct SearchOutcome {
+  // OK; NOT_FOUND (symbolically unsolvable); FAILED_PRECONDITION (geometric validation failed
+  // everywhere); DEADLINE_EXCEEDED / CANCELLED.
+  Status status;
+  GeometricState initial;
+  std::vector<SolutionStep> steps;
+  SearchStats stats;
+};
+
+// Progress callback (called about every 0.5 s).
+using ProgressFn = std::function<void(const SearchStats&, std::size_t frontier)>;
+
+SearchOutcome hybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+                           const ProgressFn& progress = {});
+
+}  // namespace asymov::hybrid

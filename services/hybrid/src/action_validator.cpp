@@ -1,0 +1,368 @@
+// ActionValidator: geometric validation of motions, compositions, decompositions and symbolic actions.
+#include "asymov/hybrid/action_validator.h"
+
+#include <algorithm>
+#include <numbers>
+
+namespace asymov::hybrid {
+
+namespace {
+
+using geometry::Pose2;
+
+bool samePose(const Pose2& a, const Pose2& b, double tol = 1e-4) {
+  return geometry::distance(a, b) <= tol && geometry::angleDistance(a, b) <= tol;
+}
+
+Pose2 flipped(const Pose2& p) { return {p.x, p.y, geometry::normalizeAngle(p.yaw + std::numbers::pi)}; }
+
+}  // namespace
+
+std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, symbolic::ActionId action,
+                                                   const GeometricState& gs,
+                                                   const std::vector<Pose2>& excluded, int max_results,
+                                                   const Deadline& deadline, ValidationFailure* failure,
+                                                   const Corridor* keep_clear) {
+  ValidationFailure local;
+  ValidationFailure& fail = failure ? *failure : local;
+  fail = {};
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  std::vector<GeometricState> out;
+  const auto& binding = model_.binding();
+  switch (m.kind) {
+    case ActionMeaning::Kind::kUnsupported:
+      fail.reason = ValidationFailure::Reason::kUnsupported;
+      fail.message = m.why_unsupported;
+      return out;
+    case ActionMeaning::Kind::kSymbolic:
+      out.push_back(gs);
+      out.back().motion = nullptr;
+      break;
+    case ActionMeaning::Kind::kMotion:
+      out = applyMotion(sym, m, gs, excluded, max_results, deadline, &fail, keep_clear);
+      break;
+    case ActionMeaning::Kind::kCompose: {
+      // roadmap_switch TI -> TA: the robot node + the object configuration give the composed node.
+      auto r = gs.poses.find(m.robot), o = gs.poses.find(m.object);
+      const SymbolicBody* composed = binding.body(m.body);
+      if (r == gs.poses.end() || o == gs.poses.end() || composed == nullptr) {
+        fail.reason = ValidationFailure::Reason::kGraspMismatch;
+        fail.message = "robot or object has no configuration";
+        return out;
+      }
+      const Pose2 held = r->second.compose(composed->grasp->object_in_robot);
+      const bool match = samePose(held, o->second) || (composed->grasp->both_ends && samePose(flipped(held), o->second));
+      if (!match) {
+        fail.reason = ValidationFailure::Reason::kGraspMismatch;
+        fail.message = m.robot + " is not at a grasp configuration of " + m.object;
+        return out;
+      }
+      GeometricState next = gs;
+      next.motion = nullptr;
+      next.poses.erase(m.robot);
+      next.poses.erase(m.object);
+      next.poses[m.body] = r->second;
+      out.push_back(std::move(next));
+      break;
+    }
+    case ActionMeaning::Kind::kDecompose: {
+      // roadmap_switch TA -> TI: the object is put down at the grasp transform.
+      auto c = gs.poses.find(m.body);
+      const SymbolicBody* composed = binding.body(m.body);
+      if (c == gs.poses.end() || composed == nullptr) {
+        fail.reason = ValidationFailure::Reason::kGraspMismatch;
+        fail.message = m.body + " has no configuration";
+        return out;
+      }
+      const Pose2 placed = c->second.compose(composed->grasp->object_in_robot);
+      const PositionMeaning* target = binding.position(m.object_position);
+      bool ok = model_.validPlacement(m.object, placed);
+      if (ok && target != nullptr && !target->region.empty()) {
+        ok = model_.footprintInside(m.object, placed, *model_.scene().region(target->region));
+      }
+      if (!ok) {
+        fail.reason = ValidationFailure::Reason::kBadPlacement;
+        fail.message = m.object + " cannot be put down there";
+        return out;
+      }
+      GeometricState next = gs;
+      next.motion = nullptr;
+      next.poses.erase(m.body);
+      next.poses[m.object] = placed;
+      next.poses[m.robot] = c->second;
+      out.push_back(std::move(next));
+      break;
+    }
+  }
+  if (!out.empty() && m.kind == ActionMeaning::Kind::kSymbolic) {
+    const symbolic::State child = model_.task().successor(sym, action);
+    if (!checkConditionalObstacles(child, out.front())) {
+      fail.reason = ValidationFailure::Reason::kBlocked;
+      fail.message = "an obstacle that appears would collide with a body";
+      out.clear();
+    }
+  }
+  return out;
+}
+
+bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
+  const auto& world = model_.world();
+  for (auto obstacle : model_.presentObstacles(child)) {
+    for (const auto& [name, pose] : gs.poses) {
+      const SymbolicBody* sb = model_.binding().body(name);
+      if (sb != nullptr && world.collide(sb->body, pose, obstacle, Pose2{})) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning& m, const PositionMeaning& target,
+                                                            roadmap::Roadmap& map, const GeometricState& gs,
+                                                            const std::vector<geometry::PlacedBody>& others,
+                                                            const std::vector<geometry::BodyId>& allow,
+                                                            const Corridor* keep_clear) {
+  std::vector<roadmap::NodeId> out;
+  const auto& scene = model_.scene();
+  const auto& world = model_.world();
+  const SymbolicBody* sb = model_.binding().body(m.body);
+  // Does body at pose stay out of the corridor a later motion needs?
+  auto clearOfCorridor = [&](geometry::BodyId body, const Pose2& pose) {
+    if (keep_clear == nullptr || keep_clear->body == sb->body) return true;
+    for (const auto& q : keep_clear->poses) {
+      if (world.collide(body, pose, keep_clear->body, q)) return false;
+    }
+    return true;
+  };
+  auto addIfFree = [&](const Pose2& q) {
+    auto node = map.addNode(q);
+    if (node && map.nodeFreeOf(*node, others, allow) && clearOfCorridor(sb->body, map.node(*node)) &&
+        std::find(out.begin(), out.end(), *node) == out.end()) {
+      out.push_back(*node);
+    }
+  };
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  switch (target.kind) {
+    case PositionKind::kInitial: {
+      if (auto pose = model_.initialPose(m.body)) addIfFree(*pose);
+      break;
+    }
+    case PositionKind::kGraspApproach:
+    case PositionKind::kAfterRelease: {
+      auto o = gs.poses.find(target.object);
+      const geometry::GraspModel* grasp = scene.grasp(sb->robot, target.object);
+      if (o == gs.poses.end() || grasp == nullptr) break;
+      const Pose2 inv = grasp->object_in_robot.inverse();
+      addIfFree(o->second.compose(inv));
+      if (grasp->both_ends) addIfFree(flipped(o->second).compose(inv));
+      break;
+    }
+    case PositionKind::kInRegion: {
+      const geometry::Region* region = scene.region(target.region);
+      if (region == nullptr) break;
+      auto collect = [&] {
+        out.clear();
+        for (std::size_t i = 0; i < map.numNodes(); ++i) {
+          const Pose2& q = map.node(static_cast<roadmap::NodeId>(i));
+          if (region->contains(q.x, q.y) && map.nodeFreeOf(static_cast<roadmap::NodeId>(i), others, allow) &&
+              clearOfCorridor(sb->body, q)) {
+            out.push_back(static_cast<roadmap::NodeId>(i));
+          }
+        }
+      };
+      collect();
+      if (out.size() < 3) {
+        for (int k = 0; k < model_.settings().region_samples; ++k) {
+          Pose2 q{region->xmin + unit(model_.rng()) * (region->xmax - region->xmin),
+                  region->ymin + unit(model_.rng()) * (region->ymax - region->ymin),
+                  geometry::normalizeAngle(unit(model_.rng()) * 2 * std::numbers::pi)};
+          map.addNode(q);
+        }
+        collect();
+      }
+      break;
+    }
+    case PositionKind::kRelease: {
+      const geometry::Region* region = target.region.empty() ? nullptr : scene.region(target.region);
+      const Pose2 grasp = sb->grasp->object_in_robot;
+      const geometry::BodyId object_body = world.objectBody(target.object);
+      auto placementOk = [&](const Pose2& q) {
+        const Pose2 placed = q.compose(grasp);
+        if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
+        if (!model_.validPlacement(target.object, placed)) return false;
+        if (!clearOfCorridor(object_body, placed)) return false;
+        for (const auto& other : others) {
+          if (world.collide(object_body, placed, other.body, other.pose)) return false;
+        }
+        return true;
+      };
+      auto collect = [&] {
+        out.clear();
+        // Lazy choice first: put the object down where the robot already is.
+        if (auto start = map.addNode(gs.poses.at(m.body)); start && placementOk(map.node(*start))) out.push_back(*start);
+        for (std::size_t i = 0; i < map.numNodes(); ++i) {
+          auto id = static_cast<roadmap::NodeId>(i);
+          if (!out.empty() && out.front() == id) continue;
+          if (placementOk(map.node(id)) && map.nodeFreeOf(id, others, allow)) out.push_back(id);
+        }
+      };
+      collect();
+      if (region != nullptr && out.size() < 3) {
+        const Pose2 inv = grasp.inverse();
+        for (int k = 0; k < model_.settings().region_samples; ++k) {
+          const double yaw = std::numbers::pi / 2 * std::floor(unit(model_.rng()) * 4);
+          Pose2 placed{region->xmin + unit(model_.rng()) * (region->xmax - region->xmin),
+                       region->ymin + unit(model_.rng()) * (region->ymax - region->ymin), geometry::normalizeAngle(yaw)};
+          if (!model_.footprintInside(target.object, placed, *region)) continue;
+          map.addNode(placed.compose(inv));
+        }
+        collect();
+      }
+      break;
+    }
+    case PositionKind::kAfterGrasp:
+    case PositionKind::kPlaced:
+      break;  // not a motion target
+  }
+  return out;
+}
+
+std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& sym, const ActionMeaning& m,
+                                                         const GeometricState& gs,
+                                                         const std::vector<Pose2>& excluded, int max_results,
+                                                         const Deadline& deadline, ValidationFailure* failure,
+                                                   const Corridor* keep_clear) {
+  std::vector<GeometricState> out;
+  const auto& binding = model_.binding();
+  const SymbolicBody* sb = binding.body(m.body);
+  const PositionMeaning* target = binding.position(m.to);
+  const PositionMeaning* source = binding.position(m.from);
+  auto current = gs.poses.find(m.body);
+  if (sb == nullptr || target == nullptr || current == gs.poses.end() || sb->kind == SymbolicBody::Kind::kObject) {
+    failure->reason = ValidationFailure::Reason::kUnsupported;
+    failure->message = m.body + " cannot move by itself";
+    return out;
+  }
+  roadmap::Roadmap& map = model_.roadmapOf(m.body, deadline);
+  auto start = map.addNode(current->second);
+  if (!start) {
+    failure->reason = ValidationFailure::Reason::kNoStaticPath;
+    failure->message = m.body + " is not at a statically valid configuration";
+    return out;
+  }
+  std::vector<geometry::PlacedBody> others = model_.others(gs, m.body, sym);
+  if (target->kind == PositionKind::kAfterRelease || target->kind == PositionKind::kAfterGrasp ||
+      target->kind == PositionKind::kPlaced) {
+    failure->reason = ValidationFailure::Reason::kUnsupported;
+    failure->message = m.to + " is reached by a grasp or ungrasp, not by a motion";
+    return out;
+  }
+  // The forks may slide under the object about to be grasped, or just put down.
+  std::vector<geometry::BodyId> allow;
+  if (target->kind == PositionKind::kGraspApproach) {
+    if (const SymbolicBody* o = binding.body(target->object)) allow.push_back(o->body);
+  }
+  if (source != nullptr && source->kind == PositionKind::kAfterRelease) {
+    if (const SymbolicBody* o = binding.body(source->object)) allow.push_back(o->body);
+  }
+  std::vector<roadmap::NodeId> candidates = accessibility(m, *target, map, gs, others, allow, keep_clear);
+  std::erase_if(candidates, [&](roadmap::NodeId id) {
+    return std::any_of(excluded.begin(), excluded.end(), [&](const Pose2& e) { return samePose(e, map.node(id), 1e-3); });
+  });
+  if (!least_commitment_ && candidates.size() > 1) {
+    std::shuffle(candidates.begin(), candidates.end(), model_.rng());
+    candidates.resize(1);
+  }
+  const bool had_candidates = !candidates.empty();
+  while (!candidates.empty() && static_cast<int>(out.size()) < max_results && !deadline.expired()) {
+    roadmap::QueryStats qs;
+    ++stats_.motion_queries;
+    auto path = map.shortestPathToAny(*start, candidates, others, deadline, &qs, allow);
+    stats_.collision_checks += qs.collision_checks;
+    if (!path) break;
+    GeometricState next = gs;
+    const roadmap::NodeId reached = path->nodes.back();
+    next.poses[m.body] = map.node(reached);
+    auto record = std::make_shared<MotionRecord>();
+    record->body = m.body;
+    record->path = std::move(*path);
+    record->others = others;
+    record->allow_overlap = allow;
+    next.motion = std::move(record);
+    out.push_back(std::move(next));
+    std::erase(candidates, reached);
+  }
+  if (!out.empty()) return out;
+  // Diagnose for the search: learning helps when the roadmap lacks nodes or connectivity;
+  // clearing blockers helps when other bodies are in the way.
+  if (!had_candidates) {
+    failure->reason = ValidationFailure::Reason::kNoCandidates;
+    failure->message = "no reachable element in the accessibility list of " + m.to;
+    if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = m.body;
+    return out;
+  }
+  std::vector<roadmap::NodeId> all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+  ++stats_.motion_queries;
+  if (!map.shortestPathToAny(*start, all, {}, deadline, nullptr, allow)) {
+    failure->reason = ValidationFailure::Reason::kNoStaticPath;
+    failure->roadmap_body = m.body;
+    failure->message = "no path in the roadmap of " + m.body + " to " + m.to;
+    return out;
+  }
+  failure->reason = ValidationFailure::Reason::kBlocked;
+  failure->message = m.body + " is blocked on its way to " + m.to;
+  for (std::size_t i = 0; i < others.size() && i < 6; ++i) {
+    std::vector<geometry::PlacedBody> without = others;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    ++stats_.motion_queries;
+    auto freed = map.shortestPathToAny(*start, all, without, deadline, nullptr, allow);
+    if (!freed) continue;
+    bool named = false;
+    for (const auto& [name, body] : binding.bodies()) {
+      if (body.body == others[i].body) {
+        failure->blockers.push_back(name);
+        named = true;
+      }
+    }
+    if (!named) failure->blocking_obstacles.push_back(others[i].body);
+    if (failure->corridor.poses.empty()) {
+      failure->corridor.body = sb->body;
+      const auto& w = freed->waypoints;
+      for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
+      if (!w.empty()) failure->corridor.poses.push_back(w.back());
+    }
+  }
+  if (failure->blockers.empty() && failure->blocking_obstacles.empty()) {
+    // No single body frees the way: find the path without any movable body, and name every body
+    // standing in it.
+    std::vector<geometry::PlacedBody> fixed;
+    for (auto body : model_.presentObstacles(sym)) fixed.push_back({body, Pose2{}});
+    ++stats_.motion_queries;
+    auto freed = map.shortestPathToAny(*start, all, fixed, deadline, nullptr, allow);
+    if (freed) {
+      failure->corridor.body = sb->body;
+      const auto& w = freed->waypoints;
+      for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
+      if (!w.empty()) failure->corridor.poses.push_back(w.back());
+      const auto& world = model_.world();
+      for (const auto& other : others) {
+        if (std::find(allow.begin(), allow.end(), other.body) != allow.end()) continue;
+        bool in_way = false;
+        for (const auto& q : failure->corridor.poses) {
+          if (world.collide(sb->body, q, other.body, other.pose)) {
+            in_way = true;
+            break;
+          }
+        }
+        if (!in_way) continue;
+        for (const auto& [name, body] : binding.bodies()) {
+          if (body.body == other.body) failure->blockers.push_back(name);
+        }
+      }
+    } else if (!fixed.empty()) {
+      for (const auto& f : fixed) failure->blocking_obstacles.push_back(f.body);
+    }
+  }
+  return out;
+}
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,459 @@
+// HybridSearch: forward search over hybrid states with back-propagation and learning actions.
+#include "asymov/hybrid/hybrid_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace asymov::hybrid {
+
+namespace {
+
+using symbolic::ActionId;
+
+struct Node {
+  symbolic::State sym;
+  int parent = -1;
+  ActionId action = -1;
+  int depth = 0;
+  double h = 0;
+  std::vector<GeometricState> geo;
+};
+
+struct Candidate {
+  double h;             // heuristic of the successor when generated
+  int depth;            // of the successor
+  std::uint64_t order;  // generation order
+  int node;             // parent hybrid state
+  ActionId action;
+};
+
+struct Failure {
+  Candidate candidate;
+  std::string roadmap_body;  // learning on this roadmap may help
+};
+
+class Search {
+ public:
+  Search(WorldModel& model, const SearchSettings& settings, const Deadline& deadline, const ProgressFn& progress)
+      : model_(model),
+        task_(model.task()),
+        settings_(settings),
+        deadline_(deadline),
+        progress_(progress),
+        meanings_(classifyActions(model.task(), model.binding())),
+        validator_(model, meanings_),
+        heuristic_(std::shared_ptr<const symbolic::GroundTask>(&model.task(), [](const symbolic::GroundTask*) {}),
+                   symbolic::RelaxedHeuristic::Kind::kFF),
+        penalties_(model.task().numActions(), 0.0),
+        costs_(model.task().numActions(), 0.0) {
+    validator_.setLeastCommitment(settings.least_commitment);
+    // Motions to positions that only a grasp or an ungrasp reaches, or of bodies that cannot move
+    // by themselves, have no geometric meaning: neither searched nor used by the heuristic.
+    usable_.assign(meanings_.size(), true);
+    for (std::size_t i = 0; i < meanings_.size(); ++i) {
+      const ActionMeaning& m = meanings_[i];
+      if (m.kind == ActionMeaning::Kind::kUnsupported) usable_[i] = false;
+      if (m.kind != ActionMeaning::Kind::kMotion) continue;
+      const PositionMeaning* to = model.binding().position(m.to);
+      const SymbolicBody* body = model.binding().body(m.body);
+      if (to == nullptr || body == nullptr || body->kind == SymbolicBody::Kind::kObject ||
+          to->kind == PositionKind::kAfterRelease || to->kind == PositionKind::kAfterGrasp ||
+          to->kind == PositionKind::kPlaced) {
+        usable_[i] = false;
+      }
+    }
+    for (std::size_t i = 0; i < usable_.size(); ++i) {
+      if (!usable_[i]) penalties_[i] = symbolic::kInfinity;
+    }
+  }
+
+  SearchOutcome run();
+
+ private:
+  double evaluate(const symbolic::State& s);
+  void generate(int node_id);
+  double priority(const Candidate& c) const;
+  // Validates `action` from node over its geometric states; the first success wins (lazy).
+  std::vector<GeometricState> tryAction(int node_id, ActionId action, ValidationFailure* failure);
+  bool backPropagate(int node_id, ActionId action, const ValidationFailure& failure,
+                     std::vector<GeometricState>& out);
+  bool learningWorthIt(double best_priority) const;
+  void learn();
+  std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
+  void noteFailure(const Candidate& c, const ValidationFailure& failure);
+  bool movesBlocker(ActionId action) const;
+  void reportProgress(bool force);
+
+  WorldModel& model_;
+  const symbolic::GroundTask& task_;
+  SearchSettings settings_;
+  Deadline deadline_;
+  ProgressFn progress_;
+  std::vector<ActionMeaning> meanings_;
+  ActionValidator validator_;
+  symbolic::RelaxedHeuristic heuristic_;
+  std::vector<bool> usable_;       // actions with a geometric meaning
+  std::vector<double> penalties_;  // dynamic heuristic: extra cost of geometrically failed actions
+  std::vector<double> costs_;      // scratch: cost override
+  std::vector<Node> nodes_;
+  std::vector<Candidate> frontier_;
+  std::unordered_map<symbolic::State, int, symbolic::StateHash> closed_;
+  std::set<std::uint64_t> nogoods_;
+  std::vector<Failure> failures_;
+  std::map<std::string, int> learned_;        // learning actions per roadmap
+  std::map<std::string, int> blockers_;       // bodies that blocked motions
+  std::set<symbolic::FactId> blocking_facts_; // facts whose truth removes a blocking obstacle
+  std::uint64_t order_ = 0;
+  SearchStats stats_;
+  Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
+};
+
+double Search::evaluate(const symbolic::State& s) {
+  ++stats_.evaluations;
+  for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
+  return heuristic_.value(s, costs_);
+}
+
+bool Search::movesBlocker(ActionId action) const {
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (!blocking_facts_.empty()) {
+    for (auto f : task_.actions()[static_cast<std::size_t>(action)].add) {
+      if (blocking_facts_.count(f)) return true;
+    }
+  }
+  if (blockers_.empty()) return false;
+  if (m.kind == ActionMeaning::Kind::kCompose) return blockers_.count(m.object) != 0;
+  if (m.kind == ActionMeaning::Kind::kMotion) {
+    if (blockers_.count(m.body)) return true;
+    const SymbolicBody* b = model_.binding().body(m.body);
+    return b != nullptr && b->kind == SymbolicBody::Kind::kComposed && blockers_.count(b->object) != 0;
+  }
+  return false;
+}
+
+double Search::priority(const Candidate& c) const {
+  double p = c.h + penalties_[static_cast<std::size_t>(c.action)];
+  if (settings_.blocker_hint && movesBlocker(c.action)) p -= 1.5;
+  return p;
+}
+
+void Search::generate(int node_id) {
+  ++stats_.expansions;
+  std::vector<ActionId> applicable;
+  task_.applicable(nodes_[static_cast<std::size_t>(node_id)].sym, applicable);
+  for (ActionId a : applicable) {
+    if (!usable_[static_cast<std::size_t>(a)]) continue;
+    symbolic::State succ = task_.successor(nodes_[static_cast<std::size_t>(node_id)].sym, a);
+    if (closed_.count(succ)) continue;
+    double h = evaluate(succ);
+    if (h == symbolic::kInfinity) continue;
+    ++stats_.generated;
+    frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a});
+  }
+}
+
+std::uint64_t Search::nogoodKey(int node_id, ActionId action, const GeometricState& gs) const {
+  std::uint64_t k = gs.signature();
+  k ^= (static_cast<std::uint64_t>(node_id) * 0x9e3779b97f4a7c15ULL) + static_cast<std::uint64_t>(action) * 0xc2b2ae3d27d4eb4fULL;
+  k ^= static_cast<std::uint64_t>(model_.roadmapVersion()) << 48;
+  return k;
+}
+
+std::vector<GeometricState> Search::tryAction(int node_id, ActionId action, ValidationFailure* failure) {
+  Node& node = nodes_[static_cast<std::size_t>(node_id)];
+  ValidationFailure first;
+  bool have_first = false;
+  for (std::size_t i = 0; i < node.geo.size() && !deadline_.expired(); ++i) {
+    const std::uint64_t key = nogoodKey(node_id, action, node.geo[i]);
+    if (nogoods_.count(key)) continue;
+    ++stats_.validations;
+    ValidationFailure f;
+    auto out = validator_.apply(node.sym, action, node.geo[i], {}, 1, deadline_, &f);
+    if (!out.empty()) {
+      out.front().parent = static_cast<int>(i);
+      return out;
+    }
+    nogoods_.insert(key);  // this combination is impossible: never retried
+    ++stats_.nogoods;
+    if (!have_first || (first.blockers.empty() && !f.blockers.empty())) {
+      first = f;
+      have_first = true;
+    }
+  }
+  if (failure) *failure = first;
+  return {};
+}
+
+bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure& failure,
+                           std::vector<GeometricState>& out) {
+  ++stats_.back_propagations;
+  std::vector<int> chain{node_id};
+  while (static_cast<int>(chain.size()) <= settings_.backprop_depth && nodes_[static_cast<std::size_t>(chain.back())].parent >= 0) {
+    chain.push_back(nodes_[static_cast<std::size_t>(chain.back())].parent);
+  }
+  const Corridor* corridor = failure.corridor.poses.empty() ? nullptr : &failure.corridor;
+  int budget = settings_.backprop_budget;
+  const std::size_t cap = static_cast<std::size_t>(settings_.max_geometric_states);
+  for (std::size_t k = 1; k < chain.size() && budget > 0 && !deadline_.expired(); ++k) {
+    Node& child = nodes_[static_cast<std::size_t>(chain[k - 1])];
+    const ActionMeaning& m = meanings_[static_cast<std::size_t>(child.action)];
+    if (m.kind != ActionMeaning::Kind::kMotion) continue;
+    // A blocked motion: only re-instantiating the blockers (or the mover) can help.
+    if (!failure.blockers.empty() && corridor != nullptr) {
+      const SymbolicBody* b = model_.binding().body(m.body);
+      const bool relevant = std::any_of(failure.blockers.begin(), failure.blockers.end(), [&](const std::string& x) {
+        return x == m.body || (b != nullptr && (b->object == x || b->robot == x));
+      });
+      if (!relevant) continue;
+    }
+    const Node& ancestor = nodes_[static_cast<std::size_t>(chain[k])];
+    for (std::size_t i = 0; i < ancestor.geo.size() && budget > 0 && child.geo.size() < cap; ++i) {
+      std::vector<geometry::Pose2> excluded;
+      for (const auto& g : child.geo) {
+        if (g.parent == static_cast<int>(i)) excluded.push_back(g.poses.at(m.body));
+      }
+      --budget;
+      ++stats_.validations;
+      auto alternatives = validator_.apply(ancestor.sym, child.action, ancestor.geo[i], excluded, 1, deadline_,
+                                           nullptr, corridor);
+      if (alternatives.empty()) continue;
+      alternatives.front().parent = static_cast<int>(i);
+      child.geo.push_back(std::move(alternatives.front()));
+      int index = static_cast<int>(child.geo.size()) - 1;
+      // Re-validate what depends on the new instance, down to the failing state (same symbolic actions).
+      bool ok = true;
+      for (std::size_t j = k - 1; j >= 1 && ok; --j) {
+        Node& from = nodes_[static_cast<std::size_t>(chain[j])];
+        Node& to = nodes_[static_cast<std::size_t>(chain[j - 1])];
+        --budget;
+        ++stats_.validations;
+        auto next = validator_.apply(from.sym, to.action, from.geo[static_cast<std::size_t>(index)], {}, 1, deadline_, nullptr);
+        if (next.empty()) {
+          nogoods_.insert(nogoodKey(chain[j], to.action, from.geo[static_cast<std::size_t>(index)]));
+          ok = false;
+          break;
+        }
+        next.front().parent = index;
+        to.geo.push_back(std::move(next.front()));
+        index = static_cast<int>(to.geo.size()) - 1;
+        if (j == 1) break;
+      }
+      if (!ok) continue;
+      Node& failing = nodes_[static_cast<std::size_t>(node_id)];
+      --budget;
+      ++stats_.validations;
+      auto result = validator_.apply(failing.sym, action, failing.geo[static_cast<std::size_t>(index)], {}, 1, deadline_, nullptr);
+      if (!result.empty()) {
+        result.front().parent = index;
+        out = std::move(result);
+        ++stats_.backprop_successes;
+        return true;
+      }
+      nogoods_.insert(nogoodKey(node_id, action, failing.geo[static_cast<std::size_t>(index)]));
+      ++stats_.nogoods;
+    }
+  }
+  return false;
+}
+
+void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
+  ++stats_.geometric_failures;
+  penalties_[static_cast<std::size_t>(c.action)] += settings_.failure_penalty;
+  for (const auto& b : failure.blockers) ++blockers_[b];
+  for (auto obstacle : failure.blocking_obstacles) {
+    const std::string& cond = model_.world().obstacleCondition(obstacle);
+    std::string text = cond;
+    for (auto& ch : text) {
+      if (ch == '(' || ch == ')') ch = ' ';
+    }
+    std::istringstream in(text);
+    std::string pred, arg;
+    in >> pred;
+    std::vector<std::string> args;
+    while (in >> arg) args.push_back(arg);
+    if (auto f = task_.findFact(pred, args)) blocking_facts_.insert(*f);
+  }
+  if (!failure.roadmap_body.empty()) failures_.push_back({c, failure.roadmap_body});
+}
+
+bool Search::learningWorthIt(double best_priority) const {
+  if (!settings_.learning || failures_.empty() ||
+      stats_.learning_actions >= static_cast<std::uint64_t>(settings_.max_learning_actions)) {
+    return false;
+  }
+  double best = symbolic::kInfinity;
+  for (const auto& f : failures_) {
+    auto it = learned_.find(f.roadmap_body);
+    const int n = it == learned_.end() ? 0 : it->second;
+    best = std::min(best, f.candidate.h + settings_.learning_cost * (1 + n));
+  }
+  return best < best_priority;
+}
+
+void Search::learn() {
+  // Learning action: invest in the roadmap whose growth promises the most (the cheapest failed
+  // candidate, counting what was already invested in that roadmap).
+  std::string body;
+  double best = symbolic::kInfinity;
+  for (const auto& f : failures_) {
+    const int n = learned_[f.roadmap_body];
+    const double cost = f.candidate.h + settings_.learning_cost * (1 + n);
+    if (cost < best) {
+      best = cost;
+      body = f.roadmap_body;
+    }
+  }
+  if (body.empty()) return;
+  ++stats_.learning_actions;
+  ++learned_[body];
+  model_.grow(body, settings_.learning_nodes, deadline_);
+  // Dynamic heuristic: what failed may succeed with the bigger roadmap.
+  for (auto& p : penalties_) p *= 0.5;
+  std::vector<Failure> keep;
+  for (auto& f : failures_) {
+    if (f.roadmap_body == body) {
+      frontier_.push_back(f.candidate);
+    } else {
+      keep.push_back(f);
+    }
+  }
+  failures_ = std::move(keep);
+}
+
+void Search::reportProgress(bool force) {
+  if (!progress_) return;
+  auto now = Clock::now();
+  if (!force && now - last_progress_ < std::chrono::milliseconds(500)) return;
+  last_progress_ = now;
+  stats_.seconds = std::chrono::duration<double>(now - start_).count();
+  stats_.roadmap_nodes = model_.totalNodes();
+  progress_(stats_, frontier_.size());
+}
+
+SearchOutcome Search::run() {
+  SearchOutcome outcome;
+  auto initial = model_.initialGeometricState();
+  if (!initial.isOk()) {
+    outcome.status = initial.status();
+    return outcome;
+  }
+  outcome.initial = *initial;
+  Node root;
+  root.sym = task_.initialState();
+  root.geo.push_back(*initial);
+  root.h = evaluate(root.sym);
+  stats_.best_h = root.h;
+  if (root.h == symbolic::kInfinity) {
+    outcome.status = notFound("the goal is symbolically unreachable (relaxed plan does not exist)");
+    return outcome;
+  }
+  closed_.emplace(root.sym, 0);
+  nodes_.push_back(std::move(root));
+  int goal_node = -1, goal_geo = -1;
+  if (task_.isGoal(nodes_[0].sym)) {
+    goal_node = 0;
+    goal_geo = 0;
+  } else {
+    generate(0);
+  }
+  bool any_geometric_failure = false;
+  while (goal_node < 0) {
+    if (deadline_.expired()) {
+      outcome.status = deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+      break;
+    }
+    reportProgress(false);
+    // The best candidate of the whole frontier (priorities are dynamic: recomputed each time).
+    std::size_t best = frontier_.size();
+    double best_p = symbolic::kInfinity;
+    for (std::size_t i = 0; i < frontier_.size(); ++i) {
+      const double p = priority(frontier_[i]);
+      if (best == frontier_.size() || p < best_p ||
+          (p == best_p && (frontier_[i].depth > frontier_[best].depth ||
+                           (frontier_[i].depth == frontier_[best].depth && frontier_[i].order > frontier_[best].order)))) {
+        best = i;
+        best_p = p;
+      }
+    }
+    if (learningWorthIt(best == frontier_.size() ? symbolic::kInfinity : best_p)) {
+      learn();
+      continue;
+    }
+    if (best == frontier_.size()) {
+      outcome.status = any_geometric_failure
+                           ? failedPrecondition("geometric validation failed in every explored state")
+                           : notFound("symbolically unsolvable: the search space is exhausted");
+      break;
+    }
+    Candidate c = frontier_[best];
+    frontier_[best] = frontier_.back();
+    frontier_.pop_back();
+    symbolic::State succ = task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action);
+    if (closed_.count(succ)) continue;
+    ValidationFailure failure;
+    std::vector<GeometricState> geo = tryAction(c.node, c.action, &failure);
+    if (geo.empty() && settings_.back_propagation) backPropagate(c.node, c.action, failure, geo);
+    if (settings_.trace) {
+      std::fprintf(stderr, "  node %d depth %d h %.1f p %.1f %s -> %s%s%s\n", c.node, c.depth, c.h, best_p,
+                   task_.actions()[static_cast<std::size_t>(c.action)].toString().c_str(), geo.empty() ? "FAIL " : "ok",
+                   failure.message.c_str(), failure.blockers.empty() ? "" : (" blockers: " + failure.blockers.front()).c_str());
+    }
+    if (geo.empty()) {
+      any_geometric_failure = true;
+      noteFailure(c, failure);
+      continue;
+    }
+    Node child;
+    child.sym = std::move(succ);
+    child.parent = c.node;
+    child.action = c.action;
+    child.depth = c.depth;
+    child.h = c.h;
+    child.geo = std::move(geo);
+    const int id = static_cast<int>(nodes_.size());
+    closed_.emplace(child.sym, id);
+    stats_.best_h = std::min(stats_.best_h, child.h);
+    nodes_.push_back(std::move(child));
+    if (task_.isGoal(nodes_.back().sym)) {
+      goal_node = id;
+      goal_geo = 0;
+      break;
+    }
+    generate(id);
+  }
+  stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  stats_.roadmap_nodes = model_.totalNodes();
+  reportProgress(true);
+  if (goal_node >= 0) {
+    outcome.status = Status::ok();
+    std::vector<SolutionStep> steps;
+    int n = goal_node, g = goal_geo;
+    while (n > 0) {
+      const Node& node = nodes_[static_cast<std::size_t>(n)];
+      steps.push_back({node.action, node.geo[static_cast<std::size_t>(g)]});
+      g = node.geo[static_cast<std::size_t>(g)].parent;
+      n = node.parent;
+    }
+    std::reverse(steps.begin(), steps.end());
+    // The root geometric state the chain starts from.
+    outcome.initial = nodes_[0].geo[static_cast<std::size_t>(g)];
+    outcome.steps = std::move(steps);
+  }
+  outcome.stats = stats_;
+  return outcome;
+}
+
+}  // namespace
+
+SearchOutcome hybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+                           const ProgressFn& progress) {
+  Search search(model, settings, deadline, progress);
+  return search.run();
+}
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,144 @@
+// Plan extraction: shortcut + time parameterisation of each motion, PlanFile assembly.
+#include "asymov/hybrid/plan_builder.h"
+
+#include "asymov/roadmap/path_processing.h"
+
+namespace asymov::hybrid {
+
+namespace {
+
+plan::BodyInfo bodyInfo(const std::string& name, const std::string& kind, const std::vector<geometry::Shape>& shapes,
+                        const geometry::Pose2& initial) {
+  plan::BodyInfo b;
+  b.name = name;
+  b.kind = kind;
+  b.shapes = shapes;
+  b.initial = initial;
+  b.final_pose = initial;
+  return b;
+}
+
+}  // namespace
+
+plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const PlanInputs& inputs) {
+  const auto& scene = model.scene();
+  const auto& binding = model.binding();
+  const auto& task = model.task();
+  const auto meanings = classifyActions(task, binding);
+  plan::PlanFile p;
+  p.scene_file = inputs.scene_file;
+  p.domain_file = inputs.domain_file;
+  p.problem_file = inputs.problem_file;
+  p.xmin = scene.bounds.xmin;
+  p.xmax = scene.bounds.xmax;
+  p.ymin = scene.bounds.ymin;
+  p.ymax = scene.bounds.ymax;
+  for (const auto& o : scene.obstacles) p.obstacles.push_back({o.name, o.shapes, o.absent_when});
+  for (const auto& r : scene.robots) p.bodies.push_back(bodyInfo(r.name, "robot", r.shapes, r.initial));
+  for (const auto& o : scene.objects) p.bodies.push_back(bodyInfo(o.name, "object", o.shapes, o.initial));
+  for (const auto& g : scene.grasps) p.grasps.push_back({g.robot, g.object, g.object_in_robot, g.both_ends, g.overlap_parts});
+
+  double t = 0;
+  std::uint64_t seed = inputs.seed;
+  for (std::size_t i = 0; i < outcome.steps.size(); ++i) {
+    const auto& step = outcome.steps[i];
+    const ActionMeaning& m = meanings[static_cast<std::size_t>(step.action)];
+    plan::PlanAction a;
+    a.index = static_cast<int>(i);
+    a.pddl = task.actions()[static_cast<std::size_t>(step.action)].toString();
+    a.start = t;
+    switch (m.kind) {
+      case ActionMeaning::Kind::kMotion: {
+        a.kind = "goto";
+        const SymbolicBody* sb = binding.body(m.body);
+        const geometry::RobotModel* robot = scene.robot(sb->robot);
+        const auto& record = *step.after.motion;
+        auto& map = model.roadmapOf(m.body, Deadline::never());
+        roadmap::Path path = roadmap::shortcut(map, record.path, record.others, inputs.shortcut_iterations, seed++,
+                                               record.allow_overlap);
+        auto timed = roadmap::timeParameterize(path, robot->max_speed, robot->max_yaw_rate, t);
+        plan::BodyMotion motion;
+        motion.body = m.body;
+        motion.robot = sb->robot;
+        if (sb->kind == SymbolicBody::Kind::kComposed) motion.carried.push_back(sb->object);
+        for (const auto& tp : timed) motion.waypoints.push_back({tp.t, tp.pose.x, tp.pose.y, tp.pose.yaw});
+        if (motion.waypoints.size() == 1) {  // staying put still takes a moment
+          auto w = motion.waypoints.front();
+          w.t += 0.1;
+          motion.waypoints.push_back(w);
+        }
+        t = motion.waypoints.back().t;
+        a.motions.push_back(std::move(motion));
+        break;
+      }
+      case ActionMeaning::Kind::kCompose:
+        a.kind = "grasp";
+        a.robot = m.robot;
+        a.object = m.object;
+        t += 1.0;
+        break;
+      case ActionMeaning::Kind::kDecompose:
+        a.kind = "ungrasp";
+        a.robot = m.robot;
+        a.object = m.object;
+        t += 1.0;
+        break;
+      default:
+        a.kind = "symbolic";
+        t += 1.0;
+        break;
+    }
+    a.end = t;
+    p.ipc_plan += a.pddl + "\n";
+    p.actions.push_back(std::move(a));
+  }
+
+  // Final configurations from the last geometric state.
+  const GeometricState& last = outcome.steps.empty() ? outcome.initial : outcome.steps.back().after;
+  for (const auto& [name, pose] : last.poses) {
+    const SymbolicBody* sb = binding.body(name);
+    if (sb == nullptr) continue;
+    auto set = [&](const std::string& body, const geometry::Pose2& q) {
+      for (auto& b : p.bodies) {
+        if (b.name == body) b.final_pose = q;
+      }
+    };
+    if (sb->kind == SymbolicBody::Kind::kComposed) {
+      set(sb->robot, pose);
+      set(sb->object, pose.compose(sb->grasp->object_in_robot));
+    } else {
+      set(name, pose);
+    }
+  }
+  // Goals with a geometric meaning: objects in goal regions, bodies back at their initial pose.
+  for (auto f : task.goalFacts()) {
+    const auto& fact = task.facts()[static_cast<std::size_t>(f)];
+    if (fact.predicate != binding.onPredicate() || fact.args.size() != 2) continue;
+    const PositionMeaning* pm = binding.position(fact.args[1]);
+    const SymbolicBody* sb = binding.body(fact.args[0]);
+    if (pm == nullptr || sb == nullptr) continue;
+    if (!pm->region.empty() && sb->kind == SymbolicBody::Kind::kObject) {
+      const geometry::Region* r = scene.region(pm->region);
+      p.goals.push_back({sb->name, r->xmin, r->xmax, r->ymin, r->ymax});
+    } else if (pm->kind == PositionKind::kInitial) {
+      if (auto q = model.initialPose(sb->name)) p.goal_poses.push_back({sb->name, *q, 1e-3, 1e-3});
+    }
+  }
+  p.statistics = {{"expansions", outcome.stats.expansions},
+                  {"generated", outcome.stats.generated},
+                  {"evaluations", outcome.stats.evaluations},
+                  {"validations", outcome.stats.validations},
+                  {"geometric_failures", outcome.stats.geometric_failures},
+                  {"back_propagations", outcome.stats.back_propagations},
+                  {"backprop_successes", outcome.stats.backprop_successes},
+                  {"learning_actions", outcome.stats.learning_actions},
+                  {"nogoods", outcome.stats.nogoods},
+                  {"roadmap_nodes", outcome.stats.roadmap_nodes},
+                  {"planning_seconds", outcome.stats.seconds},
+                  {"actions", outcome.steps.size()},
+                  {"duration", t},
+                  {"seed", inputs.seed}};
+  return p;
+}
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,169 @@
+// WorldModel: roadmaps on demand, other bodies of a geometric state, placement rules.
+#include "asymov/hybrid/world_model.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+namespace asymov::hybrid {
+
+std::uint64_t GeometricState::signature() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  };
+  for (const auto& [name, p] : poses) {
+    mix(std::hash<std::string>{}(name));
+    mix(static_cast<std::uint64_t>(std::llround(p.x * 1000)));
+    mix(static_cast<std::uint64_t>(std::llround(p.y * 1000)));
+    mix(static_cast<std::uint64_t>(std::llround(p.yaw * 1000)));
+  }
+  return h;
+}
+
+namespace {
+
+// "(door-open d1)" -> ("door-open", {"d1"}), lower-case.
+std::pair<std::string, std::vector<std::string>> parseAtom(std::string text) {
+  for (auto& c : text) {
+    if (c == '(' || c == ')') c = ' ';
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  std::istringstream in(text);
+  std::string pred, arg;
+  in >> pred;
+  std::vector<std::string> args;
+  while (in >> arg) args.push_back(arg);
+  return {pred, args};
+}
+
+}  // namespace
+
+WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::CollisionWorld> world,
+                       std::shared_ptr<const symbolic::GroundTask> task,
+                       std::shared_ptr<const DomainBinding> binding, WorldSettings settings)
+    : scene_(std::move(scene)),
+      world_(std::move(world)),
+      task_(std::move(task)),
+      binding_(std::move(binding)),
+      settings_(settings),
+      rng_(settings.seed * 7919 + 13) {
+  for (const auto& obstacle : scene_.obstacles) {
+    if (obstacle.absent_when.empty()) continue;
+    Conditional c{world_->obstacleBody(obstacle.name), std::nullopt};
+    auto [pred, args] = parseAtom(obstacle.absent_when);
+    c.fact = task_->findFact(pred, args);
+    conditionals_.push_back(c);
+  }
+}
+
+roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline& deadline) {
+  auto it = roadmaps_.find(body);
+  if (it != roadmaps_.end()) return *it->second;
+  const SymbolicBody* sb = binding_->body(body);
+  roadmap::RoadmapSettings rs;
+  const geometry::RobotModel* robot = scene_.robot(sb->robot);
+  rs.seed = settings_.seed * 1000003ULL + std::hash<std::string>{}(body) % 1000003ULL;
+  rs.steering = robot->steering;
+  rs.turning_radius = robot->turning_radius > 0 ? robot->turning_radius : 1.0;
+  rs.connection_radius = settings_.connection_radius;
+  // Learning actions must be able to add nodes in narrow passages even once the free space looks
+  // covered: a generous coverage criterion.
+  rs.max_consecutive_failures = 2000;
+  auto type = sb->kind == SymbolicBody::Kind::kComposed ? roadmap::RoadmapType::kTransfer
+                                                        : roadmap::RoadmapType::kTransit;
+  auto map = std::make_unique<roadmap::Roadmap>(world_, sb->body, type, rs);
+  map->extend(settings_.initial_nodes, deadline);
+  ++version_;
+  return *roadmaps_.emplace(body, std::move(map)).first->second;
+}
+
+int WorldModel::grow(const std::string& body, int n, const Deadline& deadline) {
+  int added = roadmapOf(body, deadline).extend(n, deadline);
+  ++version_;
+  return added;
+}
+
+std::size_t WorldModel::totalNodes() const {
+  std::size_t n = 0;
+  for (const auto& [name, map] : roadmaps_) n += map->numNodes();
+  return n;
+}
+
+std::vector<geometry::BodyId> WorldModel::presentObstacles(const symbolic::State& sym) const {
+  std::vector<geometry::BodyId> out;
+  for (const auto& c : conditionals_) {
+    if (c.body == geometry::kNoBody) continue;
+    if (c.fact && sym.test(*c.fact)) continue;  // e.g. the door is open
+    out.push_back(c.body);
+  }
+  return out;
+}
+
+std::vector<geometry::PlacedBody> WorldModel::others(const GeometricState& gs, const std::string& except,
+                                                     const symbolic::State& sym) const {
+  std::vector<geometry::PlacedBody> out;
+  for (const auto& [name, pose] : gs.poses) {
+    if (name == except) continue;
+    const SymbolicBody* sb = binding_->body(name);
+    if (sb != nullptr) out.push_back({sb->body, pose});
+  }
+  for (auto body : presentObstacles(sym)) out.push_back({body, geometry::Pose2{}});
+  return out;
+}
+
+std::optional<geometry::Pose2> WorldModel::initialPose(const std::string& body) const {
+  if (const auto* r = scene_.robot(body)) return r->initial;
+  if (const auto* o = scene_.object(body)) return o->initial;
+  return std::nullopt;
+}
+
+StatusOr<GeometricState> WorldModel::initialGeometricState() const {
+  GeometricState gs;
+  const auto& init = task_->initialState();
+  for (std::size_t i = 0; i < task_->facts().size(); ++i) {
+    const auto& f = task_->facts()[i];
+    if (f.predicate != binding_->onPredicate() || f.args.size() != 2) continue;
+    if (!init.test(static_cast<symbolic::FactId>(i))) continue;
+    const PositionMeaning* m = binding_->position(f.args[1]);
+    auto pose = initialPose(f.args[0]);
+    if (m == nullptr || m->kind != PositionKind::kInitial || !pose) {
+      return invalidArgument("initial fact " + f.toString() +
+                             " must name an initial position (is-specific-pos ... init) of a robot or object");
+    }
+    gs.poses[f.args[0]] = *pose;
+  }
+  return gs;
+}
+
+bool WorldModel::footprintInside(const std::string& object, const geometry::Pose2& pose,
+                                 const geometry::Region& r) const {
+  const auto* model = scene_.object(object);
+  if (model == nullptr) return false;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (const auto& shape : model->shapes) {
+    double hx = shape.size_x / 2, hy = shape.size_y / 2;
+    if (shape.kind != geometry::Shape::Kind::kBox) hx = hy = shape.size_x;  // radius
+    const double so = std::sin(shape.offset.yaw), co = std::cos(shape.offset.yaw);
+    for (int k = 0; k < 4; ++k) {
+      const double lx = (k & 1 ? hx : -hx), ly = (k & 2 ? hy : -hy);
+      const double bx = shape.offset.x + co * lx - so * ly, by = shape.offset.y + so * lx + co * ly;
+      const double wx = pose.x + c * bx - s * by, wy = pose.y + s * bx + c * by;
+      if (!r.contains(wx, wy)) return false;
+    }
+  }
+  return true;
+}
+
+bool WorldModel::validPlacement(const std::string& object, const geometry::Pose2& pose) const {
+  const auto* model = scene_.object(object);
+  if (model == nullptr) return false;
+  if (!world_->isStaticValid(world_->objectBody(object), pose)) return false;
+  if (model->placement_regions.empty()) return true;
+  return std::any_of(model->placement_regions.begin(), model->placement_regions.end(), [&](const std::string& name) {
+    const auto* r = scene_.region(name);
+    return r != nullptr && footprintInside(object, pose, *r);
+  });
+}
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,24 @@
+// SVG picture of a plan, like Fig. 2 of the aSyMov paper: top view of the workspace with obstacles,
+// bodies' initial (outline) and final poses, each robot's trajectory in its own colour, numbered action
+// labels, goal regions, and below it one small panel per action (world at that step, moving body path).
+#pragma once
+
+#include <string>
+
+#include "asymov/core/status.h"
+#include "asymov/plan/plan_file.h"
+
+namespace asymov::plan {
+
+struct SvgOptions {
+  double main_width_px = 1000.0;  // width of the top view
+  int panels_per_row = 4;         // small per-action panels below the top view
+  bool action_panels = true;
+};
+
+// The SVG document as text.
+std::string renderPlanSvg(const PlanFile& plan, const SvgOptions& options = {});
+
+Status writePlanSvg(const PlanFile& plan, const std::string& path, const SvgOptions& options = {});
+
+}  // namespace asymov::plan

@@ -1,0 +1,43 @@
+// The independent plan checker behind `asymov validate PLAN` (benchmarks/README.md "How a result is
+// judged"). It builds its own FCL objects from the shapes in the plan file (it does not use the
+// planner's CollisionWorld) and re-checks: symbolic validity of the PDDL steps, no teleport, grasp
+// transforms, every trajectory re-sampled at <= max_step / max_angle_step against static obstacles,
+// every other body at its configuration at the same time (concurrent robots on a common time grid),
+// workspace bounds, and the goals. Rules in detail: docs/plan-format.md "Validation".
+#pragma once
+
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "asymov/plan/plan_file.h"
+
+namespace asymov::plan {
+
+struct ValidationOptions {
+  double max_step = 0.02;                          // metres between checked samples
+  double max_angle_step = std::numbers::pi / 180;  // radians between checked samples
+  bool check_symbolic = true;      // run asymov::symbolic::validatePlan on domain_file/problem_file
+  double pose_tolerance = 1e-3;    // metres: no teleport, grasp transform, final poses
+  double yaw_tolerance = 1e-3;     // radians: same
+  double time_tolerance = 1e-6;    // seconds: waypoint times inside action intervals
+  std::size_t max_errors = 50;     // stop collecting after this many errors
+};
+
+struct ValidationReport {
+  bool valid = false;
+  // One line each, e.g. "action 7 (goto f2 p1 p2 ti): f2-fb (forks) collides with bb at t=12.30 ...".
+  std::vector<std::string> errors;
+  // Figures: samples checked, collision pairs tested, trajectory length.
+  std::size_t samples_checked = 0;
+  std::size_t pair_checks = 0;
+  double path_length = 0.0;
+  std::string toString() const;  // "valid" or the errors, one per line
+};
+
+ValidationReport validatePlan(const PlanFile& plan, const ValidationOptions& options = {});
+
+// Was the library built with asymov::symbolic (symbolic checks and conditional obstacles available)?
+bool symbolicChecksAvailable();
+
+}  // namespace asymov::plan

@@ -1,0 +1,122 @@
+// SteeringSpace implementation over OMPL's SE2StateSpace and ReedsSheppStateSpace.
+#include "asymov/roadmap/steering_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+namespace asymov::roadmap {
+namespace {
+
+namespace ob = ompl::base;
+
+// A pair of SE2 states allocated from the space, freed on scope exit.
+class StatePair {
+ public:
+  explicit StatePair(const ob::StateSpace& space) : space_(space) {
+    a_ = space.allocState();
+    b_ = space.allocState();
+    c_ = space.allocState();
+  }
+  ~StatePair() {
+    space_.freeState(a_);
+    space_.freeState(b_);
+    space_.freeState(c_);
+  }
+  StatePair(const StatePair&) = delete;
+  StatePair& operator=(const StatePair&) = delete;
+  ob::SE2StateSpace::StateType* a() { return a_->as<ob::SE2StateSpace::StateType>(); }
+  ob::SE2StateSpace::StateType* b() { return b_->as<ob::SE2StateSpace::StateType>(); }
+  ob::SE2StateSpace::StateType* c() { return c_->as<ob::SE2StateSpace::StateType>(); }
+
+ private:
+  const ob::StateSpace& space_;
+  ob::State* a_;
+  ob::State* b_;
+  ob::State* c_;
+};
+
+void setPose(ob::SE2StateSpace::StateType* s, const geometry::Pose2& p) {
+  s->setXY(p.x, p.y);
+  s->setYaw(geometry::normalizeAngle(p.yaw));
+}
+
+geometry::Pose2 getPose(const ob::SE2StateSpace::StateType* s) {
+  return {s->getX(), s->getY(), geometry::normalizeAngle(s->getYaw())};
+}
+
+}  // namespace
+
+SteeringSpace::SteeringSpace(geometry::Steering steering, double turning_radius, double resolution,
+                             double max_yaw_step)
+    : steering_(steering), turning_radius_(turning_radius), resolution_(resolution), max_yaw_step_(max_yaw_step) {
+  if (!(resolution > 0.0)) throw std::invalid_argument("SteeringSpace: resolution must be > 0");
+  if (!(max_yaw_step > 0.0)) throw std::invalid_argument("SteeringSpace: max_yaw_step must be > 0");
+  if (steering == geometry::Steering::kReedsShepp) {
+    if (!(turning_radius > 0.0)) throw std::invalid_argument("SteeringSpace: turning_radius must be > 0");
+    space_ = std::make_shared<ob::ReedsSheppStateSpace>(turning_radius);
+  } else {
+    space_ = std::make_shared<ob::SE2StateSpace>();
+  }
+}
+
+SteeringSpace::~SteeringSpace() = default;
+
+double SteeringSpace::distance(const geometry::Pose2& a, const geometry::Pose2& b) const {
+  StatePair states(*space_);
+  setPose(states.a(), a);
+  setPose(states.b(), b);
+  return space_->distance(states.a(), states.b());
+}
+
+void SteeringSpace::interpolate(const geometry::Pose2& a, const geometry::Pose2& b,
+                                std::vector<geometry::Pose2>& out) const {
+  if (steering_ == geometry::Steering::kReedsShepp) {
+    const auto& rs = static_cast<const ob::ReedsSheppStateSpace&>(*space_);
+    StatePair states(*space_);
+    setPose(states.a(), a);
+    setPose(states.b(), b);
+    ob::ReedsSheppStateSpace::ReedsSheppPath path = rs.reedsShepp(states.a(), states.b());
+    // Along a Reeds–Shepp curve the yaw changes by at most ds / turning_radius. Each segment (arc or
+    // straight, forwards or backwards) is sampled on its own so that cusps are waypoints.
+    const double step = std::min(resolution_, turning_radius_ * max_yaw_step_);
+    const double total = path.length();
+    out.push_back(a);
+    if (total > 0.0) {
+      bool first_time = false;  // `path` is already computed
+      double done = 0.0;        // in units of the turning radius
+      for (double segment : path.length_) {
+        const double len = std::fabs(segment);
+        if (len <= 0.0) continue;
+        const int n = std::max(1, static_cast<int>(std::ceil(len * turning_radius_ / step - 1e-9)));
+        for (int i = 1; i <= n; ++i) {
+          const double t = (done + len * i / n) / total;
+          if (t >= 1.0 - 1e-12) break;
+          rs.interpolate(states.a(), states.b(), t, first_time, path, states.c());
+          out.push_back(getPose(states.c()));
+        }
+        done += len;
+      }
+    }
+    out.push_back(b);
+    return;
+  }
+  // Holonomic: straight line in x, y and the shorter way round in yaw (SE2StateSpace::interpolate).
+  const double translation = std::hypot(b.x - a.x, b.y - a.y);
+  const double yaw_change = std::fabs(geometry::normalizeAngle(b.yaw - a.yaw));
+  const int n = std::max({1, static_cast<int>(std::ceil(translation / resolution_ - 1e-9)),
+                          static_cast<int>(std::ceil(yaw_change / max_yaw_step_ - 1e-9))});
+  out.push_back(a);
+  const double dyaw = geometry::normalizeAngle(b.yaw - a.yaw);
+  for (int i = 1; i < n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), geometry::normalizeAngle(a.yaw + t * dyaw)});
+  }
+  out.push_back(b);
+}
+
+}  // namespace asymov::roadmap

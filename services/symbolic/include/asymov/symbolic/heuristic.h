@@ -1,0 +1,102 @@
+// Delete-relaxation heuristics h_add, h_max (Bonet & Geffner 2001) and h_FF with helpful actions
+// (Hoffmann & Nebel 2001, "The FF planning system", JAIR 14, sections 4.2-4.3), computed by a
+// generalised Dijkstra over unary operators with unsatisfied-precondition counters (Fast Downward).
+// Negative preconditions are ignored by the relaxation.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "asymov/symbolic/task.h"
+
+namespace asymov::symbolic {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct HeuristicResult {
+  double h = 0;
+  bool dead_end = false;
+  std::vector<ActionId> relaxed_plan;     // h_FF only: distinct actions, in a valid relaxed order
+  std::vector<ActionId> helpful_actions;  // h_FF only: applicable actions adding a first-layer goal
+};
+
+// How the relaxation prices actions.
+enum class CostType {
+  kActionCost,  // the task's action costs (1 each without :action-costs)
+  kUnit,        // every action costs 1
+  kPlusOne,     // cost + 1 (Fast Downward's "plusone": 0-cost actions still count)
+};
+
+// One instance per thread (scratch inside); the task is shared and read only.
+class RelaxedHeuristic {
+ public:
+  enum class Kind { kAdd, kMax, kFF };
+  RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind, CostType cost_type = CostType::kActionCost);
+  virtual ~RelaxedHeuristic() = default;
+
+  // `cost_override` (size = number of actions, or empty) replaces each action's cost for this
+  // evaluation (before cost_type is applied); +inf makes an action unusable.
+  HeuristicResult evaluate(const State& s, std::span<const double> cost_override = {});
+  // Many states at once (same override for all).
+  std::vector<HeuristicResult> evaluateBatch(std::span<const State> states, std::span<const double> cost_override = {});
+  // h value only (no relaxed plan vector copies); kInfinity on dead end.
+  double value(const State& s, std::span<const double> cost_override = {});
+  // Cost of fact f after the last evaluation (h_add / h_max value of f).
+  double factCost(FactId f) const { return fact_cost_[static_cast<std::size_t>(f)]; }
+  const GroundTask& task() const { return *task_; }
+
+ private:
+  struct UnaryOp {
+    std::int32_t pre_begin, pre_end;  // into op_pre_
+    std::int32_t eff_begin, eff_end;  // into op_eff_
+    ActionId action;
+  };
+  double explore(const State& s, std::span<const double> cost_override);
+  void extractRelaxedPlan(const State& s, HeuristicResult& out, bool helpful);
+  double opCost(const UnaryOp& op, std::span<const double> cost_override) const;
+
+  std::shared_ptr<const GroundTask> task_;
+  Kind kind_;
+  CostType cost_type_;
+  std::vector<UnaryOp> ops_;
+  std::vector<FactId> op_pre_, op_eff_;
+  std::vector<std::int32_t> pre_of_start_;  // CSR fact -> ops with it as precondition
+  std::vector<std::int32_t> pre_of_ops_;
+  std::vector<std::int32_t> no_pre_ops_;
+  std::vector<FactId> goal_;
+  // Scratch.
+  std::vector<double> fact_cost_;
+  std::vector<std::int32_t> supporter_;   // best achieving op per fact, -1 for initial facts
+  std::vector<std::int32_t> unsatisfied_;
+  std::vector<double> op_cost_acc_;       // accumulated precondition cost per op
+  std::vector<std::pair<double, FactId>> heap_;
+  std::vector<std::vector<FactId>> buckets_;
+  std::vector<std::int32_t> op_pre_count_;
+  std::vector<double> op_base_cost_, op_cost_scratch_;
+  bool base_costs_integral_ = true;
+  std::vector<std::uint8_t> marked_, action_marked_;
+  std::vector<FactId> stack_;
+  std::span<const double> override_;
+  HeuristicResult scratch_result_;
+};
+
+class HAddHeuristic : public RelaxedHeuristic {
+ public:
+  explicit HAddHeuristic(std::shared_ptr<const GroundTask> t, CostType c = CostType::kActionCost)
+      : RelaxedHeuristic(std::move(t), Kind::kAdd, c) {}
+};
+class HMaxHeuristic : public RelaxedHeuristic {
+ public:
+  explicit HMaxHeuristic(std::shared_ptr<const GroundTask> t, CostType c = CostType::kActionCost)
+      : RelaxedHeuristic(std::move(t), Kind::kMax, c) {}
+};
+// h_FF: relaxed plan extracted from h_add best supporters; h = summed cost of its distinct actions.
+class FFHeuristic : public RelaxedHeuristic {
+ public:
+  explicit FFHeuristic(std::shared_ptr<const GroundTask> t, CostType c = CostType::kActionCost)
+      : RelaxedHeuristic(std::move(t), Kind::kFF, c) {}
+};
+
+}  // namespace asymov::symbolic

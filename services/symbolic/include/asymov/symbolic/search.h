@@ -1,0 +1,42 @@
+// Forward state-space search over a GroundTask: enforced hill-climbing with helpful actions falling
+// back to greedy best-first search (Hoffmann & Nebel 2001, FF, section 5), greedy best-first, and
+// weighted A*. All with duplicate detection; all stop at the deadline or on cancellation.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "asymov/core/deadline.h"
+#include "asymov/core/status.h"
+#include "asymov/symbolic/heuristic.h"
+#include "asymov/symbolic/task.h"
+
+namespace asymov::symbolic {
+
+struct SearchOptions {
+  enum class Algorithm { kEhc, kGbfs, kWAstar } algorithm = Algorithm::kEhc;
+  double weight = 2.0;            // weighted A*: f = g + weight * h
+  bool helpful_actions = true;    // EHC: only helpful successors; GBFS: helpful-first queue
+  bool ehc_fallback = true;       // EHC failed -> GBFS from the initial state
+  // EHC gives up (and falls back) when one breadth-first plateau search exceeds this many expansions.
+  std::uint64_t ehc_plateau_limit = 5000;
+  std::vector<double> cost_override;  // empty, or one cost per action (+inf = unusable)
+};
+
+struct SearchResult {
+  Status status;  // ok | NOT_FOUND (unsolvable) | DEADLINE_EXCEEDED | CANCELLED
+  std::vector<ActionId> plan;
+  double cost = 0;
+  std::uint64_t expansions = 0, evaluations = 0, generated = 0;
+  double seconds = 0;
+  std::size_t states_stored = 0;
+  bool used_fallback = false;  // EHC failed and GBFS found the plan
+};
+
+SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options, const Deadline& deadline);
+
+// Parses "ehc" | "gbfs" | "wastar".
+StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name);
+
+}  // namespace asymov::symbolic

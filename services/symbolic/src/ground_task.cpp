@@ -1,0 +1,211 @@
+// GroundTask: indexes, applicability, successors, lookups; loadTask() wiring parser and grounder.
+#include <algorithm>
+
+#include "asymov/symbolic/task.h"
+#include "grounder.h"
+#include "pddl_parser.h"
+#include "sexpr.h"
+
+namespace asymov::symbolic {
+namespace {
+
+std::string atomKey(std::string_view predicate, std::span<const std::string> args) {
+  std::string k = pddl::toLower(std::string(predicate));
+  for (const auto& a : args) {
+    k += ' ';
+    k += pddl::toLower(a);
+  }
+  return k;
+}
+
+}  // namespace
+
+std::string FactInfo::toString() const {
+  std::string s = "(" + predicate;
+  for (const auto& a : args) s += " " + a;
+  return s + ")";
+}
+
+std::string GroundAction::toString() const {
+  std::string s = "(" + name;
+  for (const auto& a : args) s += " " + a;
+  return s + ")";
+}
+
+GroundTask::GroundTask(GroundTaskData data) : data_(std::move(data)), initial_(data_.facts.size()) {
+  for (FactId f : data_.init) initial_.set(f);
+  for (std::size_t i = 0; i < data_.facts.size(); ++i)
+    fact_index_[atomKey(data_.facts[i].predicate, data_.facts[i].args)] = static_cast<FactId>(i);
+  for (std::size_t i = 0; i < data_.static_facts.size(); ++i)
+    static_index_[atomKey(data_.static_facts[i].predicate, data_.static_facts[i].args)] = static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < data_.objects.size(); ++i) object_index_[data_.objects[i]] = static_cast<std::int32_t>(i);
+  if (data_.object_types.size() < data_.objects.size()) data_.object_types.resize(data_.objects.size(), {"object"});
+
+  // Watch index: each action watches the precondition fact with the fewest watchers so far.
+  const std::size_t nf = data_.facts.size();
+  std::vector<std::int32_t> count(nf, 0);
+  std::vector<FactId> watch(data_.actions.size(), -1);
+  for (std::size_t a = 0; a < data_.actions.size(); ++a) {
+    const auto& pre = data_.actions[a].pre;
+    if (pre.empty()) {
+      no_pre_actions_.push_back(static_cast<ActionId>(a));
+      continue;
+    }
+    FactId best = pre[0];
+    for (FactId f : pre)
+      if (count[static_cast<std::size_t>(f)] < count[static_cast<std::size_t>(best)]) best = f;
+    watch[a] = best;
+    ++count[static_cast<std::size_t>(best)];
+  }
+  watch_start_.assign(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) watch_start_[f + 1] = watch_start_[f] + count[f];
+  watch_actions_.resize(static_cast<std::size_t>(watch_start_[nf]));
+  std::vector<std::int32_t> fill(watch_start_.begin(), watch_start_.end() - 1);
+  for (std::size_t a = 0; a < data_.actions.size(); ++a)
+    if (watch[a] >= 0) watch_actions_[static_cast<std::size_t>(fill[static_cast<std::size_t>(watch[a])]++)] = static_cast<ActionId>(a);
+
+  // Achievers.
+  std::vector<std::vector<ActionId>> ach(nf);
+  for (std::size_t a = 0; a < data_.actions.size(); ++a) {
+    const auto& act = data_.actions[a];
+    for (FactId f : act.add) ach[static_cast<std::size_t>(f)].push_back(static_cast<ActionId>(a));
+    for (const auto& c : act.cond)
+      for (FactId f : c.add) ach[static_cast<std::size_t>(f)].push_back(static_cast<ActionId>(a));
+  }
+  achiever_start_.assign(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    auto& v = ach[f];
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    achiever_start_[f + 1] = achiever_start_[f] + static_cast<std::int32_t>(v.size());
+    achiever_actions_.insert(achiever_actions_.end(), v.begin(), v.end());
+  }
+}
+
+bool GroundTask::isApplicable(const State& s, ActionId a) const {
+  const auto& act = data_.actions[static_cast<std::size_t>(a)];
+  return s.testAll(act.pre) && s.testNone(act.neg_pre);
+}
+
+void GroundTask::applicable(const State& s, std::vector<ActionId>& out) const {
+  out.clear();
+  for (ActionId a : no_pre_actions_)
+    if (s.testNone(data_.actions[static_cast<std::size_t>(a)].neg_pre)) out.push_back(a);
+  s.forEachTrue([&](FactId f) {
+    for (std::int32_t i = watch_start_[static_cast<std::size_t>(f)]; i < watch_start_[static_cast<std::size_t>(f) + 1]; ++i) {
+      ActionId a = watch_actions_[static_cast<std::size_t>(i)];
+      if (isApplicable(s, a)) out.push_back(a);
+    }
+  });
+}
+
+void GroundTask::successorInPlace(const State& s, ActionId a, State& out) const {
+  const auto& act = data_.actions[static_cast<std::size_t>(a)];
+  out = s;
+  if (act.cond.empty()) {
+    for (FactId f : act.del) out.reset(f);
+    for (FactId f : act.add) out.set(f);
+    return;
+  }
+  for (FactId f : act.del) out.reset(f);
+  for (const auto& c : act.cond)
+    if (s.testAll(c.pre) && s.testNone(c.neg_pre))
+      for (FactId f : c.del) out.reset(f);
+  for (FactId f : act.add) out.set(f);
+  for (const auto& c : act.cond)
+    if (s.testAll(c.pre) && s.testNone(c.neg_pre))
+      for (FactId f : c.add) out.set(f);
+}
+
+State GroundTask::successor(const State& s, ActionId a) const {
+  State out;
+  successorInPlace(s, a, out);
+  return out;
+}
+
+std::optional<FactId> GroundTask::findFact(std::string_view predicate, std::span<const std::string> args) const {
+  auto it = fact_index_.find(atomKey(predicate, args));
+  if (it == fact_index_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool GroundTask::isStaticFact(std::string_view predicate, std::span<const std::string> args) const {
+  return static_index_.count(atomKey(predicate, args)) > 0;
+}
+
+std::optional<ActionId> GroundTask::findAction(std::string_view name, std::span<const std::string> args) const {
+  std::string n = pddl::toLower(std::string(name));
+  for (std::size_t a = 0; a < data_.actions.size(); ++a) {
+    const auto& act = data_.actions[a];
+    if (act.name != n || act.args.size() != args.size()) continue;
+    bool same = true;
+    for (std::size_t i = 0; i < args.size() && same; ++i) same = act.args[i] == pddl::toLower(args[i]);
+    if (same) return static_cast<ActionId>(a);
+  }
+  return std::nullopt;
+}
+
+std::vector<ActionId> GroundTask::actionsTouching(std::string_view predicate) const {
+  std::string p = pddl::toLower(std::string(predicate));
+  auto touches = [&](const std::vector<FactId>& fs) {
+    for (FactId f : fs)
+      if (data_.facts[static_cast<std::size_t>(f)].predicate == p) return true;
+    return false;
+  };
+  std::vector<ActionId> out;
+  for (std::size_t a = 0; a < data_.actions.size(); ++a) {
+    const auto& act = data_.actions[a];
+    bool t = touches(act.pre) || touches(act.neg_pre) || touches(act.add) || touches(act.del);
+    for (const auto& c : act.cond) t = t || touches(c.pre) || touches(c.neg_pre) || touches(c.add) || touches(c.del);
+    for (auto si : act.static_pre) t = t || data_.static_facts[static_cast<std::size_t>(si)].predicate == p;
+    if (t) out.push_back(static_cast<ActionId>(a));
+  }
+  return out;
+}
+
+std::span<const ActionId> GroundTask::achievers(FactId f) const {
+  auto b = static_cast<std::size_t>(achiever_start_[static_cast<std::size_t>(f)]);
+  auto e = static_cast<std::size_t>(achiever_start_[static_cast<std::size_t>(f) + 1]);
+  return {achiever_actions_.data() + b, e - b};
+}
+
+bool GroundTask::objectIsOfType(std::string_view object, std::string_view type) const {
+  auto it = object_index_.find(pddl::toLower(std::string(object)));
+  if (it == object_index_.end()) return false;
+  std::string t = pddl::toLower(std::string(type));
+  const auto& types = data_.object_types[static_cast<std::size_t>(it->second)];
+  return std::find(types.begin(), types.end(), t) != types.end();
+}
+
+double GroundTask::planCost(std::span<const ActionId> plan) const {
+  double c = 0;
+  for (ActionId a : plan) c += data_.actions[static_cast<std::size_t>(a)].cost;
+  return c;
+}
+
+StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(const std::string& domain_text,
+                                                             const std::string& domain_name,
+                                                             const std::string& problem_text,
+                                                             const std::string& problem_name,
+                                                             Diagnostics& diagnostics) {
+  pddl::Domain domain;
+  if (!pddl::parseDomain(domain_text, domain_name, domain, diagnostics))
+    return invalidArgument("errors in domain file " + domain_name);
+  pddl::Problem problem;
+  if (!pddl::parseProblem(problem_text, problem_name, domain, problem, diagnostics))
+    return invalidArgument("errors in problem file " + problem_name);
+  GroundTaskData data;
+  if (!groundTask(domain, problem, data, diagnostics)) return invalidArgument("grounding failed");
+  return std::shared_ptr<const GroundTask>(std::make_shared<GroundTask>(std::move(data)));
+}
+
+StatusOr<std::shared_ptr<const GroundTask>> loadTask(const std::string& domain_path, const std::string& problem_path,
+                                                     Diagnostics& diagnostics) {
+  std::string d, p;
+  bool ok_d = pddl::readFile(domain_path, d, diagnostics);
+  bool ok_p = pddl::readFile(problem_path, p, diagnostics);
+  if (!ok_d || !ok_p) return invalidArgument("cannot read input files");
+  return loadTaskFromText(d, domain_path, p, problem_path, diagnostics);
+}
+
+}  // namespace asymov::symbolic

@@ -1,0 +1,287 @@
+// Relaxed exploration with counters (h_add / h_max) and FF relaxed-plan extraction.
+#include <algorithm>
+#include <cmath>
+
+#include "asymov/symbolic/heuristic.h"
+
+namespace asymov::symbolic {
+
+RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind, CostType cost_type)
+    : task_(std::move(task)), kind_(kind), cost_type_(cost_type) {
+  const auto& actions = task_->actions();
+  std::vector<FactId> pre;
+  auto addOp = [&](ActionId a, std::vector<FactId> p, const std::vector<FactId>& eff) {
+    if (eff.empty()) return;
+    std::sort(p.begin(), p.end());
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+    UnaryOp op;
+    op.pre_begin = static_cast<std::int32_t>(op_pre_.size());
+    op_pre_.insert(op_pre_.end(), p.begin(), p.end());
+    op.pre_end = static_cast<std::int32_t>(op_pre_.size());
+    op.eff_begin = static_cast<std::int32_t>(op_eff_.size());
+    op_eff_.insert(op_eff_.end(), eff.begin(), eff.end());
+    op.eff_end = static_cast<std::int32_t>(op_eff_.size());
+    op.action = a;
+    ops_.push_back(op);
+  };
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    const auto& act = actions[a];
+    addOp(static_cast<ActionId>(a), act.pre, act.add);
+    for (const auto& c : act.cond) {
+      pre = act.pre;
+      pre.insert(pre.end(), c.pre.begin(), c.pre.end());
+      addOp(static_cast<ActionId>(a), pre, c.add);
+    }
+  }
+  const std::size_t nf = task_->numFacts();
+  std::vector<std::int32_t> count(nf + 1, 0);
+  for (const auto& op : ops_) {
+    if (op.pre_begin == op.pre_end) no_pre_ops_.push_back(static_cast<std::int32_t>(&op - ops_.data()));
+    for (auto i = op.pre_begin; i < op.pre_end; ++i) ++count[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)]) + 1];
+  }
+  pre_of_start_.assign(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) pre_of_start_[f + 1] = pre_of_start_[f] + count[f + 1];
+  pre_of_ops_.resize(static_cast<std::size_t>(pre_of_start_[nf]));
+  std::vector<std::int32_t> fill(pre_of_start_.begin(), pre_of_start_.end() - 1);
+  for (std::size_t o = 0; o < ops_.size(); ++o)
+    for (auto i = ops_[o].pre_begin; i < ops_[o].pre_end; ++i)
+      pre_of_ops_[static_cast<std::size_t>(fill[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)])]++)] =
+          static_cast<std::int32_t>(o);
+  goal_ = task_->goalFacts();
+  op_pre_count_.resize(ops_.size());
+  op_base_cost_.resize(ops_.size());
+  op_cost_scratch_.resize(ops_.size());
+  base_costs_integral_ = true;
+  for (std::size_t o = 0; o < ops_.size(); ++o) {
+    op_pre_count_[o] = ops_[o].pre_end - ops_[o].pre_begin;
+    double c = cost_type_ == CostType::kUnit ? 1 : actions[static_cast<std::size_t>(ops_[o].action)].cost;
+    if (cost_type_ == CostType::kPlusOne) c += 1;
+    op_base_cost_[o] = c;
+    if (c != std::floor(c) || c > 1e6) base_costs_integral_ = false;
+  }
+  fact_cost_.assign(nf, kInfinity);
+  supporter_.assign(nf, -1);
+  unsatisfied_.assign(ops_.size(), 0);
+  op_cost_acc_.assign(ops_.size(), 0);
+  marked_.assign(nf, 0);
+  action_marked_.assign(actions.size(), 0);
+}
+
+double RelaxedHeuristic::opCost(const UnaryOp& op, std::span<const double> cost_override) const {
+  if (cost_override.empty()) return op_base_cost_[static_cast<std::size_t>(&op - ops_.data())];
+  double o = cost_override[static_cast<std::size_t>(op.action)];
+  if (std::isinf(o)) return kInfinity;
+  if (cost_type_ == CostType::kUnit && o == 1) return 1;
+  return cost_type_ == CostType::kPlusOne ? o + 1 : o;
+}
+
+double RelaxedHeuristic::explore(const State& s, std::span<const double> cost_override) {
+  const bool is_max = kind_ == Kind::kMax;
+  const std::size_t num_ops = ops_.size();
+  std::fill(fact_cost_.begin(), fact_cost_.end(), kInfinity);
+  std::fill(supporter_.begin(), supporter_.end(), -1);
+  std::copy(op_pre_count_.begin(), op_pre_count_.end(), unsatisfied_.begin());
+  std::fill(op_cost_acc_.begin(), op_cost_acc_.end(), 0.0);
+  // Per-evaluation op costs.
+  const double* op_cost = op_base_cost_.data();
+  bool integral = base_costs_integral_;
+  if (!cost_override.empty()) {
+    for (std::size_t o = 0; o < num_ops; ++o) {
+      double c = opCost(ops_[o], cost_override);
+      op_cost_scratch_[o] = c;
+      if (!std::isinf(c) && (c != std::floor(c) || c > 1e6)) integral = false;
+    }
+    op_cost = op_cost_scratch_.data();
+  }
+  // Integral costs: bucket queue (Dial); otherwise a binary heap.
+  std::size_t bucket_index = 0;
+  std::size_t queued = 0;
+  heap_.clear();
+  auto cmp = [](const std::pair<double, FactId>& a, const std::pair<double, FactId>& b) { return a.first > b.first; };
+  auto push = [&](double c, FactId f) {
+    if (integral) {
+      auto b = static_cast<std::size_t>(c);
+      if (b >= buckets_.size()) buckets_.resize(b + 1);
+      buckets_[b].push_back(f);
+      ++queued;
+    } else {
+      heap_.emplace_back(c, f);
+      std::push_heap(heap_.begin(), heap_.end(), cmp);
+    }
+  };
+  s.forEachTrue([&](FactId f) {
+    fact_cost_[static_cast<std::size_t>(f)] = 0;
+    push(0, f);
+  });
+  auto fire = [&](std::int32_t o) {
+    double c = op_cost[o];
+    if (std::isinf(c)) return;
+    const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
+    double total = op_cost_acc_[static_cast<std::size_t>(o)] + c;
+    for (auto i = op.eff_begin; i < op.eff_end; ++i) {
+      FactId e = op_eff_[static_cast<std::size_t>(i)];
+      if (total < fact_cost_[static_cast<std::size_t>(e)]) {
+        fact_cost_[static_cast<std::size_t>(e)] = total;
+        supporter_[static_cast<std::size_t>(e)] = o;
+        push(total, e);
+      }
+    }
+  };
+  for (auto o : no_pre_ops_) fire(o);
+  // Goal counter: stop once every goal fact is popped.
+  std::size_t goals_left = 0;
+  for (FactId g : goal_)
+    if (!marked_[static_cast<std::size_t>(g)]) {
+      marked_[static_cast<std::size_t>(g)] = 2;
+      ++goals_left;
+    }
+  auto process = [&](double c, FactId f) {
+    if (c > fact_cost_[static_cast<std::size_t>(f)]) return;
+    if (marked_[static_cast<std::size_t>(f)] == 2) {
+      marked_[static_cast<std::size_t>(f)] = 0;
+      --goals_left;
+    }
+    const std::int32_t end = pre_of_start_[static_cast<std::size_t>(f) + 1];
+    for (auto i = pre_of_start_[static_cast<std::size_t>(f)]; i < end; ++i) {
+      auto o = pre_of_ops_[static_cast<std::size_t>(i)];
+      auto& acc = op_cost_acc_[static_cast<std::size_t>(o)];
+      acc = is_max ? std::max(acc, c) : acc + c;
+      if (--unsatisfied_[static_cast<std::size_t>(o)] == 0) fire(o);
+    }
+  };
+  if (integral) {
+    while (queued > 0 && goals_left > 0) {
+      while (buckets_[bucket_index].empty()) ++bucket_index;
+      FactId f = buckets_[bucket_index].back();
+      buckets_[bucket_index].pop_back();
+      --queued;
+      process(static_cast<double>(bucket_index), f);
+    }
+    for (std::size_t b = bucket_index; b < buckets_.size(); ++b) buckets_[b].clear();
+  } else {
+    while (!heap_.empty() && goals_left > 0) {
+      std::pop_heap(heap_.begin(), heap_.end(), cmp);
+      auto [c, f] = heap_.back();
+      heap_.pop_back();
+      process(c, f);
+    }
+  }
+  for (FactId g : goal_) marked_[static_cast<std::size_t>(g)] = 0;
+  double h = 0;
+  for (FactId g : goal_) {
+    double c = fact_cost_[static_cast<std::size_t>(g)];
+    if (std::isinf(c)) return kInfinity;
+    h = is_max ? std::max(h, c) : h + c;
+  }
+  return h;
+}
+
+void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, bool helpful) {
+  const auto& actions = task_->actions();
+  stack_.clear();
+  std::vector<FactId> marked_list;
+  for (FactId g : goal_)
+    if (!s.test(g) && !marked_[static_cast<std::size_t>(g)]) {
+      marked_[static_cast<std::size_t>(g)] = 1;
+      marked_list.push_back(g);
+      stack_.push_back(g);
+    }
+  std::vector<std::int32_t> plan_ops;
+  double h = 0;
+  while (!stack_.empty()) {
+    FactId f = stack_.back();
+    stack_.pop_back();
+    std::int32_t o = supporter_[static_cast<std::size_t>(f)];
+    if (o < 0) continue;
+    const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
+    if (!action_marked_[static_cast<std::size_t>(op.action)]) {
+      action_marked_[static_cast<std::size_t>(op.action)] = 1;
+      plan_ops.push_back(o);
+    }
+    for (auto i = op.pre_begin; i < op.pre_end; ++i) {
+      FactId p = op_pre_[static_cast<std::size_t>(i)];
+      if (!s.test(p) && !marked_[static_cast<std::size_t>(p)]) {
+        marked_[static_cast<std::size_t>(p)] = 1;
+        marked_list.push_back(p);
+        stack_.push_back(p);
+      }
+    }
+  }
+  // Order by precondition cost (a valid relaxed order), price each distinct action once.
+  std::stable_sort(plan_ops.begin(), plan_ops.end(), [&](std::int32_t a, std::int32_t b) {
+    return op_cost_acc_[static_cast<std::size_t>(a)] < op_cost_acc_[static_cast<std::size_t>(b)];
+  });
+  out.relaxed_plan.clear();
+  for (auto o : plan_ops) {
+    const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
+    out.relaxed_plan.push_back(op.action);
+    h += opCost(op, override_);
+  }
+  out.h = h;
+  // Helpful actions: applicable actions adding a marked fact whose supporter is applicable now.
+  out.helpful_actions.clear();
+  for (FactId f : marked_list) {
+    if (!helpful) break;
+    std::int32_t o = supporter_[static_cast<std::size_t>(f)];
+    if (o < 0) continue;
+    const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
+    bool first_layer = true;
+    for (auto i = op.pre_begin; i < op.pre_end && first_layer; ++i)
+      first_layer = s.test(op_pre_[static_cast<std::size_t>(i)]);
+    if (!first_layer) continue;
+    for (ActionId a : task_->achievers(f)) {
+      if (action_marked_[static_cast<std::size_t>(a)] == 2) continue;
+      if (!override_.empty() && std::isinf(override_[static_cast<std::size_t>(a)])) continue;
+      if (!task_->isApplicable(s, a)) continue;
+      const auto& act = actions[static_cast<std::size_t>(a)];
+      bool adds = std::find(act.add.begin(), act.add.end(), f) != act.add.end();
+      for (std::size_t k = 0; k < act.cond.size() && !adds; ++k) {
+        const auto& c = act.cond[k];
+        adds = std::find(c.add.begin(), c.add.end(), f) != c.add.end() && s.testAll(c.pre) && s.testNone(c.neg_pre);
+      }
+      if (!adds) continue;
+      action_marked_[static_cast<std::size_t>(a)] = 2;
+      out.helpful_actions.push_back(a);
+    }
+  }
+  for (FactId f : marked_list) marked_[static_cast<std::size_t>(f)] = 0;
+  for (auto o : plan_ops) action_marked_[static_cast<std::size_t>(ops_[static_cast<std::size_t>(o)].action)] = 0;
+  for (ActionId a : out.helpful_actions) action_marked_[static_cast<std::size_t>(a)] = 0;
+}
+
+HeuristicResult RelaxedHeuristic::evaluate(const State& s, std::span<const double> cost_override) {
+  HeuristicResult r;
+  override_ = cost_override;
+  double h = explore(s, cost_override);
+  if (std::isinf(h)) {
+    r.h = kInfinity;
+    r.dead_end = true;
+    return r;
+  }
+  if (kind_ == Kind::kFF) {
+    extractRelaxedPlan(s, r, true);
+  } else {
+    r.h = h;
+  }
+  return r;
+}
+
+double RelaxedHeuristic::value(const State& s, std::span<const double> cost_override) {
+  scratch_result_.relaxed_plan.clear();
+  override_ = cost_override;
+  double h = explore(s, cost_override);
+  if (std::isinf(h)) return kInfinity;
+  if (kind_ != Kind::kFF) return h;
+  extractRelaxedPlan(s, scratch_result_, false);
+  return scratch_result_.h;
+}
+
+std::vector<HeuristicResult> RelaxedHeuristic::evaluateBatch(std::span<const State> states,
+                                                             std::span<const double> cost_override) {
+  std::vector<HeuristicResult> out;
+  out.reserve(states.size());
+  for (const auto& s : states) out.push_back(evaluate(s, cost_override));
+  return out;
+}
+
+}  // namespace asymov::symbolic

@@ -1,0 +1,47 @@
+// search(): dispatch to the engines, timing and the EHC -> GBFS fallback.
+#include "asymov/symbolic/search.h"
+
+#include "search_internal.h"
+
+namespace asymov::symbolic {
+
+StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name) {
+  if (name == "ehc") return SearchOptions::Algorithm::kEhc;
+  if (name == "gbfs") return SearchOptions::Algorithm::kGbfs;
+  if (name == "wastar") return SearchOptions::Algorithm::kWAstar;
+  return invalidArgument("unknown search '" + std::string(name) + "' (expected ehc, gbfs or wastar)");
+}
+
+SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options, const Deadline& deadline) {
+  auto start = Clock::now();
+  SearchResult result;
+  result.status = notFound("no plan: the task is unsolvable");
+  if (!options.cost_override.empty() && options.cost_override.size() != task->numActions()) {
+    result.status = invalidArgument("cost_override must have one entry per action");
+    return result;
+  }
+  internal::SearchContext ctx{task, options, deadline, result};
+  bool done = false;
+  if (options.algorithm == SearchOptions::Algorithm::kEhc) {
+    done = internal::runEnforcedHillClimbing(ctx);
+    bool stopped = result.status.code() == StatusCode::kDeadlineExceeded ||
+                   result.status.code() == StatusCode::kCancelled;
+    bool proven = result.status.code() == StatusCode::kNotFound && result.status.message() == "dead end";
+    if (!done && !stopped && !proven && options.ehc_fallback) {
+      result.used_fallback = true;
+      result.plan.clear();
+      result.status = notFound("no plan: the task is unsolvable");
+      internal::runGreedyBestFirst(ctx);
+    }
+    if (proven) result.status = notFound("no plan: the goal is relaxed-unreachable from the initial state");
+  } else if (options.algorithm == SearchOptions::Algorithm::kGbfs) {
+    internal::runGreedyBestFirst(ctx);
+  } else {
+    internal::runWeightedAStar(ctx);
+  }
+  if (result.status.isOk()) result.cost = task->planCost(result.plan);
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace asymov::symbolic

@@ -1,0 +1,47 @@
+// Shared pieces of the search engines (private).
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <span>
+
+#include "asymov/symbolic/search.h"
+
+namespace asymov::symbolic::internal {
+
+// What every engine needs: the task, options, deadline, statistics sink.
+struct SearchContext {
+  std::shared_ptr<const GroundTask> task;
+  const SearchOptions& options;
+  const Deadline& deadline;
+  SearchResult& result;
+  std::uint32_t tick = 0;
+
+  std::span<const double> costOverride() const { return options.cost_override; }
+  bool usable(ActionId a) const {
+    return options.cost_override.empty() || !std::isinf(options.cost_override[static_cast<std::size_t>(a)]);
+  }
+  // Checks the deadline every 32 calls; sets result.status when it stops the search.
+  bool stopRequested() {
+    if ((++tick & 31U) != 0) return false;
+    if (!deadline.expired()) return false;
+    result.status = deadline.cancelled() ? cancelled("search cancelled")
+                                         : deadlineExceeded("search time limit reached");
+    return true;
+  }
+  CostType heuristicCostType(bool for_wastar) const {
+    if (!task->usesActionCosts()) return CostType::kUnit;
+    return for_wastar ? CostType::kActionCost : CostType::kPlusOne;
+  }
+};
+
+// Enforced hill-climbing; true when a plan was found, false when EHC failed or stopped
+// (result.status set if stopped or proven unsolvable).
+bool runEnforcedHillClimbing(SearchContext& ctx);
+// Lazy greedy best-first search with helpful-action queue (FF's fallback, Fast Downward's lazy GBFS).
+void runGreedyBestFirst(SearchContext& ctx);
+// Eager weighted A* with re-opening.
+void runWeightedAStar(SearchContext& ctx);
+
+}  // namespace asymov::symbolic::internal

@@ -1,0 +1,294 @@
+// Independent plan validator: simulates a plan over the parsed (un-normalised) PDDL directly, with
+// states as sets of ground-atom strings. Shares nothing with the grounder or search but the parser.
+#include "asymov/symbolic/validator.h"
+
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "pddl_parser.h"
+#include "sexpr.h"
+
+namespace asymov::symbolic {
+namespace {
+
+using pddl::Effect;
+using pddl::Formula;
+using pddl::NumExpr;
+using Binding = std::map<std::string, std::string>;
+
+class Simulator {
+ public:
+  Simulator(const pddl::Domain& d, const pddl::Problem& p) : domain_(d), problem_(p), types_(d) {
+    for (const auto& c : d.constants) objects_[c.name] = c.types;
+    for (const auto& o : p.objects) objects_[o.name] = o.types;
+    for (const auto& a : p.init) state_.insert(key(a.predicate, a.args));
+    for (const auto& [atom, v] : p.init_numeric) numeric_[key(atom.predicate, atom.args)] = v;
+  }
+
+  static std::string key(const std::string& pred, const std::vector<std::string>& args) {
+    std::string k = "(" + pred;
+    for (const auto& a : args) k += " " + a;
+    return k + ")";
+  }
+
+  std::string value(const pddl::Term& t, const Binding& b) const { return t.is_var ? b.at(t.name) : t.name; }
+
+  std::vector<std::string> values(const std::vector<pddl::Term>& ts, const Binding& b) const {
+    std::vector<std::string> out;
+    for (const auto& t : ts) out.push_back(value(t, b));
+    return out;
+  }
+
+  std::vector<std::string> objectsOf(const std::vector<std::string>& types) const {
+    std::vector<std::string> out;
+    for (const auto& [name, t] : objects_)
+      if (types_.satisfies(t, types)) out.push_back(name);
+    return out;
+  }
+
+  // Calls fn for every assignment of `vars` (extending b).
+  void forAll(const std::vector<pddl::TypedName>& vars, std::size_t i, Binding& b,
+              const std::function<bool(Binding&)>& fn, bool& stop) const {
+    if (stop) return;
+    if (i == vars.size()) {
+      if (!fn(b)) stop = true;
+      return;
+    }
+    for (const auto& o : objectsOf(vars[i].types)) {
+      b[vars[i].name] = o;
+      forAll(vars, i + 1, b, fn, stop);
+      if (stop) break;
+    }
+    b.erase(vars[i].name);
+  }
+
+  bool holds(const Formula& f, Binding& b) const {
+    switch (f.kind) {
+      case Formula::Kind::kTrue: return true;
+      case Formula::Kind::kAtom: return state_.count(key(f.predicate, values(f.args, b))) > 0;
+      case Formula::Kind::kEquals: return value(f.args[0], b) == value(f.args[1], b);
+      case Formula::Kind::kNot: return !holds(f.children[0], b);
+      case Formula::Kind::kAnd:
+        for (const auto& c : f.children)
+          if (!holds(c, b)) return false;
+        return true;
+      case Formula::Kind::kOr:
+        for (const auto& c : f.children)
+          if (holds(c, b)) return true;
+        return false;
+      case Formula::Kind::kImply: return !holds(f.children[0], b) || holds(f.children[1], b);
+      case Formula::Kind::kForall: {
+        bool stop = false;
+        Binding copy = b;
+        forAll(f.vars, 0, copy, [&](Binding& bb) { return holds(f.children[0], bb); }, stop);
+        return !stop;
+      }
+      case Formula::Kind::kExists: {
+        bool stop = false;
+        Binding copy = b;
+        forAll(f.vars, 0, copy, [&](Binding& bb) { return !holds(f.children[0], bb); }, stop);
+        return stop;
+      }
+    }
+    return false;
+  }
+
+  std::string show(const Formula& f, const Binding& b) const {
+    switch (f.kind) {
+      case Formula::Kind::kAtom: return key(f.predicate, values(f.args, b));
+      case Formula::Kind::kEquals: return "(= " + value(f.args[0], b) + " " + value(f.args[1], b) + ")";
+      case Formula::Kind::kNot: return "(not " + show(f.children[0], b) + ")";
+      case Formula::Kind::kTrue: return "()";
+      case Formula::Kind::kAnd: return "(and ...)";
+      case Formula::Kind::kOr: return "(or ...)";
+      case Formula::Kind::kImply: return "(imply ...)";
+      case Formula::Kind::kForall: return "(forall ...)";
+      case Formula::Kind::kExists: return "(exists ...)";
+    }
+    return "?";
+  }
+
+  // The first failing conjunct of a failing formula.
+  std::string whyFails(const Formula& f, Binding& b) const {
+    if (f.kind == Formula::Kind::kAnd)
+      for (const auto& c : f.children)
+        if (!holds(c, b)) return whyFails(c, b);
+    return show(f, b) + " does not hold";
+  }
+
+  double eval(const NumExpr& e, const Binding& b, std::string& error) const {
+    switch (e.kind) {
+      case NumExpr::Kind::kNumber: return e.value;
+      case NumExpr::Kind::kFunction: {
+        auto it = numeric_.find(key(e.function, values(e.args, b)));
+        if (it == numeric_.end()) {
+          error = key(e.function, values(e.args, b)) + " has no value";
+          return 0;
+        }
+        return it->second;
+      }
+      case NumExpr::Kind::kAdd: {
+        double s = 0;
+        for (const auto& c : e.children) s += eval(c, b, error);
+        return s;
+      }
+      case NumExpr::Kind::kSub: {
+        if (e.children.size() == 1) return -eval(e.children[0], b, error);
+        double s = eval(e.children[0], b, error);
+        for (std::size_t i = 1; i < e.children.size(); ++i) s -= eval(e.children[i], b, error);
+        return s;
+      }
+      case NumExpr::Kind::kMul: {
+        double s = 1;
+        for (const auto& c : e.children) s *= eval(c, b, error);
+        return s;
+      }
+      case NumExpr::Kind::kDiv: {
+        double s = eval(e.children[0], b, error);
+        for (std::size_t i = 1; i < e.children.size(); ++i) s /= eval(e.children[i], b, error);
+        return s;
+      }
+    }
+    return 0;
+  }
+
+  void collect(const Effect& e, Binding& b, std::set<std::string>& add, std::set<std::string>& del, double& cost,
+               std::string& error) const {
+    switch (e.kind) {
+      case Effect::Kind::kAnd:
+        for (const auto& c : e.children) collect(c, b, add, del, cost, error);
+        return;
+      case Effect::Kind::kAdd: add.insert(key(e.predicate, values(e.args, b))); return;
+      case Effect::Kind::kDelete: del.insert(key(e.predicate, values(e.args, b))); return;
+      case Effect::Kind::kWhen:
+        if (holds(e.condition, b)) collect(e.children[0], b, add, del, cost, error);
+        return;
+      case Effect::Kind::kForall: {
+        bool stop = false;
+        Binding copy = b;
+        forAll(e.vars, 0, copy, [&](Binding& bb) {
+          collect(e.children[0], bb, add, del, cost, error);
+          return true;
+        }, stop);
+        return;
+      }
+      case Effect::Kind::kIncreaseCost: cost += eval(e.amount, b, error); return;
+    }
+  }
+
+  ValidationResult run(std::span<const std::string> steps) {
+    ValidationResult r;
+    double cost = 0;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      std::string where = "step " + std::to_string(i + 1) + " " + steps[i] + ": ";
+      r.failed_step = static_cast<int>(i);
+      std::vector<std::string> tokens;
+      std::string text = pddl::toLower(steps[i]);
+      for (char& c : text)
+        if (c == '(' || c == ')') c = ' ';
+      std::istringstream tin(text);
+      for (std::string t; tin >> t;) tokens.push_back(t);
+      if (tokens.empty()) {
+        r.message = where + "empty step";
+        return r;
+      }
+      const pddl::ActionSchema* act = nullptr;
+      for (const auto& a : domain_.actions)
+        if (a.name == tokens[0]) act = &a;
+      if (!act) {
+        r.message = where + "unknown action '" + tokens[0] + "'";
+        return r;
+      }
+      if (tokens.size() - 1 != act->params.size()) {
+        r.message = where + "action '" + act->name + "' takes " + std::to_string(act->params.size()) +
+                    " arguments, got " + std::to_string(tokens.size() - 1);
+        return r;
+      }
+      Binding b;
+      for (std::size_t k = 0; k < act->params.size(); ++k) {
+        const std::string& o = tokens[k + 1];
+        auto it = objects_.find(o);
+        if (it == objects_.end()) {
+          r.message = where + "unknown object '" + o + "'";
+          return r;
+        }
+        if (!types_.satisfies(it->second, act->params[k].types)) {
+          r.message = where + "object '" + o + "' does not have the type of parameter " + act->params[k].name;
+          return r;
+        }
+        b[act->params[k].name] = o;
+      }
+      if (!holds(act->precondition, b)) {
+        r.message = where + "precondition not satisfied: " + whyFails(act->precondition, b);
+        return r;
+      }
+      std::set<std::string> add, del;
+      double step_cost = 0;
+      std::string error;
+      collect(act->effect, b, add, del, step_cost, error);
+      if (!error.empty()) {
+        r.message = where + "cannot compute the action cost: " + error;
+        return r;
+      }
+      for (const auto& d : del) state_.erase(d);
+      for (const auto& a : add) state_.insert(a);
+      cost += domain_.uses_action_costs ? step_cost : 1.0;
+    }
+    r.cost = cost;
+    Binding empty;
+    if (!holds(problem_.goal, empty)) {
+      r.failed_step = static_cast<int>(steps.size());
+      r.message = "goal not satisfied after the plan: " + whyFails(problem_.goal, empty);
+      return r;
+    }
+    r.failed_step = -1;
+    r.valid = true;
+    r.message = "plan valid";
+    return r;
+  }
+
+ private:
+  const pddl::Domain& domain_;
+  const pddl::Problem& problem_;
+  pddl::TypeTable types_;
+  std::map<std::string, std::vector<std::string>> objects_;
+  std::set<std::string> state_;
+  std::map<std::string, double> numeric_;
+};
+
+}  // namespace
+
+ValidationResult validatePlanText(const std::string& domain_text, const std::string& domain_name,
+                                  const std::string& problem_text, const std::string& problem_name,
+                                  std::span<const std::string> plan_steps, Diagnostics& diagnostics) {
+  ValidationResult r;
+  pddl::Domain domain;
+  if (!pddl::parseDomain(domain_text, domain_name, domain, diagnostics)) {
+    r.message = "errors in domain file " + domain_name;
+    return r;
+  }
+  pddl::Problem problem;
+  if (!pddl::parseProblem(problem_text, problem_name, domain, problem, diagnostics)) {
+    r.message = "errors in problem file " + problem_name;
+    return r;
+  }
+  Simulator sim(domain, problem);
+  return sim.run(plan_steps);
+}
+
+ValidationResult validatePlan(const std::string& domain_path, const std::string& problem_path,
+                              std::span<const std::string> plan_steps, Diagnostics& diagnostics) {
+  std::string d, p;
+  bool ok_d = pddl::readFile(domain_path, d, diagnostics);
+  bool ok_p = pddl::readFile(problem_path, p, diagnostics);
+  if (!ok_d || !ok_p) {
+    ValidationResult r;
+    r.message = "cannot read input files";
+    return r;
+  }
+  return validatePlanText(d, domain_path, p, problem_path, plan_steps, diagnostics);
+}
+
+}  // namespace asymov::symbolic

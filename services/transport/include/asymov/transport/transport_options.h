@@ -1,0 +1,71 @@
+// TransportOptions: which DDS domain and transport a process uses, from command-line flags or the
+// environment (ASYMOV_DOMAIN_ID, ASYMOV_TRANSPORT, ASYMOV_DISCOVERY_SERVER, ASYMOV_PROFILES), plus a
+// CLI11 helper that adds --domain/--transport/--discovery-server/--profiles to any app.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "asymov/core/status.h"
+
+namespace CLI {
+class App;
+}
+
+namespace asymov::transport {
+
+enum class TransportMode {
+  kShmUdp,           // "shm+udp" (default): shared memory on this host, UDPv4 beyond
+  kUdpOnly,          // "udp-only"
+  kShmOnly,          // "shm-only"
+  kDiscoveryClient,  // "discovery-client": discovery through a Fast DDS discovery server
+};
+
+// Highest domain id Fast DDS can map to UDP ports with the default port parameters.
+inline constexpr std::uint32_t kMaxDomainId = 232;
+
+struct TransportOptions {
+  std::uint32_t domain_id = 0;
+  TransportMode mode = TransportMode::kShmUdp;
+  // "IP:PORT" of the discovery server (kDiscoveryClient only); empty = the profile's template.
+  std::string discovery_server;
+  // Directory holding the XML profiles; empty = ASYMOV_PROFILES_DIR compiled into the library.
+  std::string profiles_dir;
+};
+
+// "shm+udp" | "default", "udp-only" | "udp", "shm-only" | "shm", "discovery-client" | "client".
+StatusOr<TransportMode> parseTransportMode(std::string_view text);
+std::string_view transportModeName(TransportMode mode);
+StatusOr<std::uint32_t> parseDomainId(std::string_view text);
+
+struct ServerAddress {
+  std::string ip;
+  std::uint16_t port = 0;
+};
+// "IP:PORT" (IPv4 dotted quad); "IP" alone means port 11811.
+StatusOr<ServerAddress> parseServerAddress(std::string_view text);
+
+// Values as given on the command line; unset ones fall back to the environment, then defaults.
+struct TransportFlagValues {
+  std::optional<std::string> domain_id;
+  std::optional<std::string> transport;
+  std::optional<std::string> discovery_server;
+  std::optional<std::string> profiles_dir;
+};
+
+// Adds --domain, --transport, --discovery-server and --profiles to `app`, storing into `values`.
+void addTransportFlags(CLI::App& app, TransportFlagValues& values);
+
+using EnvLookup = std::function<const char*(const char*)>;
+
+// Merges flags > environment (looked up through `env`, default std::getenv) > defaults and validates.
+// Errors name the flag or variable and what is wrong with it.
+StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& flags, const EnvLookup& env = {});
+
+// Directory the profiles are read from for these options.
+std::string profilesDirectory(const TransportOptions& options);
+
+}  // namespace asymov::transport

@@ -1,0 +1,167 @@
+// ParticipantFactory: explicit XML profile loading and RAII DomainParticipant creation.
+#include "asymov/transport/participant.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <spdlog/spdlog.h>
+
+namespace asymov::transport {
+namespace {
+
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+std::mutex& factoryMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Fast DDS loads FASTRTPS_DEFAULT_PROFILES_FILE and then ./DEFAULT_FASTRTPS_PROFILES.xml lazily on
+// first use. Skip the working-directory file (never wanted by accident) unless the user asked for
+// it through SKIP_DEFAULT_XML_FILE; the environment-variable file is still honoured.
+void loadDefaultProfilesOnce() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  setenv("SKIP_DEFAULT_XML_FILE", "1", /*overwrite=*/0);
+  fdds::DomainParticipantFactory::get_instance()->load_profiles();
+}
+
+Status loadFile(const std::filesystem::path& file) {
+  static std::set<std::string> loaded;
+  std::string name = file.string();
+  if (loaded.count(name) != 0) return Status::ok();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    return notFound(name + ":1:1: QoS profile file not found (set --profiles or ASYMOV_PROFILES to the "
+                           "deploy/profiles directory)");
+  }
+  auto rc = fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(name);
+  if (rc != ReturnCode::RETCODE_OK) {
+    // A profile redefined by FASTRTPS_DEFAULT_PROFILES_FILE makes the load report an error although the
+    // rest loaded; whether what we need exists is checked when it is used.
+    spdlog::warn("transport: Fast DDS reported errors loading {} (see its log above)", name);
+  }
+  loaded.insert(name);
+  return Status::ok();
+}
+
+}  // namespace
+
+Participant::Participant(fdds::DomainParticipant* participant, TransportOptions options, std::string name)
+    : participant_(participant), options_(std::move(options)), name_(std::move(name)) {}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+StatusOr<fdds::Topic*> Participant::topicFor(const std::string& name, fdds::TypeSupport type) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty()) {
+    if (participant_->register_type(type) != ReturnCode::RETCODE_OK) {
+      return internalError("cannot register DDS type '" + type_name + "'");
+    }
+  }
+  fdds::Topic* topic = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) return internalError("cannot create DDS topic '" + name + "' of type '" + type_name + "'");
+  topics_[name] = topic;
+  return topic;
+}
+
+StatusOr<fdds::ContentFilteredTopic*> Participant::filteredTopic(const std::string& name, fdds::Topic* topic,
+                                                                 const std::string& expression,
+                                                                 const std::vector<std::string>& parameters) {
+  std::lock_guard lock(mutex_);
+  if (auto it = filtered_topics_.find(name); it != filtered_topics_.end()) return it->second;
+  auto* filtered = participant_->create_contentfilteredtopic(name, topic, expression, parameters);
+  if (filtered == nullptr) {
+    return invalidArgument("cannot create content filter '" + expression + "' on topic '" + topic->get_name() + "'");
+  }
+  filtered_topics_[name] = filtered;
+  return filtered;
+}
+
+std::string ParticipantFactory::participantProfileName(TransportMode mode) {
+  switch (mode) {
+    case TransportMode::kShmUdp: return "asymov_participant_default";
+    case TransportMode::kUdpOnly: return "asymov_participant_udp_only";
+    case TransportMode::kShmOnly: return "asymov_participant_shm_only";
+    case TransportMode::kDiscoveryClient: return "asymov_participant_discovery_client";
+  }
+  return {};
+}
+
+std::string ParticipantFactory::participantProfileFile(TransportMode mode) {
+  switch (mode) {
+    case TransportMode::kShmUdp: return "default.xml";
+    case TransportMode::kUdpOnly: return "udp_only.xml";
+    case TransportMode::kShmOnly: return "shm_only.xml";
+    case TransportMode::kDiscoveryClient: return "discovery_client.xml";
+  }
+  return {};
+}
+
+Status ParticipantFactory::loadProfiles(const std::string& profiles_dir, TransportMode mode) {
+  std::lock_guard lock(factoryMutex());
+  loadDefaultProfilesOnce();
+  std::filesystem::path dir(profiles_dir);
+  if (Status s = loadFile(dir / "endpoints.xml"); !s.isOk()) return s;
+  return loadFile(dir / participantProfileFile(mode));
+}
+
+StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const TransportOptions& options,
+                                                                  const std::string& name) {
+  if (options.domain_id > kMaxDomainId) {
+    return invalidArgument("domain id " + std::to_string(options.domain_id) + " is out of range [0, " +
+                           std::to_string(kMaxDomainId) + "]");
+  }
+  std::string dir = profilesDirectory(options);
+  if (Status s = loadProfiles(dir, options.mode); !s.isOk()) return s;
+
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  std::string profile = participantProfileName(options.mode);
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode::RETCODE_OK) {
+    return failedPrecondition(dir + "/" + participantProfileFile(options.mode) + ":1:1: participant profile '" +
+                              profile + "' not found (malformed XML?)");
+  }
+  qos.name(name);
+  if (options.mode == TransportMode::kDiscoveryClient && !options.discovery_server.empty()) {
+    auto address = parseServerAddress(options.discovery_server);
+    if (!address.isOk()) return address.status();
+    eprosima::fastrtps::rtps::RemoteServerAttributes server;
+    eprosima::fastrtps::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+    eprosima::fastrtps::rtps::Locator_t locator;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address->ip);
+    locator.port = address->port;
+    server.metatrafficUnicastLocatorList.push_back(locator);
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers.clear();
+    discovery.m_DiscoveryServers.push_back(server);
+  }
+  fdds::DomainParticipant* raw = factory->create_participant(options.domain_id, qos);
+  if (raw == nullptr) {
+    return unavailable("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                       " with transport " + std::string(transportModeName(options.mode)));
+  }
+  std::shared_ptr<Participant> participant(new Participant(raw, options, name));
+  participant->publisher_ = raw->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  participant->subscriber_ = raw->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (participant->publisher_ == nullptr || participant->subscriber_ == nullptr) {
+    return internalError("cannot create the DDS publisher/subscriber of participant '" + name + "'");
+  }
+  spdlog::debug("transport: participant '{}' on domain {} ({})", name, options.domain_id,
+                transportModeName(options.mode));
+  return participant;
+}
+
+}  // namespace asymov::transport

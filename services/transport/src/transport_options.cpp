@@ -1,0 +1,155 @@
+// Parsing and resolution of TransportOptions from flags and environment variables.
+#include "asymov/transport/transport_options.h"
+
+#include <charconv>
+#include <cstdlib>
+
+#include <CLI/CLI.hpp>
+
+namespace asymov::transport {
+namespace {
+
+constexpr std::uint16_t kDefaultDiscoveryPort = 11811;
+
+bool parseUnsigned(std::string_view text, std::uint64_t& out) {
+  if (text.empty()) return false;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+bool isIpv4(std::string_view ip) {
+  int parts = 0;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t dot = ip.find('.', start);
+    std::string_view part = ip.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start);
+    std::uint64_t value = 0;
+    if (part.size() > 3 || !parseUnsigned(part, value) || value > 255) return false;
+    ++parts;
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts == 4;
+}
+
+// Prefixes an error from a value with where it came from ("--domain" or "ASYMOV_DOMAIN_ID").
+Status fromSource(const Status& status, const std::string& source, const std::string& value) {
+  return Status(status.code(), source + "='" + value + "': " + status.message());
+}
+
+}  // namespace
+
+StatusOr<TransportMode> parseTransportMode(std::string_view text) {
+  if (text == "shm+udp" || text == "default") return TransportMode::kShmUdp;
+  if (text == "udp-only" || text == "udp") return TransportMode::kUdpOnly;
+  if (text == "shm-only" || text == "shm") return TransportMode::kShmOnly;
+  if (text == "discovery-client" || text == "client") return TransportMode::kDiscoveryClient;
+  return invalidArgument("unknown transport '" + std::string(text) +
+                         "' (expected shm+udp, udp-only, shm-only or discovery-client)");
+}
+
+std::string_view transportModeName(TransportMode mode) {
+  switch (mode) {
+    case TransportMode::kShmUdp: return "shm+udp";
+    case TransportMode::kUdpOnly: return "udp-only";
+    case TransportMode::kShmOnly: return "shm-only";
+    case TransportMode::kDiscoveryClient: return "discovery-client";
+  }
+  return "?";
+}
+
+StatusOr<std::uint32_t> parseDomainId(std::string_view text) {
+  std::uint64_t value = 0;
+  if (!parseUnsigned(text, value)) return invalidArgument("domain id is not a non-negative integer");
+  if (value > kMaxDomainId) {
+    return invalidArgument("domain id " + std::string(text) + " is out of range [0, " +
+                           std::to_string(kMaxDomainId) + "]");
+  }
+  return static_cast<std::uint32_t>(value);
+}
+
+StatusOr<ServerAddress> parseServerAddress(std::string_view text) {
+  ServerAddress address;
+  std::size_t colon = text.rfind(':');
+  std::string_view ip = colon == std::string_view::npos ? text : text.substr(0, colon);
+  if (!isIpv4(ip)) return invalidArgument("'" + std::string(ip) + "' is not an IPv4 address (expected IP:PORT)");
+  address.ip = std::string(ip);
+  address.port = kDefaultDiscoveryPort;
+  if (colon != std::string_view::npos) {
+    std::uint64_t port = 0;
+    if (!parseUnsigned(text.substr(colon + 1), port) || port == 0 || port > 65535) {
+      return invalidArgument("'" + std::string(text.substr(colon + 1)) + "' is not a port in [1, 65535]");
+    }
+    address.port = static_cast<std::uint16_t>(port);
+  }
+  return address;
+}
+
+void addTransportFlags(CLI::App& app, TransportFlagValues& values) {
+  app.add_option_function<std::string>(
+         "--domain", [&values](const std::string& v) { values.domain_id = v; },
+         "DDS domain id [0, 232] (env ASYMOV_DOMAIN_ID, default 0)")
+      ->group("Transport");
+  app.add_option_function<std::string>(
+         "--transport", [&values](const std::string& v) { values.transport = v; },
+         "shm+udp (default) | udp-only | shm-only | discovery-client (env ASYMOV_TRANSPORT)")
+      ->group("Transport");
+  app.add_option_function<std::string>(
+         "--discovery-server", [&values](const std::string& v) { values.discovery_server = v; },
+         "IP:PORT of a Fast DDS discovery server; implies discovery-client (env ASYMOV_DISCOVERY_SERVER)")
+      ->group("Transport");
+  app.add_option_function<std::string>(
+         "--profiles", [&values](const std::string& v) { values.profiles_dir = v; },
+         "directory of the XML QoS profiles (env ASYMOV_PROFILES)")
+      ->group("Transport");
+}
+
+StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& flags, const EnvLookup& env) {
+  auto lookup = [&env](const char* name) -> std::optional<std::string> {
+    const char* value = env ? env(name) : std::getenv(name);
+    if (value == nullptr || *value == '\0') return std::nullopt;
+    return std::string(value);
+  };
+  // Picks the flag if given, else the environment variable; records where the value came from.
+  auto pick = [&](const std::optional<std::string>& flag, const char* flag_name,
+                  const char* env_name) -> std::optional<std::pair<std::string, std::string>> {
+    if (flag) return std::make_pair(*flag, std::string(flag_name));
+    if (auto value = lookup(env_name)) return std::make_pair(*value, std::string(env_name));
+    return std::nullopt;
+  };
+
+  TransportOptions options;
+  if (auto domain = pick(flags.domain_id, "--domain", "ASYMOV_DOMAIN_ID")) {
+    auto id = parseDomainId(domain->first);
+    if (!id.isOk()) return fromSource(id.status(), domain->second, domain->first);
+    options.domain_id = *id;
+  }
+  bool mode_given = false;
+  if (auto mode = pick(flags.transport, "--transport", "ASYMOV_TRANSPORT")) {
+    auto parsed = parseTransportMode(mode->first);
+    if (!parsed.isOk()) return fromSource(parsed.status(), mode->second, mode->first);
+    options.mode = *parsed;
+    mode_given = true;
+  }
+  if (auto server = pick(flags.discovery_server, "--discovery-server", "ASYMOV_DISCOVERY_SERVER")) {
+    auto parsed = parseServerAddress(server->first);
+    if (!parsed.isOk()) return fromSource(parsed.status(), server->second, server->first);
+    if (mode_given && options.mode != TransportMode::kDiscoveryClient) {
+      return invalidArgument(server->second + "='" + server->first + "' needs transport discovery-client, not " +
+                             std::string(transportModeName(options.mode)));
+    }
+    options.mode = TransportMode::kDiscoveryClient;
+    options.discovery_server = parsed->ip + ":" + std::to_string(parsed->port);
+  }
+  if (auto dir = pick(flags.profiles_dir, "--profiles", "ASYMOV_PROFILES")) options.profiles_dir = dir->first;
+  return options;
+}
+
+std::string profilesDirectory(const TransportOptions& options) {
+  if (!options.profiles_dir.empty()) return options.profiles_dir;
+  const char* env = std::getenv("ASYMOV_PROFILES");
+  if (env != nullptr && *env != '\0') return env;
+  return ASYMOV_PROFILES_DIR;
+}
+
+}  // namespace asymov::transport

@@ -1,0 +1,35 @@
+// The `plan` and `validate` sub-commands of asymov-task, and the solve routine shared with `bench`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "asymov/symbolic/search.h"
+
+namespace asymov::task {
+
+struct PlanOptions {
+  std::string domain, problem, plan_file;
+  std::string search = "ehc";
+  double time_limit = 1800;
+  bool print_plan = true;
+};
+
+// Outcome of one planner run (what `bench` tabulates).
+struct SolveReport {
+  int exit_code = 0;
+  std::size_t facts = 0, static_facts = 0, actions = 0, bytes_per_state = 0;
+  std::size_t length = 0;
+  double cost = 0;
+  std::uint64_t expansions = 0, evaluations = 0;
+  double ground_seconds = 0, search_seconds = 0, total_seconds = 0;
+  std::string message;
+};
+
+// Loads, searches, validates with the independent validator; prints the plan (stdout) and stats
+// (stderr) when print_plan. Returns the process exit code (asymov/core/exit_codes.h).
+SolveReport solve(const PlanOptions& options);
+int runPlan(const PlanOptions& options);
+int runValidate(const std::string& domain, const std::string& problem, const std::string& plan_file);
+
+}  // namespace asymov::task

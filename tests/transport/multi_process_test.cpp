@@ -1,0 +1,321 @@
+// Multi-process transport tests: the test process talks to transport_test_peer processes (real
+// separate processes with their own participants) over SHM and UDP-only. Each test uses its own
+// domain id and pid-unique worker ids, so tests never cross-talk. Generous deadlines throughout;
+// every wait is for an event (discovery, a log line), never a fixed sleep that must be long enough.
+#include <unistd.h>
+
+#include <filesystem>
+#include <future>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "asymov/transport/participant.h"
+#include "asymov/transport/presence.h"
+#include "asymov/transport/rpc_client.h"
+#include "asymov/transport/shm_cleanup.h"
+#include "child_process.h"
+#include "peer_server.h"
+
+namespace asymov::transport {
+namespace {
+
+using testing::ChildProcess;
+using testing::toBytes;
+using testing::toString;
+using namespace std::chrono_literals;
+
+constexpr auto kDiscovery = 20s;  // upper bound for discovery on a loaded machine
+constexpr auto kLong = 30s;
+
+class MultiProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    tag_ = std::string(info->name()) + "-" + std::to_string(::getpid());
+    // Distinct per process (ctest runs each test in its own process); 100..199.
+    options_.domain_id = 100 + static_cast<std::uint32_t>(::getpid() % 100);
+    log_dir_ = std::filesystem::temp_directory_path() / ("asymov_transport_" + tag_);
+    std::filesystem::create_directories(log_dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) std::filesystem::remove_all(log_dir_);
+  }
+
+  std::unique_ptr<ChildProcess> startServer(const std::string& id, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"server", "--id", id, "--domain", std::to_string(options_.domain_id),
+                                  "--transport", std::string(transportModeName(options_.mode))};
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto child = std::make_unique<ChildProcess>(TRANSPORT_TEST_PEER, args, (log_dir_ / (id + ".log")).string());
+    EXPECT_GT(child->pid(), 0);
+    EXPECT_TRUE(child->waitForLog("READY " + id, kDiscovery)) << child->log();
+    return child;
+  }
+
+  std::shared_ptr<Participant> participant() {
+    auto p = ParticipantFactory::create(options_, "test-" + tag_);
+    EXPECT_TRUE(p.isOk()) << p.status().toString();
+    return p.isOk() ? *p : nullptr;
+  }
+
+  std::unique_ptr<RpcClient> connect(const std::shared_ptr<Participant>& p, const std::string& server_id,
+                                     RpcClientOptions options = {}) {
+    options.server_id = server_id;
+    auto client = RpcClient::create(p, options);
+    EXPECT_TRUE(client.isOk()) << client.status().toString();
+    if (!client.isOk()) return nullptr;
+    Status ready = (*client)->waitForServer(Deadline::in(kDiscovery));
+    EXPECT_TRUE(ready.isOk()) << ready.toString();
+    return std::move(*client);
+  }
+
+  void expectEchoes(RpcClient& client, int count) {
+    std::vector<std::future<RpcReply>> futures;
+    for (int i = 0; i < count; ++i) {
+      futures.push_back(client.call("echo", toBytes("payload-" + std::to_string(i)), Deadline::in(kLong)));
+    }
+    client.flush();
+    for (int i = 0; i < count; ++i) {
+      RpcReply reply = futures[static_cast<std::size_t>(i)].get();
+      ASSERT_TRUE(reply.status.isOk()) << reply.status.toString();
+      EXPECT_EQ(toString(reply.payload), "payload-" + std::to_string(i));
+    }
+  }
+
+  std::string id(const std::string& base) const { return base + "-" + std::to_string(::getpid()); }
+
+  std::string tag_;
+  TransportOptions options_;
+  std::filesystem::path log_dir_;
+};
+
+TEST_F(MultiProcessTest, RequestReplyOverSharedMemory) {
+  options_.mode = TransportMode::kShmOnly;
+  auto server = startServer(id("shm"));
+  auto p = participant();
+  auto client = connect(p, id("shm"));
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 20);
+}
+
+TEST_F(MultiProcessTest, RequestReplyOverUdpOnly) {
+  options_.mode = TransportMode::kUdpOnly;
+  auto server = startServer(id("udp"));
+  auto p = participant();
+  auto client = connect(p, id("udp"));
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 20);
+}
+
+TEST_F(MultiProcessTest, ClientAndServerAreBothSeparateProcesses) {
+  auto server = startServer(id("pair"));
+  ChildProcess client(TRANSPORT_TEST_PEER,
+                      {"client", "--server", id("pair"), "--count", "50", "--domain",
+                       std::to_string(options_.domain_id)},
+                      (log_dir_ / "client.log").string());
+  ASSERT_TRUE(client.waitExit(60s)) << client.log();
+  EXPECT_EQ(client.exitCode(), 0) << client.log();
+  EXPECT_NE(client.log().find("OK 50"), std::string::npos) << client.log();
+}
+
+TEST_F(MultiProcessTest, HundredRequestsGoInOneBatch) {
+  auto server = startServer(id("batch"));
+  auto p = participant();
+  RpcClientOptions options;
+  options.max_batch_requests = 100;
+  options.flush_delay = std::chrono::seconds(10);  // only the size limit may flush
+  auto client = connect(p, id("batch"), options);
+  ASSERT_TRUE(client);
+  std::vector<std::future<RpcReply>> futures;
+  for (int i = 0; i < 100; ++i) futures.push_back(client->call("echo", toBytes(std::to_string(i)), Deadline::in(kLong)));
+  for (int i = 0; i < 100; ++i) {
+    RpcReply reply = futures[static_cast<std::size_t>(i)].get();
+    ASSERT_TRUE(reply.status.isOk()) << reply.status.toString();
+    EXPECT_EQ(toString(reply.payload), std::to_string(i));
+  }
+  EXPECT_EQ(client->stats().batches_sent, 1u);
+  EXPECT_EQ(client->stats().requests_sent, 100u);
+}
+
+TEST_F(MultiProcessTest, TwoClientsOfOneParticipantGetTheirOwnReplies) {
+  auto server = startServer(id("two"));
+  auto p = participant();
+  auto first = connect(p, id("two"));
+  auto second = connect(p, id("two"));
+  ASSERT_TRUE(first && second);
+  EXPECT_NE(first->clientId(), second->clientId());
+  auto a = first->call("echo", toBytes("first"), Deadline::in(kLong));
+  auto b = second->call("echo", toBytes("second"), Deadline::in(kLong));
+  first->flush();
+  second->flush();
+  EXPECT_EQ(toString(a.get().payload), "first");
+  EXPECT_EQ(toString(b.get().payload), "second");
+}
+
+TEST_F(MultiProcessTest, DelayedFlushSendsSmallBatches) {
+  auto server = startServer(id("delay"));
+  auto p = participant();
+  RpcClientOptions options;
+  options.flush_delay = std::chrono::milliseconds(20);
+  auto client = connect(p, id("delay"), options);
+  ASSERT_TRUE(client);
+  auto a = client->call("echo", toBytes("a"), Deadline::in(kLong));
+  auto b = client->call("echo", toBytes("b"), Deadline::in(kLong));
+  EXPECT_EQ(toString(a.get().payload), "a");  // sent by the delay timer, no flush() call
+  EXPECT_EQ(toString(b.get().payload), "b");
+  EXPECT_EQ(client->stats().requests_sent, 2u);
+}
+
+TEST_F(MultiProcessTest, DeadlineExceededOnSleepingServer) {
+  auto server = startServer(id("sleepy"));
+  auto p = participant();
+  auto client = connect(p, id("sleepy"));
+  ASSERT_TRUE(client);
+  RpcReply reply = client->call("sleep", toBytes("20000"), Deadline::in(300ms)).get();
+  EXPECT_EQ(reply.status.code(), StatusCode::kDeadlineExceeded) << reply.status.toString();
+  // The server stopped the handler (told by the client) and still serves.
+  expectEchoes(*client, 3);
+}
+
+TEST_F(MultiProcessTest, CancellationReachesTheServer) {
+  auto server = startServer(id("cancel"), {"--threads", "2"});
+  auto p = participant();
+  auto client = connect(p, id("cancel"));
+  ASSERT_TRUE(client);
+  CancelToken token;
+  auto future = client->call("sleep", toBytes("25000"), Deadline(Clock::now() + kLong, token));
+  // Wait until the server has the request, then cancel.
+  auto deadline = Deadline::in(kDiscovery);
+  std::string stats;
+  while (!deadline.expired()) {
+    stats = toString(client->call("stats", {}, Deadline::in(kLong)).get().payload);
+    if (stats.find("requests=2") != std::string::npos) break;  // the sleep and this stats call
+    std::this_thread::sleep_for(10ms);
+  }
+  token.cancel();
+  RpcReply reply = future.get();
+  EXPECT_EQ(reply.status.code(), StatusCode::kCancelled) << reply.status.toString();
+  // The Cancel message reaches the server asynchronously: poll its counters.
+  deadline = Deadline::in(kDiscovery);
+  do {
+    stats = toString(client->call("stats", {}, Deadline::in(kLong)).get().payload);
+    if (stats.find("cancels=1") != std::string::npos) break;
+    std::this_thread::sleep_for(10ms);
+  } while (!deadline.expired());
+  EXPECT_NE(stats.find("cancels=1"), std::string::npos) << stats;
+  expectEchoes(*client, 2);  // the handler thread is free again
+}
+
+TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
+  options_.mode = TransportMode::kShmOnly;
+  const std::string server_id = id("victim");
+  auto server = startServer(server_id, {"--role", "echo"});
+  auto p = participant();
+  auto monitor = PresenceMonitor::create(p);
+  ASSERT_TRUE(monitor.isOk());
+  ASSERT_TRUE((*monitor)->waitForWorker(server_id, Deadline::in(kDiscovery)));
+  auto client = connect(p, server_id);
+  ASSERT_TRUE(client);
+  auto future = client->call("sleep", toBytes("60000"), Deadline::in(kLong));
+  // Kill it mid-request: once the server counts the sleep (and this stats call).
+  auto started = Deadline::in(kDiscovery);
+  while (!started.expired() &&
+         toString(client->call("stats", {}, Deadline::in(kLong)).get().payload).find("requests=2") ==
+             std::string::npos) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_FALSE(started.expired());
+  server->signal(SIGKILL);
+  ASSERT_TRUE(server->waitExit(10s));
+  RpcReply reply = future.get();
+  // A DEADLINE_EXCEEDED here would mean the loss went unnoticed until the 30 s deadline.
+  EXPECT_EQ(reply.status.code(), StatusCode::kUnavailable) << reply.status.toString();
+  EXPECT_NE(reply.status.message().find(server_id), std::string::npos);
+  EXPECT_TRUE((*monitor)->waitForLoss(server_id, Deadline::in(kDiscovery)));
+  // New calls fail fast too.
+  EXPECT_EQ(client->call("echo", {}, Deadline::in(kLong)).get().status.code(), StatusCode::kUnavailable);
+  // The killed process left its shared-memory segment behind; clean it.
+  ShmCleanReport report = cleanStaleSharedMemory();
+  EXPECT_GE(report.zombie_segments + report.zombie_ports, 1u);
+  EXPECT_GE(report.in_use, 1u);  // ours, still open, was left alone
+}
+
+TEST_F(MultiProcessTest, ProtocolVersionMismatchIsRefused) {
+  const std::string server_id = id("future");
+  auto server = startServer(server_id, {"--role", "echo", "--protocol-version", "2"});
+  auto p = participant();
+  auto monitor = PresenceMonitor::create(p);
+  ASSERT_TRUE(monitor.isOk());
+  ASSERT_TRUE((*monitor)->waitForRefused(server_id, Deadline::in(kDiscovery)));
+  EXPECT_FALSE((*monitor)->worker(server_id).has_value());
+  auto client = connect(p, server_id);
+  ASSERT_TRUE(client);
+  RpcReply reply = client->call("echo", toBytes("x"), Deadline::in(kLong)).get();
+  EXPECT_EQ(reply.status.code(), StatusCode::kFailedPrecondition) << reply.status.toString();
+  EXPECT_NE(reply.status.message().find("protocol version"), std::string::npos) << reply.status.toString();
+  EXPECT_TRUE(server->waitForLog("refusing requests of client", 5s)) << server->log();
+}
+
+TEST_F(MultiProcessTest, PresenceListsWorkersAndSeesThemLeave) {
+  const std::string server_id = id("worker");
+  auto server = startServer(server_id, {"--role", "roadmap", "--threads", "3"});
+  auto p = participant();
+  auto monitor = PresenceMonitor::create(p);
+  ASSERT_TRUE(monitor.isOk());
+  ASSERT_TRUE((*monitor)->waitForWorker(server_id, Deadline::in(kDiscovery)));
+  auto info = (*monitor)->worker(server_id);
+  ASSERT_TRUE(info.has_value());
+  EXPECT_EQ(info->role, "roadmap");
+  EXPECT_EQ(info->capacity, 3u);
+  EXPECT_EQ(info->protocol_version, protocolVersion());
+  EXPECT_EQ(info->pid, server->pid());
+  server->signal(SIGTERM);  // clean exit: the announcement is disposed
+  ASSERT_TRUE(server->waitExit(10s));
+  EXPECT_EQ(server->exitCode(), 0);
+  EXPECT_TRUE((*monitor)->waitForLoss(server_id, Deadline::in(kDiscovery)));
+}
+
+TEST_F(MultiProcessTest, HandlerErrorsBecomeStatuses) {
+  auto server = startServer(id("errors"));
+  auto p = participant();
+  auto client = connect(p, id("errors"));
+  ASSERT_TRUE(client);
+  RpcReply thrown = client->call("throw", {}, Deadline::in(kLong)).get();
+  EXPECT_EQ(thrown.status.code(), StatusCode::kInternal);
+  EXPECT_NE(thrown.status.message().find("boom"), std::string::npos) << thrown.status.toString();
+  EXPECT_EQ(thrown.status.source(), id("errors"));
+  RpcReply unknown = client->call("no_such_method", {}, Deadline::in(kLong)).get();
+  EXPECT_EQ(unknown.status.code(), StatusCode::kUnimplemented);
+  EXPECT_NE(unknown.status.message().find("no_such_method"), std::string::npos);
+  expectEchoes(*client, 2);  // the server survived
+}
+
+TEST_F(MultiProcessTest, RequestReplyThroughDiscoveryServer) {
+  // A Fast DDS discovery server on a pid-derived port; both peers are its clients.
+  const int port = 20000 + ::getpid() % 20000;
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  ChildProcess discovery(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+                         (log_dir_ / "discovery.log").string());
+  ASSERT_GT(discovery.pid(), 0);
+  options_.mode = TransportMode::kDiscoveryClient;
+  options_.discovery_server = address;
+  auto server = startServer(id("ds"), {"--discovery-server", address});
+  auto p = participant();
+  auto client = connect(p, id("ds"));
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 10);
+}
+
+TEST_F(MultiProcessTest, CallWithoutServerIsUnavailableAtOnce) {
+  auto p = participant();
+  RpcClientOptions options;
+  options.server_id = id("nobody");
+  auto client = RpcClient::create(p, options);
+  ASSERT_TRUE(client.isOk());
+  EXPECT_EQ((*client)->call("echo", {}, Deadline::in(kLong)).get().status.code(), StatusCode::kUnavailable);
+  EXPECT_EQ((*client)->waitForServer(Deadline::in(200ms)).code(), StatusCode::kUnavailable);
+}
+
+}  // namespace
+}  // namespace asymov::transport
