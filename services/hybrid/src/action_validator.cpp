@@ -51,8 +51,9 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
         return out;
       }
       const Pose2 held = r->second.compose(composed->grasp->object_in_robot);
-      const bool match = samePose(held, o->second) || (composed->grasp->both_ends && samePose(flipped(held), o->second));
-      if (!match) {
+      const bool forward = samePose(held, o->second);
+      const bool backward = !forward && composed->grasp->both_ends && samePose(flipped(held), o->second);
+      if (!forward && !backward) {
         fail.reason = ValidationFailure::Reason::kGraspMismatch;
         fail.message = m.robot + " is not at a grasp configuration of " + m.object;
         return out;
@@ -62,6 +63,7 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
       next.poses.erase(m.robot);
       next.poses.erase(m.object);
       next.poses[m.body] = r->second;
+      next.reversed[m.body] = backward;
       out.push_back(std::move(next));
       break;
     }
@@ -74,7 +76,7 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
         fail.message = m.body + " has no configuration";
         return out;
       }
-      const Pose2 placed = c->second.compose(composed->grasp->object_in_robot);
+      const Pose2 placed = gs.heldObjectPose(m.body, c->second, composed->grasp->object_in_robot);
       const PositionMeaning* target = binding.position(m.object_position);
       bool ok = model_.validPlacement(m.object, placed);
       if (ok && target != nullptr && !target->region.empty()) {
@@ -88,6 +90,7 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
       GeometricState next = gs;
       next.motion = nullptr;
       next.poses.erase(m.body);
+      next.reversed.erase(m.body);
       next.poses[m.object] = placed;
       next.poses[m.robot] = c->second;
       out.push_back(std::move(next));
@@ -186,7 +189,7 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const Pose2 grasp = sb->grasp->object_in_robot;
       const geometry::BodyId object_body = world.objectBody(target.object);
       auto placementOk = [&](const Pose2& q) {
-        const Pose2 placed = q.compose(grasp);
+        const Pose2 placed = gs.heldObjectPose(m.body, q, grasp);
         if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
         if (!model_.validPlacement(target.object, placed)) return false;
         if (!clearOfCorridor(object_body, placed)) return false;

@@ -76,6 +76,8 @@ class Search {
 
  private:
   double evaluate(const symbolic::State& s);
+  // Re-evaluates every frontier candidate (after the heuristic changed: roadmaps grew, new subgoals).
+  void refreshFrontier();
   void generate(int node_id);
   double priority(const Candidate& c) const;
   // Validates `action` from node over its geometric states; the first success wins (lazy).
@@ -116,7 +118,21 @@ class Search {
 double Search::evaluate(const symbolic::State& s) {
   ++stats_.evaluations;
   for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
-  return heuristic_.value(s, costs_);
+  double h = heuristic_.value(s, costs_);
+  if (h == symbolic::kInfinity) return h;
+  // Dynamic heuristic: a fact whose truth removes an obstacle that blocked a motion (the door) becomes
+  // a subgoal, priced by its relaxed cost.
+  for (auto f : blocking_facts_) {
+    if (!s.test(f) && heuristic_.factCost(f) != symbolic::kInfinity) h += heuristic_.factCost(f);
+  }
+  return h;
+}
+
+void Search::refreshFrontier() {
+  for (auto& c : frontier_) {
+    c.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
+  }
+  std::erase_if(frontier_, [](const Candidate& c) { return c.h == symbolic::kInfinity; });
 }
 
 bool Search::movesBlocker(ActionId action) const {
@@ -265,6 +281,7 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
   ++stats_.geometric_failures;
   penalties_[static_cast<std::size_t>(c.action)] += settings_.failure_penalty;
   for (const auto& b : failure.blockers) ++blockers_[b];
+  bool refresh = false;
   for (auto obstacle : failure.blocking_obstacles) {
     const std::string& cond = model_.world().obstacleCondition(obstacle);
     std::string text = cond;
@@ -276,8 +293,9 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
     in >> pred;
     std::vector<std::string> args;
     while (in >> arg) args.push_back(arg);
-    if (auto f = task_.findFact(pred, args)) blocking_facts_.insert(*f);
+    if (auto f = task_.findFact(pred, args); f && blocking_facts_.insert(*f).second) refresh = true;
   }
+  if (refresh) refreshFrontier();
   if (!failure.roadmap_body.empty()) failures_.push_back({c, failure.roadmap_body});
 }
 
@@ -323,6 +341,7 @@ void Search::learn() {
     }
   }
   failures_ = std::move(keep);
+  refreshFrontier();
 }
 
 void Search::reportProgress(bool force) {

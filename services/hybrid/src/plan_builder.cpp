@@ -105,7 +105,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
     };
     if (sb->kind == SymbolicBody::Kind::kComposed) {
       set(sb->robot, pose);
-      set(sb->object, pose.compose(sb->grasp->object_in_robot));
+      set(sb->object, last.heldObjectPose(name, pose, sb->grasp->object_in_robot));
     } else {
       set(name, pose);
     }

@@ -21,6 +21,14 @@ std::uint64_t GeometricState::signature() const {
   return h;
 }
 
+geometry::Pose2 GeometricState::heldObjectPose(const std::string& composed, const geometry::Pose2& robot_pose,
+                                               const geometry::Pose2& grasp) const {
+  geometry::Pose2 p = robot_pose.compose(grasp);
+  auto it = reversed.find(composed);
+  if (it != reversed.end() && it->second) p.yaw = geometry::normalizeAngle(p.yaw + M_PI);
+  return p;
+}
+
 namespace {
 
 // "(door-open d1)" -> ("door-open", {"d1"}), lower-case.

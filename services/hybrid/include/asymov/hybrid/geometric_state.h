@@ -25,6 +25,11 @@ struct GeometricState {
   // Configuration of every symbolic body that is currently `on` a position (robots alone, composed
   // robots, objects not carried).
   std::map<std::string, geometry::Pose2> poses;
+  // Composed robots holding their object from the other end (grasp yaw + pi).
+  std::map<std::string, bool> reversed;
+  // Where a composed robot's object is, given the composed robot's configuration.
+  geometry::Pose2 heldObjectPose(const std::string& composed, const geometry::Pose2& robot_pose,
+                                 const geometry::Pose2& grasp) const;
   // Index of the geometric state of the parent hybrid state this one was derived from (-1 at root).
   int parent = -1;
   // The motion of the action that produced it (goto only): a general_motion link between the
