@@ -1,0 +1,15 @@
+# End-to-end tests of the hybrid planner: B1 (holonomic and car-like) and B5 solved and independently
+# validated, back-propagation ablation, bad-input errors, and the `asymov` CLI.
+add_executable(hybrid_test hybrid_search_test.cpp domain_binding_test.cpp)
+target_link_libraries(hybrid_test PRIVATE asymov::hybrid asymov::plan asymov::warnings GTest::gtest_main)
+target_compile_definitions(hybrid_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                               ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(hybrid_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_executable(asymov_cli_test asymov_cli_test.cpp)
+target_link_libraries(asymov_cli_test PRIVATE asymov::plan asymov::core asymov::warnings GTest::gtest_main)
+target_compile_definitions(asymov_cli_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                   ASYMOV_BIN="$<TARGET_FILE:asymov>")
+add_dependencies(asymov_cli_test asymov)
+gtest_discover_tests(asymov_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,138 @@
+// The `asymov` command line as a user runs it: plan → validate, exit codes for bad input, and the
+// independent validator rejecting hand-broken plans (a collision, a teleported body, a wrong grasp).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "asymov/core/exit_codes.h"
+#include "asymov/plan/plan_json.h"
+
+namespace {
+
+struct Run {
+  int code;
+  std::string output;
+};
+
+Run run(const std::string& args) {
+  std::string cmd = std::string(ASYMOV_BIN) + " " + args + " 2>&1";
+  Run r{-1, {}};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string src(const std::string& rel) { return std::string(ASYMOV_SOURCE_DIR) + "/" + rel; }
+
+class AsymovCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::filesystem::temp_directory_path() / ("asymov_cli_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    plan_ = (dir_ / "b5.json").string();
+    auto r = run("plan " + src("problems/b5/scene.yaml") + " " + src("problems/b5/domain.pddl") + " " +
+                 src("problems/b5/problem.pddl") + " -o " + plan_ + " --svg " + (dir_ / "b5.svg").string() +
+                 " --quiet --time-limit 120");
+    plan_code_ = r.code;
+    plan_output_ = r.output;
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+
+  // Reads the good plan, lets `edit` break it, writes it beside and returns the path.
+  template <typename Edit>
+  std::string broken(const std::string& name, Edit edit) {
+    asymov::Diagnostics d;
+    auto p = asymov::plan::readPlanJson(plan_, d);
+    EXPECT_TRUE(p.isOk()) << d.toString();
+    edit(*p);
+    const std::string path = (dir_ / name).string();
+    EXPECT_TRUE(asymov::plan::writePlanJson(*p, path).isOk());
+    return path;
+  }
+
+  static inline std::filesystem::path dir_;
+  static inline std::string plan_;
+  static inline int plan_code_ = -1;
+  static inline std::string plan_output_;
+};
+
+TEST_F(AsymovCli, PlansAndValidates) {
+  ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "b5.svg"));
+  auto v = run("validate " + plan_);
+  EXPECT_EQ(v.code, asymov::kExitSolved) << v.output;
+  EXPECT_NE(v.output.find("valid"), std::string::npos);
+}
+
+TEST_F(AsymovCli, ValidateRejectsACollision) {
+  ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
+  auto path = broken("collision.json", [](asymov::plan::PlanFile& p) {
+    for (auto& a : p.actions) {
+      if (a.kind != "goto" || a.motions.empty() || a.motions[0].waypoints.size() < 3) continue;
+      auto& w = a.motions[0].waypoints[a.motions[0].waypoints.size() / 2];
+      w.x = 10.0;  // inside the wall between the rooms
+      w.y = 2.0;
+      return;
+    }
+  });
+  auto v = run("validate " + path);
+  EXPECT_EQ(v.code, asymov::kExitPlanInvalid) << v.output;
+  EXPECT_NE(v.output.find("collide"), std::string::npos) << v.output;
+}
+
+TEST_F(AsymovCli, ValidateRejectsATeleport) {
+  ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
+  auto path = broken("teleport.json", [](asymov::plan::PlanFile& p) {
+    for (auto& a : p.actions) {
+      if (a.kind == "goto" && !a.motions.empty()) {
+        a.motions[0].waypoints.front().x += 1.0;  // the motion no longer starts where the robot is
+        return;
+      }
+    }
+  });
+  auto v = run("validate " + path);
+  EXPECT_EQ(v.code, asymov::kExitPlanInvalid) << v.output;
+}
+
+TEST_F(AsymovCli, ValidateRejectsAWrongGrasp) {
+  ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
+  auto path = broken("grasp.json", [](asymov::plan::PlanFile& p) { p.grasps.at(0).object_in_robot.x += 0.3; });
+  auto v = run("validate " + path);
+  EXPECT_EQ(v.code, asymov::kExitPlanInvalid) << v.output;
+}
+
+TEST_F(AsymovCli, SceneProblemMismatchIsAnInputError) {
+  auto r = run("plan " + src("problems/b1/scene.yaml") + " " + src("problems/b1/domain.pddl") + " " +
+               std::string(ASYMOV_TEST_DATA) + "/b1-unknown-robot.pddl -o " + (dir_ / "x.json").string() + " --quiet");
+  EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
+  EXPECT_NE(r.output.find("b1-unknown-robot.pddl"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("robot 'f3'"), std::string::npos) << r.output;
+}
+
+TEST_F(AsymovCli, MissingFileIsAnInputError) {
+  auto r = run("plan /nonexistent.yaml " + src("problems/b1/domain.pddl") + " " + src("problems/b1/problem.pddl"));
+  EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
+}
+
+TEST_F(AsymovCli, PddlSyntaxErrorNamesFileAndLine) {
+  const auto bad = dir_ / "bad-problem.pddl";
+  FILE* f = std::fopen(bad.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("(define (problem p)\n  (:domain asymov-locked-door)\n  (:objects f1 - robot\n  (:init (on f1 nowhere))\n", f);
+  std::fclose(f);
+  auto r = run("plan " + src("problems/b5/scene.yaml") + " " + src("problems/b5/domain.pddl") + " " + bad.string() +
+               " --quiet");
+  EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
+  EXPECT_NE(r.output.find("bad-problem.pddl:"), std::string::npos) << r.output;
+}
+
+}  // namespace

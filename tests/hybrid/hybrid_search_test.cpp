@@ -1,0 +1,97 @@
+// The hybrid search end to end on the benchmark problems, each plan re-checked by the independent
+// validator (symbolic validity, sampled trajectories, grasps, goals).
+#include <algorithm>
+
+#include "test_support.h"
+
+namespace asymov::hybrid::testing {
+namespace {
+
+bool footprintIn(const plan::PlanFile& p, const std::string& body, double xmin, double xmax, double ymin, double ymax) {
+  const plan::BodyInfo* b = p.body(body);
+  if (b == nullptr) return false;
+  return b->final_pose.x > xmin && b->final_pose.x < xmax && b->final_pose.y > ymin && b->final_pose.y < ymax;
+}
+
+int count(const plan::PlanFile& p, const std::string& prefix) {
+  return static_cast<int>(std::count_if(p.actions.begin(), p.actions.end(),
+                                        [&](const plan::PlanAction& a) { return a.pddl.rfind(prefix, 0) == 0; }));
+}
+
+TEST(HybridSearch, SolvesB1RelayHolonomic) {
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"));
+  ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
+  EXPECT_TRUE(s.report.valid) << s.report.toString();
+  // FB ends in the goal alcove, brought there by F1 (F2 is too wide to enter it).
+  EXPECT_TRUE(footprintIn(s.plan, "fb", 17.5, 19.5, 0.5, 2.5));
+  EXPECT_NE(s.plan.ipc_plan.find("(ungrasp f1 fb f1-fb p_ta_ti_f1-fb_goal p_goal_fb"), std::string::npos);
+  // BB had to be moved out of the door by F2 (F1 cannot take it).
+  EXPECT_GE(count(s.plan, "(grasp f2 bb"), 1);
+  EXPECT_EQ(count(s.plan, "(grasp f1 bb"), 0);
+  EXPECT_GE(s.plan.actions.size(), 12u);
+  EXPECT_GT(s.outcome.stats.geometric_failures, 0u);
+}
+
+TEST(HybridSearch, SolvesB1RelayCarLike) {
+  auto s = solve(source("problems/b1/scene-carlike.yaml"), source("problems/b1/domain.pddl"),
+                 source("problems/b1/problem.pddl"), {}, 2);
+  ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
+  EXPECT_TRUE(s.report.valid) << s.report.toString();
+  EXPECT_TRUE(footprintIn(s.plan, "fb", 17.5, 19.5, 0.5, 2.5));
+}
+
+TEST(HybridSearch, SolvesB5LockedDoorWithSymbolicActions) {
+  auto s = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"));
+  ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
+  EXPECT_TRUE(s.report.valid) << s.report.toString();
+  // The door blocks every way into room B: the key must be taken and the door opened first.
+  const std::string& ipc = s.plan.ipc_plan;
+  const auto key = ipc.find("(take-key f1"), open = ipc.find("(open-door f1"), goal = ipc.find("p_goal_box1");
+  ASSERT_NE(key, std::string::npos);
+  ASSERT_NE(open, std::string::npos);
+  EXPECT_LT(key, open);
+  EXPECT_LT(open, goal);
+  EXPECT_TRUE(footprintIn(s.plan, "box1", 15.5, 18.5, 3.5, 6.5));
+}
+
+TEST(HybridSearch, SameSeedGivesSamePlan) {
+  SearchSettings settings;
+  auto a = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"),
+                 settings, 7);
+  auto b = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"),
+                 settings, 7);
+  ASSERT_TRUE(a.outcome.status.isOk());
+  ASSERT_TRUE(b.outcome.status.isOk());
+  EXPECT_EQ(a.plan.actions, b.plan.actions);
+}
+
+TEST(HybridSearch, TimeLimitIsReported) {
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
+                 {}, 1, 0.2);
+  EXPECT_EQ(s.outcome.status.code(), StatusCode::kDeadlineExceeded) << s.outcome.status.toString();
+}
+
+}  // namespace
+}  // namespace asymov::hybrid::testing
+
+namespace asymov::hybrid::testing {
+namespace {
+
+// B1 needs back-propagation: BB is first put down where it blocks the door (the lazy choice), and
+// only re-instantiating that earlier placement — without changing the symbolic actions — clears the
+// corridor. Without it the search does not find a plan in the same time.
+TEST(HybridSearch, B1NeedsBackPropagation) {
+  SearchSettings off;
+  off.back_propagation = false;
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
+                 off, 1, 25);
+  EXPECT_FALSE(s.outcome.status.isOk());
+  EXPECT_EQ(s.outcome.stats.back_propagations, 0u);
+  auto on = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
+                  {}, 1, 25);
+  ASSERT_TRUE(on.outcome.status.isOk()) << on.outcome.status.toString();
+  EXPECT_GT(on.outcome.stats.backprop_successes, 0u);
+}
+
+}  // namespace
+}  // namespace asymov::hybrid::testing
