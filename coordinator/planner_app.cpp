@@ -12,6 +12,7 @@
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/hybrid/hybrid_search.h"
 #include "asymov/hybrid/plan_builder.h"
+#include "asymov/hybrid/plan_shortening.h"
 #include "asymov/plan/plan.h"
 #include "asymov/symbolic/task.h"
 
@@ -70,11 +71,15 @@ int runPlan(const PlanCommandOptions& o) {
       default: return kExitInternalError;
     }
   }
+  const std::size_t found = outcome.steps.size();
+  const int removed = hybrid::shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
   hybrid::PlanInputs inputs{absolute(o.scene), absolute(o.domain), absolute(o.problem), o.seed};
   plan::PlanFile plan = hybrid::buildPlan(model, outcome, inputs);
   // Every plan written has passed the independent checker first.
   auto report = plan::validatePlan(plan);
   plan.statistics["validated"] = report.valid;
+  plan.statistics["actions_found"] = found;
+  plan.statistics["actions_removed_by_shortening"] = removed;
   plan.statistics["validation_samples"] = report.samples_checked;
   if (!report.valid) {
     std::cerr << "internal error: the plan found does not pass the independent validator:\n" << report.toString() << "\n";

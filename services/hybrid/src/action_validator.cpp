@@ -108,6 +108,15 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
   return out;
 }
 
+std::vector<GeometricState> ActionValidator::applyTo(const symbolic::State& sym, symbolic::ActionId action,
+                                                     const GeometricState& gs, const Pose2& target,
+                                                     const Deadline& deadline) {
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion) return apply(sym, action, gs, {}, 1, deadline, nullptr);
+  ValidationFailure failure;
+  return applyMotion(sym, m, gs, {}, 1, deadline, &failure, nullptr, &target);
+}
+
 bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
   const auto& world = model_.world();
   for (auto obstacle : model_.presentObstacles(child)) {
@@ -233,7 +242,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
                                                          const GeometricState& gs,
                                                          const std::vector<Pose2>& excluded, int max_results,
                                                          const Deadline& deadline, ValidationFailure* failure,
-                                                   const Corridor* keep_clear) {
+                                                         const Corridor* keep_clear, const Pose2* forced_target) {
   std::vector<GeometricState> out;
   const auto& binding = model_.binding();
   const SymbolicBody* sb = binding.body(m.body);
@@ -267,7 +276,12 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   if (source != nullptr && source->kind == PositionKind::kAfterRelease) {
     if (const SymbolicBody* o = binding.body(source->object)) allow.push_back(o->body);
   }
-  std::vector<roadmap::NodeId> candidates = accessibility(m, *target, map, gs, others, allow, keep_clear);
+  std::vector<roadmap::NodeId> candidates;
+  if (forced_target != nullptr) {
+    if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow)) candidates.push_back(*node);
+  } else {
+    candidates = accessibility(m, *target, map, gs, others, allow, keep_clear);
+  }
   std::erase_if(candidates, [&](roadmap::NodeId id) {
     return std::any_of(excluded.begin(), excluded.end(), [&](const Pose2& e) { return samePose(e, map.node(id), 1e-3); });
   });

@@ -52,6 +52,10 @@ class ActionValidator {
                                     const Deadline& deadline, ValidationFailure* failure,
                                     const Corridor* keep_clear = nullptr);
 
+  // Replays a motion to a given end configuration (plan shortening keeps the choices it found).
+  std::vector<GeometricState> applyTo(const symbolic::State& sym, symbolic::ActionId action, const GeometricState& gs,
+                                      const geometry::Pose2& target, const Deadline& deadline);
+
   const ValidatorStats& stats() const { return stats_; }
   // Are all motion validations lazy (least commitment)? Off: the target is picked at random.
   void setLeastCommitment(bool on) { least_commitment_ = on; }
@@ -60,7 +64,7 @@ class ActionValidator {
   std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
                                           const std::vector<geometry::Pose2>& excluded, int max_results,
                                           const Deadline& deadline, ValidationFailure* failure,
-                                          const Corridor* keep_clear);
+                                          const Corridor* keep_clear, const geometry::Pose2* forced_target = nullptr);
   // Accessibility list of the motion target: roadmap nodes (inserted if needed).
   std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
                                              roadmap::Roadmap& map, const GeometricState& gs,
