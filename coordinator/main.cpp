@@ -30,6 +30,13 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "validate PLAN.json independently");
   validate->add_option("plan", plan_file, "plan file (JSON)")->required();
   validate->add_flag("--quiet", quiet);
+  asymov::coordinator::InitCommandOptions io;
+  auto* init = app.add_subcommand("init", "write the basic problem and a domain skeleton for SCENE");
+  init->add_option("scene", io.scene, "scene YAML")->required()->check(CLI::ExistingFile);
+  init->add_option("--goal", io.goals, "OBJECT:REGION — bring the object into the region (repeatable)");
+  init->add_option("--area", io.areas, "ROBOT:REGION — a specific position of the robot (repeatable)");
+  init->add_option("-d,--domain", io.domain_out, "domain file to write");
+  init->add_option("-p,--problem", io.problem_out, "problem file to write");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,6 +45,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan) return asymov::coordinator::runPlan(po);
+    if (*init) return asymov::coordinator::runInit(io);
     return asymov::coordinator::runValidate(plan_file, quiet);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());

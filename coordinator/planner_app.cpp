@@ -4,12 +4,14 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/geometry/scene_loader.h"
+#include "asymov/hybrid/basic_problem.h"
 #include "asymov/hybrid/hybrid_search.h"
 #include "asymov/hybrid/plan_builder.h"
 #include "asymov/hybrid/plan_shortening.h"
@@ -111,6 +113,40 @@ int runValidate(const std::string& plan_file, bool quiet) {
   auto report = plan::validatePlan(*plan);
   if (!quiet) std::cout << report.toString() << "\n";
   return report.valid ? kExitSolved : kExitPlanInvalid;
+}
+
+int runInit(const InitCommandOptions& o) {
+  Diagnostics diagnostics;
+  auto scene = geometry::loadScene(o.scene, diagnostics);
+  if (!scene.isOk()) return inputError(diagnostics, scene.status());
+  hybrid::BasicProblemRequest request;
+  auto split = [](const std::string& text, const char* option, std::vector<std::pair<std::string, std::string>>& out) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+      std::cerr << "error: " << option << " expects NAME:REGION, got '" << text << "'\n";
+      return false;
+    }
+    out.emplace_back(text.substr(0, colon), text.substr(colon + 1));
+    return true;
+  };
+  for (const auto& g : o.goals) {
+    if (!split(g, "--goal", request.goals)) return kExitInputError;
+  }
+  for (const auto& a : o.areas) {
+    if (!split(a, "--area", request.areas)) return kExitInputError;
+  }
+  auto basic = hybrid::makeBasicProblem(*scene, request);
+  if (!basic.isOk()) return inputError(diagnostics, basic.status());
+  for (const auto& [path, text] : {std::pair{o.domain_out, basic->domain}, std::pair{o.problem_out, basic->problem}}) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) {
+      std::cerr << "error: cannot write " << path << "\n";
+      return kExitInputError;
+    }
+  }
+  std::cout << "wrote " << o.domain_out << " and " << o.problem_out << "\n";
+  return kExitSolved;
 }
 
 }  // namespace asymov::coordinator

@@ -17,8 +17,15 @@ struct PlanCommandOptions {
   int initial_nodes = 150;
 };
 
+struct InitCommandOptions {
+  std::string scene, domain_out = "domain.pddl", problem_out = "problem.pddl";
+  std::vector<std::string> goals;  // OBJECT:REGION
+  std::vector<std::string> areas;  // ROBOT:REGION
+};
+
 // Each returns a process exit code (asymov/core/exit_codes.h).
 int runPlan(const PlanCommandOptions& options);
 int runValidate(const std::string& plan_file, bool quiet);
+int runInit(const InitCommandOptions& options);
 
 }  // namespace asymov::coordinator

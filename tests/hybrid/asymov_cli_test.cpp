@@ -136,3 +136,29 @@ TEST_F(AsymovCli, PddlSyntaxErrorNamesFileAndLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// `asymov init` writes the basic problem of a scene; with the goal added on the command line the
+// generated files plan B1 as the hand-written ones do.
+TEST(AsymovInit, GeneratedBasicProblemPlansB1) {
+  const auto dir = std::filesystem::temp_directory_path() / ("asymov_init_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string d = (dir / "domain.pddl").string(), p = (dir / "problem.pddl").string();
+  auto r = run("init " + src("problems/b1/scene.yaml") + " --goal fb:goal -d " + d + " -p " + p);
+  ASSERT_EQ(r.code, asymov::kExitSolved) << r.output;
+  auto plan = run("plan " + src("problems/b1/scene.yaml") + " " + d + " " + p + " -o " + (dir / "plan.json").string() +
+                  " --quiet --time-limit 120");
+  EXPECT_EQ(plan.code, asymov::kExitSolved) << plan.output;
+  auto v = run("validate " + (dir / "plan.json").string());
+  EXPECT_EQ(v.code, asymov::kExitSolved) << v.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AsymovInit, UnknownObjectIsAnInputError) {
+  auto r = run("init " + src("problems/b1/scene.yaml") + " --goal nothing:goal -d /tmp/x.pddl -p /tmp/y.pddl");
+  EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
+  EXPECT_NE(r.output.find("no object 'nothing'"), std::string::npos) << r.output;
+}
+
+}  // namespace
