@@ -2,6 +2,11 @@
 add_library(asymov_warnings INTERFACE)
 add_library(asymov::warnings ALIAS asymov_warnings)
 target_compile_options(asymov_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict false positives inside libstdc++'s string operator+ at -O2/-O3
+# (GCC bug 105329); keep the warning but never fail the build on it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(asymov_warnings INTERFACE -Wno-error=restrict)
+endif()
 if(ASYMOV_WERROR)
   target_compile_options(asymov_warnings INTERFACE -Werror)
 endif()

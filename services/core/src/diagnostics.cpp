@@ -6,10 +6,11 @@ namespace asymov {
 std::string Diagnostic::toString() const {
   std::string s = file;
   if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
   }
-  return s + ": " + message;
+  s.append(": ").append(message);
+  return s;
 }
 
 std::string Diagnostics::toString() const {

@@ -519,7 +519,18 @@ class Grounder {
     if (lit_index == skip) return join(s, lit_index + 1, skip, binding);
     if (lit_index >= sc.join.size()) return enumerateFree(s, 0, binding);
     const JoinLiteral& lit = sc.join[lit_index];
-    const auto& atoms = reached_by_pred_[static_cast<std::size_t>(lit.pred)];
+    // Candidates: reached atoms of the predicate, narrowed by the first bound argument if any.
+    const std::vector<int>* candidates = &reached_by_pred_[static_cast<std::size_t>(lit.pred)];
+    for (std::size_t i = 0; i < lit.args.size(); ++i) {
+      int a = lit.args[i];
+      int o = a >= 0 ? a : binding[static_cast<std::size_t>(-(a + 1))];
+      if (o < 0) continue;
+      auto it = reached_by_arg_.find(argKey(lit.pred, i, o));
+      if (it == reached_by_arg_.end()) return true;
+      candidates = &it->second;
+      break;
+    }
+    const auto& atoms = *candidates;
     std::size_t n = atoms.size();
     std::vector<int> assigned;
     for (std::size_t k = 0; k < n; ++k) {
@@ -570,6 +581,10 @@ class Grounder {
   bool popAtom(int atom) {
     int pred = atom_key_[static_cast<std::size_t>(atom)][0];
     reached_by_pred_[static_cast<std::size_t>(pred)].push_back(atom);
+    {
+      const auto& key = atom_key_[static_cast<std::size_t>(atom)];
+      for (std::size_t i = 1; i < key.size(); ++i) reached_by_arg_[argKey(pred, i - 1, key[i])].push_back(atom);
+    }
     // Pending clauses / conditional effects waiting for this atom.
     std::vector<int> waiting;
     waiting.swap(pending_[static_cast<std::size_t>(atom)]);
@@ -622,6 +637,11 @@ class Grounder {
   std::vector<char> discovered_, in_init_;
   std::vector<std::vector<int>> pending_;
   std::vector<std::vector<int>> reached_by_pred_;
+  static std::uint64_t argKey(int pred, std::size_t pos, int obj) {
+    return (static_cast<std::uint64_t>(pred) << 40) | (static_cast<std::uint64_t>(pos) << 32) |
+           static_cast<std::uint32_t>(obj);
+  }
+  std::unordered_map<std::uint64_t, std::vector<int>> reached_by_arg_;  // (pred, position, object) -> atoms
   std::deque<int> queue_;
   std::vector<PendingClause> pending_clauses_;
   std::vector<std::pair<int, int>> pending_conds_;
@@ -746,7 +766,9 @@ bool Grounder::run(GroundTaskData& out) {
     for (int lit : c) {
       std::size_t atom = static_cast<std::size_t>(lit >> 1);
       bool negated = lit & 1;
-      if (status[atom] == 2) {
+      if (atom >= num_atoms) {  // first seen after reachability (e.g. in the goal): never true
+        if (!negated) return false;
+      } else if (status[atom] == 2) {
         (negated ? neg : pos).push_back(fact_of[atom]);
       } else if (status[atom] == 1) {
         if (negated) return false;

@@ -75,103 +75,132 @@ double RelaxedHeuristic::opCost(const UnaryOp& op, std::span<const double> cost_
   return cost_type_ == CostType::kPlusOne ? o + 1 : o;
 }
 
+void RelaxedHeuristic::push(double c, FactId f) {
+  if (integral_) {
+    auto b = static_cast<std::size_t>(c);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].push_back(f);
+    ++queued_;
+  } else {
+    heap_.emplace_back(c, f);
+    std::push_heap(heap_.begin(), heap_.end(), HeapGreater{});
+  }
+}
+
+bool RelaxedHeuristic::pop(double& c, FactId& f) {
+  if (integral_) {
+    if (queued_ == 0) return false;
+    while (buckets_[bucket_index_].empty()) ++bucket_index_;
+    f = buckets_[bucket_index_].back();
+    buckets_[bucket_index_].pop_back();
+    --queued_;
+    c = static_cast<double>(bucket_index_);
+    return true;
+  }
+  if (heap_.empty()) return false;
+  std::pop_heap(heap_.begin(), heap_.end(), HeapGreater{});
+  c = heap_.back().first;
+  f = heap_.back().second;
+  heap_.pop_back();
+  return true;
+}
+
+double RelaxedHeuristic::queueMin() const {
+  if (integral_) {
+    if (queued_ == 0) return kInfinity;
+    std::size_t b = bucket_index_;
+    while (buckets_[b].empty()) ++b;
+    return static_cast<double>(b);
+  }
+  return heap_.empty() ? kInfinity : heap_.front().first;
+}
+
+void RelaxedHeuristic::clearQueue() {
+  for (std::size_t b = bucket_index_; b < buckets_.size(); ++b) buckets_[b].clear();
+  bucket_index_ = 0;
+  queued_ = 0;
+  heap_.clear();
+}
+
+void RelaxedHeuristic::fire(std::int32_t o) {
+  double c = op_cost_[o];
+  if (std::isinf(c)) return;
+  const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
+  double total = op_cost_acc_[static_cast<std::size_t>(o)] + c;
+  for (auto i = op.eff_begin; i < op.eff_end; ++i) {
+    FactId e = op_eff_[static_cast<std::size_t>(i)];
+    if (total < fact_cost_[static_cast<std::size_t>(e)]) {
+      fact_cost_[static_cast<std::size_t>(e)] = total;
+      supporter_[static_cast<std::size_t>(e)] = o;
+      push(total, e);
+    }
+  }
+}
+
+void RelaxedHeuristic::process(double c, FactId f) {
+  if (c > fact_cost_[static_cast<std::size_t>(f)]) return;  // stale entry
+  if (marked_[static_cast<std::size_t>(f)] == 2) {
+    marked_[static_cast<std::size_t>(f)] = 0;
+    --goals_left_;
+  }
+  const bool is_max = kind_ == Kind::kMax;
+  const std::int32_t end = pre_of_start_[static_cast<std::size_t>(f) + 1];
+  for (auto i = pre_of_start_[static_cast<std::size_t>(f)]; i < end; ++i) {
+    auto o = pre_of_ops_[static_cast<std::size_t>(i)];
+    auto& acc = op_cost_acc_[static_cast<std::size_t>(o)];
+    acc = is_max ? std::max(acc, c) : acc + c;
+    if (--unsatisfied_[static_cast<std::size_t>(o)] == 0) fire(o);
+  }
+}
+
+double RelaxedHeuristic::factCost(FactId f) {
+  // The exploration stops once the goals are reached; finish it as far as `f` needs.
+  double c;
+  FactId g;
+  while (fact_cost_[static_cast<std::size_t>(f)] > queueMin() && pop(c, g)) process(c, g);
+  return fact_cost_[static_cast<std::size_t>(f)];
+}
+
 double RelaxedHeuristic::explore(const State& s, std::span<const double> cost_override) {
   const bool is_max = kind_ == Kind::kMax;
   const std::size_t num_ops = ops_.size();
+  clearQueue();
   std::fill(fact_cost_.begin(), fact_cost_.end(), kInfinity);
   std::fill(supporter_.begin(), supporter_.end(), -1);
   std::copy(op_pre_count_.begin(), op_pre_count_.end(), unsatisfied_.begin());
   std::fill(op_cost_acc_.begin(), op_cost_acc_.end(), 0.0);
-  // Per-evaluation op costs.
-  const double* op_cost = op_base_cost_.data();
-  bool integral = base_costs_integral_;
+  // Per-evaluation op costs; integral costs use a bucket queue (Dial), others a binary heap.
+  op_cost_ = op_base_cost_.data();
+  integral_ = base_costs_integral_;
   if (!cost_override.empty()) {
     for (std::size_t o = 0; o < num_ops; ++o) {
       double c = opCost(ops_[o], cost_override);
       op_cost_scratch_[o] = c;
-      if (!std::isinf(c) && (c != std::floor(c) || c > 1e6)) integral = false;
+      if (!std::isinf(c) && (c != std::floor(c) || c > 1e6)) integral_ = false;
     }
-    op_cost = op_cost_scratch_.data();
+    op_cost_ = op_cost_scratch_.data();
   }
-  // Integral costs: bucket queue (Dial); otherwise a binary heap.
-  std::size_t bucket_index = 0;
-  std::size_t queued = 0;
-  heap_.clear();
-  auto cmp = [](const std::pair<double, FactId>& a, const std::pair<double, FactId>& b) { return a.first > b.first; };
-  auto push = [&](double c, FactId f) {
-    if (integral) {
-      auto b = static_cast<std::size_t>(c);
-      if (b >= buckets_.size()) buckets_.resize(b + 1);
-      buckets_[b].push_back(f);
-      ++queued;
-    } else {
-      heap_.emplace_back(c, f);
-      std::push_heap(heap_.begin(), heap_.end(), cmp);
-    }
-  };
   s.forEachTrue([&](FactId f) {
     fact_cost_[static_cast<std::size_t>(f)] = 0;
     push(0, f);
   });
-  auto fire = [&](std::int32_t o) {
-    double c = op_cost[o];
-    if (std::isinf(c)) return;
-    const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
-    double total = op_cost_acc_[static_cast<std::size_t>(o)] + c;
-    for (auto i = op.eff_begin; i < op.eff_end; ++i) {
-      FactId e = op_eff_[static_cast<std::size_t>(i)];
-      if (total < fact_cost_[static_cast<std::size_t>(e)]) {
-        fact_cost_[static_cast<std::size_t>(e)] = total;
-        supporter_[static_cast<std::size_t>(e)] = o;
-        push(total, e);
-      }
-    }
-  };
   for (auto o : no_pre_ops_) fire(o);
   // Goal counter: stop once every goal fact is popped.
-  std::size_t goals_left = 0;
+  goals_left_ = 0;
   for (FactId g : goal_)
     if (!marked_[static_cast<std::size_t>(g)]) {
       marked_[static_cast<std::size_t>(g)] = 2;
-      ++goals_left;
+      ++goals_left_;
     }
-  auto process = [&](double c, FactId f) {
-    if (c > fact_cost_[static_cast<std::size_t>(f)]) return;
-    if (marked_[static_cast<std::size_t>(f)] == 2) {
-      marked_[static_cast<std::size_t>(f)] = 0;
-      --goals_left;
-    }
-    const std::int32_t end = pre_of_start_[static_cast<std::size_t>(f) + 1];
-    for (auto i = pre_of_start_[static_cast<std::size_t>(f)]; i < end; ++i) {
-      auto o = pre_of_ops_[static_cast<std::size_t>(i)];
-      auto& acc = op_cost_acc_[static_cast<std::size_t>(o)];
-      acc = is_max ? std::max(acc, c) : acc + c;
-      if (--unsatisfied_[static_cast<std::size_t>(o)] == 0) fire(o);
-    }
-  };
-  if (integral) {
-    while (queued > 0 && goals_left > 0) {
-      while (buckets_[bucket_index].empty()) ++bucket_index;
-      FactId f = buckets_[bucket_index].back();
-      buckets_[bucket_index].pop_back();
-      --queued;
-      process(static_cast<double>(bucket_index), f);
-    }
-    for (std::size_t b = bucket_index; b < buckets_.size(); ++b) buckets_[b].clear();
-  } else {
-    while (!heap_.empty() && goals_left > 0) {
-      std::pop_heap(heap_.begin(), heap_.end(), cmp);
-      auto [c, f] = heap_.back();
-      heap_.pop_back();
-      process(c, f);
-    }
-  }
+  double c;
+  FactId f;
+  while (goals_left_ > 0 && pop(c, f)) process(c, f);
   for (FactId g : goal_) marked_[static_cast<std::size_t>(g)] = 0;
   double h = 0;
   for (FactId g : goal_) {
-    double c = fact_cost_[static_cast<std::size_t>(g)];
-    if (std::isinf(c)) return kInfinity;
-    h = is_max ? std::max(h, c) : h + c;
+    double gc = fact_cost_[static_cast<std::size_t>(g)];
+    if (std::isinf(gc)) return kInfinity;
+    h = is_max ? std::max(h, gc) : h + gc;
   }
   return h;
 }

@@ -21,19 +21,18 @@ SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions&
     return result;
   }
   internal::SearchContext ctx{task, options, deadline, result};
-  bool done = false;
   if (options.algorithm == SearchOptions::Algorithm::kEhc) {
-    done = internal::runEnforcedHillClimbing(ctx);
-    bool stopped = result.status.code() == StatusCode::kDeadlineExceeded ||
-                   result.status.code() == StatusCode::kCancelled;
-    bool proven = result.status.code() == StatusCode::kNotFound && result.status.message() == "dead end";
-    if (!done && !stopped && !proven && options.ehc_fallback) {
-      result.used_fallback = true;
-      result.plan.clear();
+    auto outcome = internal::runEnforcedHillClimbing(ctx);
+    if (outcome == internal::EhcOutcome::kFailed) {
       result.status = notFound("no plan: the task is unsolvable");
-      internal::runGreedyBestFirst(ctx);
+      if (options.ehc_fallback) {
+        result.used_fallback = true;
+        result.plan.clear();
+        internal::runGreedyBestFirst(ctx);
+      } else {
+        result.status = notFound("enforced hill-climbing failed (fallback disabled)");
+      }
     }
-    if (proven) result.status = notFound("no plan: the goal is relaxed-unreachable from the initial state");
   } else if (options.algorithm == SearchOptions::Algorithm::kGbfs) {
     internal::runGreedyBestFirst(ctx);
   } else {

@@ -7,15 +7,15 @@
 
 namespace asymov::symbolic::internal {
 
-bool runEnforcedHillClimbing(SearchContext& ctx) {
+EhcOutcome runEnforcedHillClimbing(SearchContext& ctx) {
   const GroundTask& task = *ctx.task;
   FFHeuristic heuristic(ctx.task, ctx.heuristicCostType(false));
   State current = task.initialState();
   HeuristicResult current_eval = heuristic.evaluate(current, ctx.costOverride());
   ++ctx.result.evaluations;
   if (current_eval.dead_end) {
-    ctx.result.status = notFound("dead end");
-    return false;
+    ctx.result.status = notFound("no plan: the goal is relaxed-unreachable from the initial state");
+    return EhcOutcome::kDeadEnd;
   }
   struct Node {
     std::int32_t parent;
@@ -34,7 +34,7 @@ bool runEnforcedHillClimbing(SearchContext& ctx) {
     std::size_t head = 0;
     bool improved = false;
     while (head < nodes.size() && !improved) {
-      if (ctx.stopRequested()) return false;
+      if (ctx.stopRequested()) return EhcOutcome::kStopped;
       if (head >= ctx.options.ehc_plateau_limit) break;
       std::size_t index = head++;
       ++ctx.result.expansions;
@@ -69,11 +69,11 @@ bool runEnforcedHillClimbing(SearchContext& ctx) {
       }
     }
     ctx.result.states_stored = std::max(ctx.result.states_stored, seen.size());
-    if (!improved) return false;
+    if (!improved) return EhcOutcome::kFailed;
   }
   ctx.result.plan = std::move(plan);
   ctx.result.status = Status::ok();
-  return true;
+  return EhcOutcome::kSolved;
 }
 
 }  // namespace asymov::symbolic::internal

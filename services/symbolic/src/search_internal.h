@@ -36,9 +36,14 @@ struct SearchContext {
   }
 };
 
-// Enforced hill-climbing; true when a plan was found, false when EHC failed or stopped
-// (result.status set if stopped or proven unsolvable).
-bool runEnforcedHillClimbing(SearchContext& ctx);
+enum class EhcOutcome {
+  kSolved,    // result.plan / status set
+  kFailed,    // a plateau could not be escaped (or exceeded the plateau limit)
+  kStopped,   // deadline or cancellation; result.status set
+  kDeadEnd,   // the initial state is a relaxed dead end: unsolvable
+};
+// Enforced hill-climbing with helpful actions.
+EhcOutcome runEnforcedHillClimbing(SearchContext& ctx);
 // Lazy greedy best-first search with helpful-action queue (FF's fallback, Fast Downward's lazy GBFS).
 void runGreedyBestFirst(SearchContext& ctx);
 // Eager weighted A* with re-opening.

@@ -21,15 +21,16 @@ GroundAction act(std::string name, std::vector<FactId> pre, std::vector<FactId> 
   return a;
 }
 
-// facts a=0 b=1 c=2 d=3 g=4; init {a}; goal {c, d}.
+// facts a=0 b=1 c=2 d=3 g=4 h=5; init {a}; goal {c, d}.
 std::shared_ptr<const GroundTask> diamondTask() {
   GroundTaskData d;
-  for (const char* n : {"a", "b", "c", "d", "g"}) d.facts.push_back({n, {}});
+  for (const char* n : {"a", "b", "c", "d", "g", "h"}) d.facts.push_back({n, {}});
   d.actions.push_back(act("a-to-b", {0}, {1}, 1));       // A0
   d.actions.push_back(act("b-to-c", {1}, {2}, 2));       // A1
   d.actions.push_back(act("b-to-d", {1}, {3}, 3));       // A2
   d.actions.push_back(act("a-to-d", {0}, {3}, 10));      // A3
   d.actions.push_back(act("cd-to-g", {2, 3}, {4}, 1));   // A4 (irrelevant)
+  d.actions.push_back(act("g-to-h", {4}, {5}, 1));       // A5 (irrelevant)
   d.init = {0};
   d.goal_pre = {2, 3};
   d.uses_action_costs = true;
@@ -56,6 +57,23 @@ TEST(Heuristics, HandCheckedValues) {
   EXPECT_DOUBLE_EQ(hadd.factCost(3), 4);
 }
 
+TEST(Heuristics, FactCostBeyondTheGoalsResumesTheExploration) {
+  auto t = diamondTask();
+  HAddHeuristic hadd(t);
+  HMaxHeuristic hmax(t);
+  EXPECT_DOUBLE_EQ(hadd.evaluate(t->initialState()).h, 7);
+  EXPECT_DOUBLE_EQ(hadd.factCost(5), 9);  // h = g + 1 = (c + d + 1) + 1
+  EXPECT_DOUBLE_EQ(hadd.factCost(4), 8);
+  EXPECT_DOUBLE_EQ(hmax.evaluate(t->initialState()).h, 4);
+  EXPECT_DOUBLE_EQ(hmax.factCost(5), 6);  // max(3, 4) + 1 + 1
+  std::vector<double> costs{1, 2, 3, 10, kInfinity, 1};  // cd-to-g unusable
+  EXPECT_DOUBLE_EQ(hadd.value(t->initialState(), costs), 7);
+  EXPECT_TRUE(std::isinf(hadd.factCost(5)));
+  FFHeuristic hff(t);
+  EXPECT_DOUBLE_EQ(hff.value(t->initialState()), 6);
+  EXPECT_DOUBLE_EQ(hff.factCost(5), 9);  // h_add costs underlie h_FF
+}
+
 TEST(Heuristics, CostTypes) {
   auto t = diamondTask();
   FFHeuristic unit(t, CostType::kUnit);
@@ -68,7 +86,7 @@ TEST(Heuristics, CostTypes) {
 
 TEST(Heuristics, CostOverrideIsTheDynamicHeuristic) {
   auto t = diamondTask();
-  std::vector<double> costs{1, 2, kInfinity, 10, 1};  // b-to-d unusable
+  std::vector<double> costs{1, 2, kInfinity, 10, 1, 1};  // b-to-d unusable
   FFHeuristic hff(t);
   HAddHeuristic hadd(t);
   HMaxHeuristic hmax(t);
@@ -80,7 +98,7 @@ TEST(Heuristics, CostOverrideIsTheDynamicHeuristic) {
   EXPECT_DOUBLE_EQ(hadd.evaluate(t->initialState(), costs).h, 13);
   EXPECT_DOUBLE_EQ(hmax.evaluate(t->initialState(), costs).h, 10);
   // Raising a cost instead of forbidding: b-to-d at 20 -> a-to-d (10) is better.
-  std::vector<double> raised{1, 2, 20, 10, 1};
+  std::vector<double> raised{1, 2, 20, 10, 1, 1};
   EXPECT_DOUBLE_EQ(hff.evaluate(t->initialState(), raised).h, 13);
   // The same instance without override is back to the task's costs.
   EXPECT_DOUBLE_EQ(hff.evaluate(t->initialState()).h, 6);
@@ -89,7 +107,7 @@ TEST(Heuristics, CostOverrideIsTheDynamicHeuristic) {
 TEST(Heuristics, DeadEndsAndGoalStates) {
   auto t = diamondTask();
   FFHeuristic hff(t);
-  std::vector<double> costs{1, kInfinity, 3, 10, 1};  // c unreachable
+  std::vector<double> costs{1, kInfinity, 3, 10, 1, 1};  // c unreachable
   auto r = hff.evaluate(t->initialState(), costs);
   EXPECT_TRUE(r.dead_end);
   EXPECT_TRUE(std::isinf(r.h));

@@ -43,8 +43,9 @@ class RelaxedHeuristic {
   std::vector<HeuristicResult> evaluateBatch(std::span<const State> states, std::span<const double> cost_override = {});
   // h value only (no relaxed plan vector copies); kInfinity on dead end.
   double value(const State& s, std::span<const double> cost_override = {});
-  // Cost of fact f after the last evaluation (h_add / h_max value of f).
-  double factCost(FactId f) const { return fact_cost_[static_cast<std::size_t>(f)]; }
+  // h_add / h_max cost of fact f in the last evaluated state (same cost override); kInfinity if
+  // unreachable. The exploration stops at the goals, so this resumes it as far as f needs.
+  double factCost(FactId f);
   const GroundTask& task() const { return *task_; }
 
  private:
@@ -53,7 +54,18 @@ class RelaxedHeuristic {
     std::int32_t eff_begin, eff_end;  // into op_eff_
     ActionId action;
   };
+  struct HeapGreater {
+    bool operator()(const std::pair<double, FactId>& a, const std::pair<double, FactId>& b) const {
+      return a.first > b.first;
+    }
+  };
   double explore(const State& s, std::span<const double> cost_override);
+  void push(double c, FactId f);
+  bool pop(double& c, FactId& f);
+  double queueMin() const;
+  void clearQueue();
+  void fire(std::int32_t op);
+  void process(double c, FactId f);
   void extractRelaxedPlan(const State& s, HeuristicResult& out, bool helpful);
   double opCost(const UnaryOp& op, std::span<const double> cost_override) const;
 
@@ -76,6 +88,10 @@ class RelaxedHeuristic {
   std::vector<std::int32_t> op_pre_count_;
   std::vector<double> op_base_cost_, op_cost_scratch_;
   bool base_costs_integral_ = true;
+  // Exploration state (kept between explore() and factCost()).
+  const double* op_cost_ = nullptr;
+  bool integral_ = true;
+  std::size_t bucket_index_ = 0, queued_ = 0, goals_left_ = 0;
   std::vector<std::uint8_t> marked_, action_marked_;
   std::vector<FactId> stack_;
   std::span<const double> override_;
