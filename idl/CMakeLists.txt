@@ -5,6 +5,7 @@ set(ASYMOV_IDL_FILES
   common.idl
   presence.idl
   envelope.idl
+  task.idl
 )
 
 set(idl_out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/asymov/idl)

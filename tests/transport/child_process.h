@@ -1,10 +1,11 @@
-// ChildProcess: a real separate process started with posix_spawn (stdout+stderr to a log file),
-// killed and reaped on destruction. Used by the multi-process tests and by transport_bench.
+// ChildProcess: a real separate process (fork + exec, stdout+stderr to a log file), killed and
+// reaped on destruction, and sent SIGTERM by the kernel if the parent dies first. Used by the
+// multi-process tests and by transport_bench.
 #pragma once
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,8 +16,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace asymov::transport::testing {
 
@@ -30,13 +29,25 @@ class ChildProcess {
     std::vector<char*> argv;
     for (auto& a : all) argv.push_back(a.data());
     argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    pid_t pid = -1;
-    if (posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    // fork + exec rather than posix_spawn, to set PR_SET_PDEATHSIG: the child gets SIGTERM when the
+    // test dies (a crash or an abort must not leave servers behind). Only async-signal-safe calls
+    // between fork and exec.
+    pid_t parent = ::getpid();
+    pid_t pid = ::fork();
+    if (pid == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::_exit(127);
+      int fd = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, STDOUT_FILENO);
+        ::dup2(fd, STDERR_FILENO);
+      }
+      sigset_t none;
+      sigemptyset(&none);
+      ::sigprocmask(SIG_SETMASK, &none, nullptr);
+      ::execv(path.c_str(), argv.data());
+      ::_exit(127);
+    }
     pid_ = pid;
   }
   ~ChildProcess() {

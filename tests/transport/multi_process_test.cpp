@@ -2,14 +2,13 @@
 // separate processes with their own participants) over SHM and UDP-only. Each test uses its own
 // domain id and pid-unique worker ids, so tests never cross-talk. Generous deadlines throughout;
 // every wait is for an event (discovery, a log line), never a fixed sleep that must be long enough.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <future>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "asymov/transport/participant.h"
 #include "asymov/transport/presence.h"
@@ -44,10 +43,16 @@ class MultiProcessTest : public ::testing::Test {
   }
 
   std::unique_ptr<ChildProcess> startServer(const std::string& id, std::vector<std::string> extra = {}) {
-    std::vector<std::string> args{"server", "--id", id, "--domain", std::to_string(options_.domain_id),
-                                  "--transport", std::string(transportModeName(options_.mode))};
+    std::vector<std::string> args{"server",
+                                  "--id",
+                                  id,
+                                  "--domain",
+                                  std::to_string(options_.domain_id),
+                                  "--transport",
+                                  std::string(transportModeName(options_.mode))};
     args.insert(args.end(), extra.begin(), extra.end());
-    auto child = std::make_unique<ChildProcess>(TRANSPORT_TEST_PEER, args, (log_dir_ / (id + ".log")).string());
+    auto child =
+        std::make_unique<ChildProcess>(TRANSPORT_TEST_PEER, args, (log_dir_ / (id + ".log")).string());
     EXPECT_GT(child->pid(), 0);
     EXPECT_TRUE(child->waitForLog("READY " + id, kDiscovery)) << child->log();
     return child;
@@ -110,10 +115,10 @@ TEST_F(MultiProcessTest, RequestReplyOverUdpOnly) {
 
 TEST_F(MultiProcessTest, ClientAndServerAreBothSeparateProcesses) {
   auto server = startServer(id("pair"));
-  ChildProcess client(TRANSPORT_TEST_PEER,
-                      {"client", "--server", id("pair"), "--count", "50", "--domain",
-                       std::to_string(options_.domain_id)},
-                      (log_dir_ / "client.log").string());
+  ChildProcess client(
+      TRANSPORT_TEST_PEER,
+      {"client", "--server", id("pair"), "--count", "50", "--domain", std::to_string(options_.domain_id)},
+      (log_dir_ / "client.log").string());
   ASSERT_TRUE(client.waitExit(60s)) << client.log();
   EXPECT_EQ(client.exitCode(), 0) << client.log();
   EXPECT_NE(client.log().find("OK 50"), std::string::npos) << client.log();
@@ -128,7 +133,8 @@ TEST_F(MultiProcessTest, HundredRequestsGoInOneBatch) {
   auto client = connect(p, id("batch"), options);
   ASSERT_TRUE(client);
   std::vector<std::future<RpcReply>> futures;
-  for (int i = 0; i < 100; ++i) futures.push_back(client->call("echo", toBytes(std::to_string(i)), Deadline::in(kLong)));
+  for (int i = 0; i < 100; ++i)
+    futures.push_back(client->call("echo", toBytes(std::to_string(i)), Deadline::in(kLong)));
   for (int i = 0; i < 100; ++i) {
     RpcReply reply = futures[static_cast<std::size_t>(i)].get();
     ASSERT_TRUE(reply.status.isOk()) << reply.status.toString();

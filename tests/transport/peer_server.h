@@ -51,7 +51,8 @@ inline int runPeerServer(const TransportOptions& options, const PeerServerConfig
     return 2;
   }
   RpcServer* raw = server->get();
-  raw->registerHandler("echo", [](const RequestContext&, const Bytes& payload) -> StatusOr<Bytes> { return payload; });
+  raw->registerHandler(
+      "echo", [](const RequestContext&, const Bytes& payload) -> StatusOr<Bytes> { return payload; });
   // Sleeps `payload` milliseconds in small steps, stopping early on deadline or cancellation.
   raw->registerHandler("sleep", [](const RequestContext& context, const Bytes& payload) -> StatusOr<Bytes> {
     auto until = Clock::now() + std::chrono::milliseconds(std::stol(toString(payload)));
@@ -67,8 +68,8 @@ inline int runPeerServer(const TransportOptions& options, const PeerServerConfig
   });
   raw->registerHandler("stats", [raw](const RequestContext&, const Bytes&) -> StatusOr<Bytes> {
     auto s = raw->stats();
-    return toBytes("requests=" + std::to_string(s.requests) + " cancels=" + std::to_string(s.cancel_requests) +
-                   " refused=" + std::to_string(s.refused));
+    return toBytes("requests=" + std::to_string(s.requests) +
+                   " cancels=" + std::to_string(s.cancel_requests) + " refused=" + std::to_string(s.refused));
   });
   std::printf("READY %s\n", config.id.c_str());
   std::fflush(stdout);

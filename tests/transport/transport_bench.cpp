@@ -3,12 +3,11 @@
 //   transport_bench [--rounds N] [--domain D]
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <future>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "asymov/transport/rpc_client.h"
 #include "child_process.h"
@@ -41,7 +40,8 @@ StatusOr<Figures> measure(RpcClient& client, int batch, int rounds) {
     auto t0 = Clock::now();
     std::vector<std::future<RpcReply>> futures;
     futures.reserve(static_cast<std::size_t>(batch));
-    for (int i = 0; i < batch; ++i) futures.push_back(client.call("echo", payload, Deadline::in(std::chrono::seconds(10))));
+    for (int i = 0; i < batch; ++i)
+      futures.push_back(client.call("echo", payload, Deadline::in(std::chrono::seconds(10))));
     client.flush();
     for (auto& f : futures) {
       RpcReply reply = f.get();
@@ -69,8 +69,9 @@ int main(int argc, char** argv) {
   app.add_option("--transport", transport, "internal: server transport");
   app.add_option("--domain", domain, "DDS domain id (default 200 + pid % 30)");
   app.add_option("--rounds", rounds, "round trips per measurement (batch 100 uses rounds / 20)");
-  std::vector<std::string> modes{"shm-only", "udp-only"};
-  app.add_option("--modes", modes, "transports to measure (shm-only udp-only shm+udp)");
+  // shm+udp is the default mode; between processes of one host its data goes over shared memory.
+  std::vector<std::string> modes{"shm+udp", "udp-only", "shm-only"};
+  app.add_option("--modes", modes, "transports to measure (shm+udp udp-only shm-only)");
   CLI11_PARSE(app, argc, argv);
 
   if (serve) {
@@ -86,8 +87,9 @@ int main(int argc, char** argv) {
     std::string id = "bench-" + std::to_string(::getpid()) + "-" + mode;
     std::replace(id.begin(), id.end(), '+', '_');
     std::string log = "/tmp/transport_bench_server_" + std::to_string(::getpid()) + ".log";
-    testing::ChildProcess server("/proc/self/exe", {"--serve", "--id", id, "--transport", mode, "--domain",
-                                                    std::to_string(domain)}, log);
+    testing::ChildProcess server(
+        "/proc/self/exe", {"--serve", "--id", id, "--transport", mode, "--domain", std::to_string(domain)},
+        log);
     if (!server.waitForLog("READY", std::chrono::seconds(20))) {
       std::fprintf(stderr, "server did not start: %s\n", server.log().c_str());
       return 1;
@@ -118,7 +120,8 @@ int main(int argc, char** argv) {
     }
     (void)measure(**single, 1, 200);  // warm-up
     for (int batch : {1, 100}) {
-      auto figures = batch == 1 ? measure(**single, 1, rounds) : measure(**client, batch, std::max(1, rounds / 20));
+      auto figures =
+          batch == 1 ? measure(**single, 1, rounds) : measure(**client, batch, std::max(1, rounds / 20));
       if (!figures.isOk()) {
         std::fprintf(stderr, "%s batch %d: %s\n", mode.c_str(), batch, figures.status().toString().c_str());
         exit_code = 1;

@@ -1,10 +1,9 @@
 // transport_test_peer: a real separate process for the multi-process transport tests.
 //   transport_test_peer server --id S [--role R] [--threads N] [--protocol-version V] [transport flags]
 //   transport_test_peer client --server S [--count N] [transport flags]   (echo N requests, check them)
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "asymov/transport/rpc_client.h"
 #include "asymov/transport/transport_options.h"

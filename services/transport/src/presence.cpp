@@ -1,10 +1,10 @@
 // PresenceAnnouncer and PresenceMonitor over the keyed "asymov/presence" topic.
 #include "asymov/transport/presence.h"
 
-#include <map>
-
 #include <asymov/idl/presencePubSubTypes.h>
 #include <spdlog/spdlog.h>
+
+#include <map>
 
 #include "asymov/transport/publisher.h"
 #include "asymov/transport/rpc_types.h"
@@ -42,8 +42,8 @@ struct PresenceAnnouncer::Impl {
 
 PresenceAnnouncer::PresenceAnnouncer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
-StatusOr<std::unique_ptr<PresenceAnnouncer>> PresenceAnnouncer::create(std::shared_ptr<Participant> participant,
-                                                                       WorkerInfo info) {
+StatusOr<std::unique_ptr<PresenceAnnouncer>> PresenceAnnouncer::create(
+    std::shared_ptr<Participant> participant, WorkerInfo info) {
   if (info.worker_id.empty()) return invalidArgument("presence: worker id must not be empty");
   if (info.protocol_version == 0) info.protocol_version = protocolVersion();
   auto impl = std::make_unique<Impl>();
@@ -71,8 +71,8 @@ struct PresenceMonitor::Impl {
   std::unique_ptr<Subscriber<presence::WorkerAnnouncementPubSubType>> reader;
   mutable std::mutex mutex;
   mutable std::condition_variable changed;
-  std::map<std::string, Entry> workers;             // by worker id
-  std::map<std::string, std::string> by_instance;   // instance handle key -> worker id
+  std::map<std::string, Entry> workers;            // by worker id
+  std::map<std::string, std::string> by_instance;  // instance handle key -> worker id
   std::map<std::string, WorkerInfo> refused;
 
   using Events = std::vector<std::pair<PresenceEvent, WorkerInfo>>;
@@ -90,9 +90,10 @@ struct PresenceMonitor::Impl {
       std::lock_guard lock(mutex);
       if (info.protocol_version != protocolVersion()) {
         if (refused.count(info.worker_id) == 0) {
-          spdlog::error("presence: refusing worker '{}' (role '{}', host '{}', pid {}): protocol version {}, this "
-                        "process speaks {}",
-                        info.worker_id, info.role, info.host, info.pid, info.protocol_version, protocolVersion());
+          spdlog::error(
+              "presence: refusing worker '{}' (role '{}', host '{}', pid {}): protocol version {}, this "
+              "process speaks {}",
+              info.worker_id, info.role, info.host, info.pid, info.protocol_version, protocolVersion());
           events.emplace_back(PresenceEvent::kRefused, info);
         }
         refused[info.worker_id] = info;
@@ -179,8 +180,8 @@ StatusOr<std::unique_ptr<PresenceMonitor>> PresenceMonitor::create(std::shared_p
   callbacks.on_matched = [raw](const fdds::SubscriptionMatchedStatus& s) {
     if (s.current_count_change < 0) raw->setLive(handleKey(s.last_publication_handle), false, true);
   };
-  auto reader = Subscriber<presence::WorkerAnnouncementPubSubType>::create(participant, kPresenceTopic,
-                                                                           kPresenceReaderProfile, std::move(callbacks));
+  auto reader = Subscriber<presence::WorkerAnnouncementPubSubType>::create(
+      participant, kPresenceTopic, kPresenceReaderProfile, std::move(callbacks));
   if (!reader.isOk()) return reader.status();
   impl->reader = std::move(*reader);
   return std::unique_ptr<PresenceMonitor>(new PresenceMonitor(std::move(impl)));

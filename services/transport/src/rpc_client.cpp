@@ -1,6 +1,8 @@
 // RpcClient: request batching, correlation, deadlines, cancellation and server-loss detection.
 #include "asymov/transport/rpc_client.h"
 
+#include <asymov/idl/envelopePubSubTypes.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,9 +10,6 @@
 #include <condition_variable>
 #include <thread>
 #include <unordered_map>
-
-#include <asymov/idl/envelopePubSubTypes.h>
-#include <spdlog/spdlog.h>
 
 #include "asymov/transport/publisher.h"
 #include "asymov/transport/subscriber.h"
@@ -23,7 +22,8 @@ std::string rpcCancelTopic(const std::string& server_id) { return "asymov/rpc/" 
 
 namespace {
 
-constexpr auto kPollPeriod = std::chrono::milliseconds(5);  // cancel-token check period while calls are pending
+constexpr auto kPollPeriod =
+    std::chrono::milliseconds(5);  // cancel-token check period while calls are pending
 constexpr auto kIdlePeriod = std::chrono::milliseconds(50);  // timer period while nothing is pending
 
 std::string defaultClientId() {
@@ -116,18 +116,22 @@ struct RpcClient::Impl {
     sample.server_id(options.server_id);
     sample.requests(std::move(requests));
     Status written;
+    // Counted before writing: the reply may arrive before write() returns.
+    requests_sent.fetch_add(ids.size());
+    batches_sent.fetch_add(1);
     {
       std::lock_guard lock(write_mutex);
       written = request_writer->write(sample);
     }
-    if (written.isOk()) {
-      requests_sent.fetch_add(ids.size());
-      batches_sent.fetch_add(1);
-    } else {
+    if (!written.isOk()) {
+      requests_sent.fetch_sub(ids.size());
+      batches_sent.fetch_sub(1);
       std::vector<std::pair<std::uint64_t, RpcReply>> done;
       for (auto id : ids) {
-        done.emplace_back(id, RpcReply{id, unavailable("cannot send to server '" + options.server_id + "': " +
-                                                       written.message()), {}});
+        done.emplace_back(id, RpcReply{id,
+                                       unavailable("cannot send to server '" + options.server_id +
+                                                   "': " + written.message()),
+                                       {}});
       }
       resolve(done);
     }
@@ -160,24 +164,27 @@ struct RpcClient::Impl {
       {
         std::lock_guard lock(mutex);
         if (!mismatch_logged) {
-          spdlog::error("rpc client '{}': refusing replies of server '{}': protocol version {}, this client speaks {}",
-                        options.client_id, replies.server_id(), replies.protocol_version(), options.protocol_version);
+          spdlog::error(
+              "rpc client '{}': refusing replies of server '{}': protocol version {}, this client speaks {}",
+              options.client_id, replies.server_id(), replies.protocol_version(), options.protocol_version);
         }
         mismatch_logged = true;
       }
       for (const auto& r : replies.replies()) {
-        done.emplace_back(r.correlation_id(),
-                          RpcReply{0,
-                                   Status(StatusCode::kFailedPrecondition,
-                                          "protocol version mismatch: server '" + replies.server_id() + "' speaks " +
-                                              std::to_string(replies.protocol_version()) + ", this client speaks " +
-                                              std::to_string(options.protocol_version),
-                                          replies.server_id()),
-                                   {}});
+        done.emplace_back(
+            r.correlation_id(),
+            RpcReply{0,
+                     Status(StatusCode::kFailedPrecondition,
+                            "protocol version mismatch: server '" + replies.server_id() + "' speaks " +
+                                std::to_string(replies.protocol_version()) + ", this client speaks " +
+                                std::to_string(options.protocol_version),
+                            replies.server_id()),
+                     {}});
       }
     } else {
       for (auto& r : replies.replies()) {
-        done.emplace_back(r.correlation_id(), RpcReply{0, statusFromWire(r.status()), std::move(r.payload())});
+        done.emplace_back(r.correlation_id(),
+                          RpcReply{0, statusFromWire(r.status()), std::move(r.payload())});
       }
     }
     resolve(done);
@@ -229,8 +236,10 @@ struct RpcClient::Impl {
           done.emplace_back(id, RpcReply{id, cancelled("call cancelled by the caller"), {}});
           tell_server.push_back(id);
         } else if (now >= call.deadline.at()) {
-          done.emplace_back(id, RpcReply{id, deadlineExceeded("no reply from server '" + options.server_id +
-                                                              "' before the deadline"), {}});
+          done.emplace_back(id, RpcReply{id,
+                                         deadlineExceeded("no reply from server '" + options.server_id +
+                                                          "' before the deadline"),
+                                         {}});
           tell_server.push_back(id);
         } else {
           next = std::min(next, call.deadline.at());
@@ -272,12 +281,12 @@ StatusOr<std::unique_ptr<RpcClient>> RpcClient::create(std::shared_ptr<Participa
   Impl* raw = impl.get();
   impl->participant = participant;
   impl->options = options;
-  auto writer = Publisher<envelope::RequestBatchPubSubType>::create(participant, rpcRequestTopic(options.server_id),
-                                                                    kRpcWriterProfile);
+  auto writer = Publisher<envelope::RequestBatchPubSubType>::create(
+      participant, rpcRequestTopic(options.server_id), kRpcWriterProfile);
   if (!writer.isOk()) return writer.status();
   impl->request_writer = std::move(*writer);
-  auto cancel = Publisher<envelope::CancelRequestPubSubType>::create(participant, rpcCancelTopic(options.server_id),
-                                                                     kRpcWriterProfile);
+  auto cancel = Publisher<envelope::CancelRequestPubSubType>::create(
+      participant, rpcCancelTopic(options.server_id), kRpcWriterProfile);
   if (!cancel.isOk()) return cancel.status();
   impl->cancel_writer = std::move(*cancel);
 
@@ -309,7 +318,8 @@ RpcClient::~RpcClient() {
 Status RpcClient::waitForServer(const Deadline& deadline) {
   while (!serverAvailable()) {
     if (deadline.expired()) {
-      return unavailable("server '" + impl_->options.server_id + "' not found before the deadline (requests " +
+      return unavailable("server '" + impl_->options.server_id +
+                         "' not found before the deadline (requests " +
                          std::to_string(impl_->request_writer->matchedCount()) + " matched, replies " +
                          std::to_string(impl_->reply_reader->matchedCount()) + " matched)");
     }
@@ -337,13 +347,15 @@ std::future<RpcReply> RpcClient::call(std::string_view method, Bytes payload, De
     }
     if (deadline.expired()) {
       promise.set_value(RpcReply{id,
-                                 deadline.cancelled() ? cancelled("call cancelled before it was sent")
-                                                      : deadlineExceeded("deadline passed before the call was sent"),
+                                 deadline.cancelled()
+                                     ? cancelled("call cancelled before it was sent")
+                                     : deadlineExceeded("deadline passed before the call was sent"),
                                  {}});
       return future;
     }
     if (!impl_->availableLocked()) {
-      promise.set_value(RpcReply{id, unavailable("server '" + impl_->options.server_id + "' is not available"), {}});
+      promise.set_value(
+          RpcReply{id, unavailable("server '" + impl_->options.server_id + "' is not available"), {}});
       return future;
     }
     envelope::Request request;

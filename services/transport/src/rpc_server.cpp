@@ -1,6 +1,8 @@
 // RpcServer: dispatches request batches to handlers on a thread pool and coalesces their replies.
 #include "asymov/transport/rpc_server.h"
 
+#include <asymov/idl/envelopePubSubTypes.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,9 +10,6 @@
 #include <map>
 #include <set>
 #include <shared_mutex>
-
-#include <asymov/idl/envelopePubSubTypes.h>
-#include <spdlog/spdlog.h>
 
 #include "asymov/transport/presence.h"
 #include "asymov/transport/publisher.h"
@@ -73,7 +72,8 @@ struct RpcServer::Impl {
         batch.server_id(options.server_id);
         batch.replies(std::move(replies));
         if (Status s = reply_writer->write(batch); !s.isOk()) {
-          spdlog::error("rpc server '{}': cannot reply to client '{}': {}", options.server_id, client, s.message());
+          spdlog::error("rpc server '{}': cannot reply to client '{}': {}", options.server_id, client,
+                        s.message());
         }
       }
     }
@@ -106,8 +106,8 @@ struct RpcServer::Impl {
         if (auto it = handlers.find(request.method()); it != handlers.end()) handler = it->second;
       }
       if (!handler) {
-        status = Status(StatusCode::kUnimplemented,
-                        "no handler for method '" + request.method() + "' on server '" + options.server_id + "'");
+        status = Status(StatusCode::kUnimplemented, "no handler for method '" + request.method() +
+                                                        "' on server '" + options.server_id + "'");
       } else {
         try {
           auto result = handler(context, request.payload());
@@ -138,15 +138,18 @@ struct RpcServer::Impl {
       {
         std::lock_guard lock(refused_mutex);
         if (refused_clients.insert(batch.client_id()).second) {
-          spdlog::error("rpc server '{}': refusing requests of client '{}': protocol version {}, this server speaks {}",
-                        options.server_id, batch.client_id(), batch.protocol_version(), options.protocol_version);
+          spdlog::error(
+              "rpc server '{}': refusing requests of client '{}': protocol version {}, this server speaks {}",
+              options.server_id, batch.client_id(), batch.protocol_version(), options.protocol_version);
         }
       }
       Status status(StatusCode::kFailedPrecondition,
                     "protocol version mismatch: client speaks " + std::to_string(batch.protocol_version()) +
-                        ", server '" + options.server_id + "' speaks " + std::to_string(options.protocol_version),
+                        ", server '" + options.server_id + "' speaks " +
+                        std::to_string(options.protocol_version),
                     options.server_id);
-      for (const auto& r : batch.requests()) enqueueReply(batch.client_id(), makeReply(r.correlation_id(), status));
+      for (const auto& r : batch.requests())
+        enqueueReply(batch.client_id(), makeReply(r.correlation_id(), status));
       return;
     }
     auto client = std::make_shared<std::string>(batch.client_id());
@@ -196,8 +199,8 @@ StatusOr<std::unique_ptr<RpcServer>> RpcServer::create(std::shared_ptr<Participa
   impl->participant = participant;
   impl->options = options;
   impl->pool = std::make_unique<internal::ThreadPool>(options.worker_threads);
-  auto writer = Publisher<envelope::ReplyBatchPubSubType>::create(participant, rpcReplyTopic(options.server_id),
-                                                                  kRpcWriterProfile);
+  auto writer = Publisher<envelope::ReplyBatchPubSubType>::create(
+      participant, rpcReplyTopic(options.server_id), kRpcWriterProfile);
   if (!writer.isOk()) return writer.status();
   impl->reply_writer = std::move(*writer);
 
@@ -222,7 +225,8 @@ StatusOr<std::unique_ptr<RpcServer>> RpcServer::create(std::shared_ptr<Participa
   if (!options.role.empty()) {
     char host[64] = {};
     ::gethostname(host, sizeof(host) - 1);
-    WorkerInfo info{options.server_id, options.role, options.capacity, options.protocol_version, host, ::getpid()};
+    WorkerInfo info{options.server_id,        options.role, options.capacity,
+                    options.protocol_version, host,         ::getpid()};
     auto announcer = PresenceAnnouncer::create(participant, info);
     if (!announcer.isOk()) return announcer.status();
     impl->announcer = std::move(*announcer);

@@ -1,10 +1,10 @@
 // Conversions between asymov::Status / Deadline and their wire forms.
 #include "asymov/transport/rpc_types.h"
 
+#include <asymov/idl/common.h>
+
 #include <chrono>
 #include <limits>
-
-#include <asymov/idl/common.h>
 
 namespace asymov::transport {
 
@@ -14,7 +14,8 @@ std::int64_t deadlineToWireNs(const Deadline& deadline) {
   if (deadline.at() == Clock::time_point::max()) return 0;
   auto left = deadline.at() - Clock::now();
   auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch()).count();
+                    std::chrono::system_clock::now().time_since_epoch())
+                    .count();
   auto wire = now_ns + std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
   return wire <= 0 ? 1 : wire;  // a deadline in the past stays a (passed) deadline, never "none"
 }
@@ -22,7 +23,8 @@ std::int64_t deadlineToWireNs(const Deadline& deadline) {
 Deadline deadlineFromWireNs(std::int64_t deadline_ns, CancelToken token) {
   if (deadline_ns == 0) return Deadline(Clock::time_point::max(), std::move(token));
   auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch()).count();
+                    std::chrono::system_clock::now().time_since_epoch())
+                    .count();
   auto left = std::chrono::nanoseconds(deadline_ns - now_ns);
   return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(left), std::move(token));
 }

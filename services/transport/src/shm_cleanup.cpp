@@ -40,7 +40,8 @@ ShmCleanReport cleanStaleSharedMemory(const std::string& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     std::string name = entry.path().filename().string();
     if (std::regex_match(name, kSegmentLock)) segment_locks.push_back(entry.path());
-    if (std::regex_match(name, kPortLock)) ports.insert(entry.path().string().substr(0, entry.path().string().size() - 3));
+    if (std::regex_match(name, kPortLock))
+      ports.insert(entry.path().string().substr(0, entry.path().string().size() - 3));
   }
   for (const auto& lock : segment_locks) {
     if (isLocked(lock)) {

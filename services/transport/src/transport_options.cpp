@@ -1,10 +1,9 @@
 // Parsing and resolution of TransportOptions from flags and environment variables.
 #include "asymov/transport/transport_options.h"
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdlib>
-
-#include <CLI/CLI.hpp>
 
 namespace asymov::transport {
 namespace {
@@ -22,7 +21,8 @@ bool isIpv4(std::string_view ip) {
   std::size_t start = 0;
   while (true) {
     std::size_t dot = ip.find('.', start);
-    std::string_view part = ip.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start);
+    std::string_view part =
+        ip.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start);
     std::uint64_t value = 0;
     if (part.size() > 3 || !parseUnsigned(part, value) || value > 255) return false;
     ++parts;
@@ -50,10 +50,14 @@ StatusOr<TransportMode> parseTransportMode(std::string_view text) {
 
 std::string_view transportModeName(TransportMode mode) {
   switch (mode) {
-    case TransportMode::kShmUdp: return "shm+udp";
-    case TransportMode::kUdpOnly: return "udp-only";
-    case TransportMode::kShmOnly: return "shm-only";
-    case TransportMode::kDiscoveryClient: return "discovery-client";
+    case TransportMode::kShmUdp:
+      return "shm+udp";
+    case TransportMode::kUdpOnly:
+      return "udp-only";
+    case TransportMode::kShmOnly:
+      return "shm-only";
+    case TransportMode::kDiscoveryClient:
+      return "discovery-client";
   }
   return "?";
 }
@@ -72,7 +76,8 @@ StatusOr<ServerAddress> parseServerAddress(std::string_view text) {
   ServerAddress address;
   std::size_t colon = text.rfind(':');
   std::string_view ip = colon == std::string_view::npos ? text : text.substr(0, colon);
-  if (!isIpv4(ip)) return invalidArgument("'" + std::string(ip) + "' is not an IPv4 address (expected IP:PORT)");
+  if (!isIpv4(ip))
+    return invalidArgument("'" + std::string(ip) + "' is not an IPv4 address (expected IP:PORT)");
   address.ip = std::string(ip);
   address.port = kDefaultDiscoveryPort;
   if (colon != std::string_view::npos) {
@@ -135,7 +140,8 @@ StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& fl
     auto parsed = parseServerAddress(server->first);
     if (!parsed.isOk()) return fromSource(parsed.status(), server->second, server->first);
     if (mode_given && options.mode != TransportMode::kDiscoveryClient) {
-      return invalidArgument(server->second + "='" + server->first + "' needs transport discovery-client, not " +
+      return invalidArgument(server->second + "='" + server->first +
+                             "' needs transport discovery-client, not " +
                              std::string(transportModeName(options.mode)));
     }
     options.mode = TransportMode::kDiscoveryClient;

@@ -1,15 +1,15 @@
 // In-process tests of ParticipantFactory (profile loading rules) and the typed Publisher/Subscriber.
 // Profile loading is once per process, so the cases that depend on it run in death-test children.
+#include "asymov/transport/participant.h"
+
+#include <asymov/idl/presencePubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include <asymov/idl/presencePubSubTypes.h>
-#include <gtest/gtest.h>
-
-#include "asymov/transport/participant.h"
 #include "asymov/transport/publisher.h"
 #include "asymov/transport/subscriber.h"
 
@@ -101,7 +101,8 @@ TEST(PublisherSubscriber, DeliversTypedSamplesAndSurvivesThrowingCallbacks) {
     if (a.worker_id() == "w1") throw std::runtime_error("callback failure must not escape");
   };
   const std::string topic = "asymov/test/pubsub/" + std::to_string(::getpid());
-  auto reader = Subscriber<presence::WorkerAnnouncementPubSubType>::create(*p, topic, kRpcReaderProfile, callbacks);
+  auto reader =
+      Subscriber<presence::WorkerAnnouncementPubSubType>::create(*p, topic, kRpcReaderProfile, callbacks);
   ASSERT_TRUE(reader.isOk()) << reader.status().toString();
   auto writer = Publisher<presence::WorkerAnnouncementPubSubType>::create(*p, topic, kRpcWriterProfile);
   ASSERT_TRUE(writer.isOk()) << writer.status().toString();

@@ -3,13 +3,12 @@
 #include "asymov/transport/shm_cleanup.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 namespace asymov::transport {
 namespace {

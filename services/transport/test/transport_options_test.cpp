@@ -1,11 +1,11 @@
 // Unit tests of transport option parsing: modes, domain ids, server addresses, flags vs environment.
 #include "asymov/transport/transport_options.h"
 
-#include <map>
-
-#include <CLI/CLI.hpp>
 #include <asymov/idl/common.h>
 #include <gtest/gtest.h>
+
+#include <CLI/CLI.hpp>
+#include <map>
 
 #include "asymov/transport/participant.h"
 #include "asymov/transport/rpc_types.h"
@@ -68,7 +68,8 @@ TEST(TransportOptions, DefaultsWithoutFlagsOrEnvironment) {
 }
 
 TEST(TransportOptions, EnvironmentIsUsedAndFlagsWin) {
-  auto env = fakeEnv({{"ASYMOV_DOMAIN_ID", "17"}, {"ASYMOV_TRANSPORT", "udp-only"}, {"ASYMOV_PROFILES", "/p"}});
+  auto env =
+      fakeEnv({{"ASYMOV_DOMAIN_ID", "17"}, {"ASYMOV_TRANSPORT", "udp-only"}, {"ASYMOV_PROFILES", "/p"}});
   auto from_env = resolveTransportOptions({}, env);
   ASSERT_TRUE(from_env.isOk());
   EXPECT_EQ(from_env->domain_id, 17u);

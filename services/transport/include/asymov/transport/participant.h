@@ -3,17 +3,16 @@
 // picked up, FASTRTPS_DEFAULT_PROFILES_FILE and ROS_DISCOVERY_SERVER are still honoured).
 #pragma once
 
-#include <map>
-#include <memory>
-#include <mutex>
-#include <string>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
 
 #include "asymov/core/status.h"
 #include "asymov/transport/transport_options.h"

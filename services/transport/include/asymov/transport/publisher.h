@@ -4,14 +4,13 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
@@ -35,10 +34,11 @@ class Publisher {
       return failedPrecondition("data_writer profile '" + profile + "' not found in the loaded XML profiles");
     }
     std::unique_ptr<Publisher> self(new Publisher(std::move(participant)));
-    self->writer_ = self->participant_->publisher()->create_datawriter(*topic, qos, &self->listener_,
-                                                                       fdds::StatusMask::publication_matched());
+    self->writer_ = self->participant_->publisher()->create_datawriter(
+        *topic, qos, &self->listener_, fdds::StatusMask::publication_matched());
     if (self->writer_ == nullptr) {
-      return internalError("cannot create a writer on topic '" + topic_name + "' with profile '" + profile + "'");
+      return internalError("cannot create a writer on topic '" + topic_name + "' with profile '" + profile +
+                           "'");
     }
     return self;
   }
@@ -54,7 +54,8 @@ class Publisher {
 
   // Writes one sample (blocks up to the profile's max_blocking_time when the history is full).
   Status write(const Data& sample) {
-    if (!writer_->write(const_cast<Data*>(&sample))) return unavailable("DDS write failed (history full or closed)");
+    if (!writer_->write(const_cast<Data*>(&sample)))
+      return unavailable("DDS write failed (history full or closed)");
     return Status::ok();
   }
   // Unregisters and disposes the instance of a keyed sample (readers see NOT_ALIVE_DISPOSED).

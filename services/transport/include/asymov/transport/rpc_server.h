@@ -16,10 +16,10 @@
 namespace asymov::transport {
 
 struct RpcServerOptions {
-  std::string server_id;       // worker id clients address (required)
+  std::string server_id;  // worker id clients address (required)
   std::size_t worker_threads = 2;
-  std::string role;            // non-empty: announce presence with this role
-  std::uint32_t capacity = 0;  // announced capacity; 0 = worker_threads
+  std::string role;                    // non-empty: announce presence with this role
+  std::uint32_t capacity = 0;          // announced capacity; 0 = worker_threads
   std::uint32_t protocol_version = 0;  // 0 = protocolVersion(); other values only for tests
 };
 

@@ -3,21 +3,21 @@
 // propagated into Fast DDS. Optional content filter (DDS-SQL) and match/liveliness callbacks.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <exception>
-#include <functional>
-#include <memory>
-#include <optional>
-#include <mutex>
-#include <string>
-#include <vector>
-
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <spdlog/spdlog.h>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
@@ -43,17 +43,17 @@ class Subscriber {
     std::function<void(const fdds::LivelinessChangedStatus&)> on_liveliness;
   };
 
-  static StatusOr<std::unique_ptr<Subscriber>> create(std::shared_ptr<Participant> participant,
-                                                      const std::string& topic_name, const std::string& profile,
-                                                      Callbacks callbacks,
-                                                      const std::optional<TopicFilter>& filter = std::nullopt) {
+  static StatusOr<std::unique_ptr<Subscriber>> create(
+      std::shared_ptr<Participant> participant, const std::string& topic_name, const std::string& profile,
+      Callbacks callbacks, const std::optional<TopicFilter>& filter = std::nullopt) {
     auto topic = participant->topic<PubSubT>(topic_name);
     if (!topic.isOk()) return topic.status();
     fdds::TopicDescription* description = *topic;
     if (filter) {
-      auto filtered = participant->filteredTopic(topic_name + "#" + filter->expression + "#" +
-                                                     (filter->parameters.empty() ? "" : filter->parameters[0]),
-                                                 *topic, filter->expression, filter->parameters);
+      auto filtered =
+          participant->filteredTopic(topic_name + "#" + filter->expression + "#" +
+                                         (filter->parameters.empty() ? "" : filter->parameters[0]),
+                                     *topic, filter->expression, filter->parameters);
       if (!filtered.isOk()) return filtered.status();
       description = *filtered;
     }
@@ -62,11 +62,13 @@ class Subscriber {
       return failedPrecondition("data_reader profile '" + profile + "' not found in the loaded XML profiles");
     }
     std::unique_ptr<Subscriber> self(new Subscriber(std::move(participant), std::move(callbacks)));
-    auto mask = fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
-                                                   << fdds::StatusMask::liveliness_changed();
-    self->reader_ = self->participant_->subscriber()->create_datareader(description, qos, &self->listener_, mask);
+    auto mask = fdds::StatusMask::data_available()
+                << fdds::StatusMask::subscription_matched() << fdds::StatusMask::liveliness_changed();
+    self->reader_ =
+        self->participant_->subscriber()->create_datareader(description, qos, &self->listener_, mask);
     if (self->reader_ == nullptr) {
-      return internalError("cannot create a reader on topic '" + topic_name + "' with profile '" + profile + "'");
+      return internalError("cannot create a reader on topic '" + topic_name + "' with profile '" + profile +
+                           "'");
     }
     return self;
   }
@@ -119,10 +121,14 @@ class Subscriber {
         matched = info.current_count;
       }
       changed.notify_all();
-      guarded([&] { if (callbacks.on_matched) callbacks.on_matched(info); });
+      guarded([&] {
+        if (callbacks.on_matched) callbacks.on_matched(info);
+      });
     }
     void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
-      guarded([&] { if (callbacks.on_liveliness) callbacks.on_liveliness(status); });
+      guarded([&] {
+        if (callbacks.on_liveliness) callbacks.on_liveliness(status);
+      });
     }
     template <typename F>
     void guarded(F&& f) {

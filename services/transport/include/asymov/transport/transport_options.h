@@ -63,7 +63,8 @@ using EnvLookup = std::function<const char*(const char*)>;
 
 // Merges flags > environment (looked up through `env`, default std::getenv) > defaults and validates.
 // Errors name the flag or variable and what is wrong with it.
-StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& flags, const EnvLookup& env = {});
+StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& flags,
+                                                   const EnvLookup& env = {});
 
 // Directory the profiles are read from for these options.
 std::string profilesDirectory(const TransportOptions& options);
