@@ -10,6 +10,7 @@ add_library(asymov_geometry
   src/collision_world.cpp
   src/fcl_collision_world.cpp
   src/urdf_robot.cpp
+  src/octomap_builder.cpp
 )
 add_library(asymov::geometry ALIAS asymov_geometry)
 target_include_directories(asymov_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -35,6 +36,11 @@ if(urdfdom_FOUND)
 else()
   message(STATUS "asymov geometry: urdfdom not found, URDF robots are not available")
 endif()
+
+# asymov-scene-octomap: writes the OctoMap of a scene's obstacles (for benchmark B7).
+add_executable(asymov_scene_octomap tools/scene_octomap_main.cpp)
+set_target_properties(asymov_scene_octomap PROPERTIES OUTPUT_NAME asymov-scene-octomap)
+target_link_libraries(asymov_scene_octomap PRIVATE asymov::geometry asymov::warnings CLI11::CLI11)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(geometry_test

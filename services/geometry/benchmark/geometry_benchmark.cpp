@@ -9,6 +9,7 @@
 
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/fcl_shapes.h"
+#include "asymov/geometry/octomap_builder.h"
 #include "asymov/geometry/scene_loader.h"
 
 namespace asymov::geometry {
@@ -87,6 +88,69 @@ void BM_RawFcl_F1(benchmark::State& state) {
 }
 BENCHMARK(BM_RawFcl_F1);
 
+// Raw FCL with the same broadphase as CollisionWorld: a DynamicAABBTree manager of the static shapes
+// and one CollisionObject per F1 shape (what CollisionWorld wraps, minus bounds check and bookkeeping).
+bool rawCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* hit = static_cast<bool*>(data);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  if (fcl::collide(o1, o2, request, result) > 0) *hit = true;
+  return *hit;
+}
+
+void BM_RawFclManager_F1(benchmark::State& state) {
+  auto& f = fixture();
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> statics;
+  std::vector<fcl::CollisionObjectd*> pointers;
+  for (const auto& [geometry, tf] : f.statics) {
+    statics.push_back(std::make_unique<fcl::CollisionObjectd>(geometry, tf));
+    pointers.push_back(statics.back().get());
+  }
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  manager.registerObjects(pointers);
+  manager.setup();
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> robot;
+  for (const auto& part : f.robot) robot.push_back(std::make_unique<fcl::CollisionObjectd>(part.first));
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) {
+    const fcl::Transform3d base = poseTransform(f.poses[i++ % f.poses.size()]);
+    bool hit = false;
+    for (std::size_t k = 0; k < robot.size() && !hit; ++k) {
+      robot[k]->setTransform(base * f.robot[k].second);
+      robot[k]->computeAABB();
+      manager.collide(robot[k].get(), &hit, rawCallback);
+    }
+    valid += !hit;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["valid_fraction"] =
+      benchmark::Counter(static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
+}
+BENCHMARK(BM_RawFclManager_F1);
+
+// B7-style: the same B1 obstacles as one 5 cm OctoMap (built in memory, written to a temp file).
+void BM_CollisionWorld_F1OctoMap(benchmark::State& state) {
+  auto& f = fixture();
+  static std::shared_ptr<const CollisionWorld> world = [&] {
+    auto tree = buildOctoMap(f.scene);
+    const std::string file = "/tmp/asymov_geometry_benchmark_b7.bt";
+    if (!tree.isOk() || !writeOctoMap(**tree, file).isOk()) std::exit(1);
+    Scene mapped = f.scene;
+    Shape map;
+    map.kind = Shape::Kind::kOcTree;
+    map.file = file;
+    mapped.obstacles = {{"environment", {map}, ""}};
+    auto created = CollisionWorld::create(mapped);
+    std::remove(file.c_str());
+    return *created;
+  }();
+  const BodyId f1 = world->robotBody("f1");
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(world->isStaticValid(f1, f.poses[i++ % f.poses.size()]));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CollisionWorld_F1OctoMap);
+
 void BM_CollisionWorld_F1CarryingFb(benchmark::State& state) {
   auto& f = fixture();
   const BodyId body = f.world->composedBody("f1", "fb");
@@ -148,10 +212,15 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   asymov::geometry::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double ours = reporter.time("BM_CollisionWorld_F1"), raw = reporter.time("BM_RawFcl_F1");
+  const double ours = reporter.time("BM_CollisionWorld_F1"), raw = reporter.time("BM_RawFcl_F1"),
+               raw_manager = reporter.time("BM_RawFclManager_F1");
   if (ours > 0 && raw > 0) {
-    std::printf("\nF1 in B1: CollisionWorld %.0f checks/s, raw FCL loop %.0f checks/s, cost ratio %.2f (goal <= 1.3)\n",
-                1e9 / ours, 1e9 / raw, ours / raw);
+    std::printf("\nF1 in B1 (CPU time): CollisionWorld %.0f checks/s, raw FCL pair loop %.0f checks/s, cost ratio %.2f "
+                "(goal <= 1.3)\n", 1e9 / ours, 1e9 / raw, ours / raw);
+  }
+  if (ours > 0 && raw_manager > 0) {
+    std::printf("F1 in B1 (CPU time): raw FCL broadphase manager %.0f checks/s, CollisionWorld / raw manager cost ratio %.2f\n",
+                1e9 / raw_manager, ours / raw_manager);
   }
   benchmark::Shutdown();
   return 0;

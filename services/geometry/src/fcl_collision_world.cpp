@@ -14,6 +14,8 @@ namespace {
 
 std::atomic<std::uint64_t> next_world_uid{1};
 
+bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
 struct CollideData {
   bool collided = false;
   std::uint64_t checks = 0;
@@ -171,7 +173,7 @@ FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, 
 }
 
 bool FclCollisionWorld::insideBounds(BodyId body, const Pose2& pose) const {
-  if (!validId(body)) return false;
+  if (!validId(body) || !finite(pose)) return false;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   for (const auto& sg : geometries_[static_cast<std::size_t>(body)].shapes) {
     const WorldBox b = worldBox(sg, c, s, pose);
@@ -211,12 +213,13 @@ bool FclCollisionWorld::isStaticValid(BodyId body, const Pose2& pose) const {
 
 std::vector<std::string> FclCollisionWorld::staticCollisions(BodyId body, const Pose2& pose) const {
   std::vector<std::string> names;
-  if (validId(body)) staticQuery(body, pose, &names);
+  if (validId(body) && finite(pose)) staticQuery(body, pose, &names);
   return names;
 }
 
 bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb, bool allow_grasp_overlap) const {
   if (!validId(a) || !validId(b)) return false;
+  if (!finite(pa) || !finite(pb)) return true;  // never call a non-finite pose free
   const auto& ga = geometries_[static_cast<std::size_t>(a)];
   const auto& gb = geometries_[static_cast<std::size_t>(b)];
   if (std::hypot(pa.x - pb.x, pa.y - pb.y) > ga.radius + gb.radius) return false;
@@ -257,6 +260,7 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
 
 double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const {
   if (!validId(body) || static_objects_.empty()) return std::numeric_limits<double>::max();
+  if (!finite(pose)) return 0.0;
   auto& objects = scratch().objects[static_cast<std::size_t>(body)];
   const auto& shapes = geometries_[static_cast<std::size_t>(body)].shapes;
   const fcl::Transform3d base = poseTransform(pose);
@@ -273,6 +277,7 @@ double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const 
 
 double FclCollisionWorld::bodyDistance(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb) const {
   if (!validId(a) || !validId(b)) return std::numeric_limits<double>::max();
+  if (!finite(pa) || !finite(pb)) return 0.0;
   const fcl::Transform3d ta = poseTransform(pa), tb = poseTransform(pb);
   double best = std::numeric_limits<double>::max();
   std::uint64_t checks = 0;

@@ -349,6 +349,8 @@ class SceneParser {
     bool ok = declareName(node["name"], *name, "robot");
     RobotModel robot;
     robot.name = *name;
+    // Errors in the settings below are reported but do not remove the robot from the geometric
+    // checks (only its name, initial pose and shapes matter there), so they cause no follow-up errors.
     if (const YAML::Node n = node["steering"]; n) {
       auto s = reader_.string(n, what + " steering");
       if (s == "holonomic") {
@@ -357,25 +359,20 @@ class SceneParser {
         robot.steering = Steering::kReedsShepp;
       } else {
         if (s) reader_.error(n, what + " steering must be 'holonomic' or 'reeds_shepp', got '" + *s + "'");
-        ok = false;
       }
     }
     if (const YAML::Node n = node["turning_radius"]; n) {
       auto r = reader_.positive(n, what + " turning_radius");
-      ok = ok && r;
       robot.turning_radius = r.value_or(0);
     } else if (robot.steering == Steering::kReedsShepp) {
       reader_.error(node, "missing field 'turning_radius' in " + what + " (needed by reeds_shepp steering)");
-      ok = false;
     }
     if (const YAML::Node n = node["max_speed"]; n) {
       auto v = reader_.positive(n, what + " max_speed");
-      ok = ok && v;
       robot.max_speed = v.value_or(1);
     }
     if (const YAML::Node n = node["max_yaw_rate"]; n) {
       auto v = reader_.positive(n, what + " max_yaw_rate");
-      ok = ok && v;
       robot.max_yaw_rate = v.value_or(1);
     }
     auto initial = reader_.pose(reader_.required(node, "initial", what), what + " initial");
@@ -404,6 +401,8 @@ class SceneParser {
     if (ok) {
       initial_marks_[robot.name] = node["initial"].Mark();
       scene_.robots.push_back(std::move(robot));
+    } else {
+      broken_.insert(robot.name);
     }
   }
 
@@ -420,14 +419,15 @@ class SceneParser {
     object.initial = initial.value_or(Pose2{});
     object.shapes = parseShapes(reader_.required(node, "shapes", what), what, ok);
     if (const YAML::Node n = node["placement_regions"]; n) {
-      auto regions = reader_.strings(n, what + " placement_regions");
-      ok = ok && regions;
+      auto regions = reader_.strings(n, what + " placement_regions");  // errors do not drop the object
       object.placement_regions = regions.value_or(std::vector<std::string>{});
       if (regions) placement_marks_[object.name] = n.Mark();
     }
     if (ok) {
       initial_marks_[object.name] = node["initial"].Mark();
       scene_.objects.push_back(std::move(object));
+    } else {
+      broken_.insert(object.name);
     }
   }
 
@@ -444,6 +444,7 @@ class SceneParser {
     Region region;
     region.name = *name;
     const bool by_interval = node["x"] || node["y"], by_centre = node["center"] || node["size"];
+    broken_regions_.insert(region.name);  // until it is complete
     if (by_interval == by_centre) {
       reader_.error(node, what + " needs either x and y intervals or center and size");
       return;
@@ -469,7 +470,10 @@ class SceneParser {
       region.ymin = (*c)[1] - (*s)[1] / 2;
       region.ymax = (*c)[1] + (*s)[1] / 2;
     }
-    if (ok) scene_.regions.push_back(region);
+    if (ok) {
+      broken_regions_.erase(region.name);
+      scene_.regions.push_back(region);
+    }
   }
 
   void parseGrasp(const YAML::Node& node) {
@@ -480,12 +484,13 @@ class SceneParser {
     auto pose = reader_.pose(reader_.required(node, "object_in_robot", what), what + " object_in_robot");
     bool ok = robot && object && pose;
     const RobotModel* robot_model = robot ? scene_.robot(*robot) : nullptr;
+    // Names of robots/objects that had errors of their own are known: no second error for them.
     if (robot && !robot_model) {
-      reader_.error(node["robot"], what + ": unknown robot '" + *robot + "'");
+      if (!broken_.contains(*robot)) reader_.error(node["robot"], what + ": unknown robot '" + *robot + "'");
       ok = false;
     }
     if (object && !scene_.object(*object)) {
-      reader_.error(node["object"], what + ": unknown object '" + *object + "'");
+      if (!broken_.contains(*object)) reader_.error(node["object"], what + ": unknown object '" + *object + "'");
       ok = false;
     }
     if (robot && object && scene_.grasp(*robot, *object)) {
@@ -539,7 +544,7 @@ class SceneParser {
   void checkPlacementRegions() {
     for (const auto& object : scene_.objects) {
       for (const auto& region : object.placement_regions) {
-        if (!scene_.region(region)) {
+        if (!scene_.region(region) && !broken_regions_.contains(region)) {
           reader_.error(placement_marks_[object.name], "object '" + object.name + "': unknown placement region '" + region + "'");
         }
       }
@@ -604,6 +609,7 @@ class SceneParser {
   bool bounds_ok_ = false;
   std::map<std::string, YAML::Mark> names_, initial_marks_, placement_marks_, grasp_marks_;
   std::set<std::string> region_names_;
+  std::set<std::string> broken_, broken_regions_;  // declared, but with errors (left out of the scene)
 };
 
 }  // namespace

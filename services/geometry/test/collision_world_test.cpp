@@ -2,6 +2,7 @@
 // composed bodies, grasp overlap, conditional obstacles, distances, hashes and thread safety.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 #include "asymov/geometry/collision_world.h"
@@ -235,6 +236,17 @@ TEST(CollisionWorld, CountsChecksAndRejectsUnknownIds) {
   EXPECT_TRUE(world->bodyShapes(-1).empty());
   EXPECT_FALSE(world->isStaticValid(99, {3, 1.5, 0}));
   EXPECT_FALSE(world->collide(99, {}, 0, {}));
+}
+
+TEST(CollisionWorld, NonFinitePosesAreNeverValid) {
+  auto world = make(corridor());
+  const BodyId robot = world->robotBody("r"), c = world->objectBody("c");
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(world->isStaticValid(robot, {nan, 1.5, 0}));
+  EXPECT_FALSE(world->isStaticValid(robot, {3, 1.5, inf}));
+  EXPECT_TRUE(world->collide(robot, {3, 1.5, 0}, c, {nan, 0, 0}));
+  EXPECT_DOUBLE_EQ(world->staticClearance(robot, {3, nan, 0}), 0.0);
+  EXPECT_TRUE(world->staticCollisions(robot, {nan, nan, nan}).empty());
 }
 
 TEST(CollisionWorld, CreateRejectsGraspsOfUnknownBodies) {

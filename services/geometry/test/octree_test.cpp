@@ -7,7 +7,10 @@
 
 #include <octomap/OcTree.h>
 
+#include <random>
+
 #include "asymov/geometry/collision_world.h"
+#include "asymov/geometry/octomap_builder.h"
 #include "asymov/geometry/scene_loader.h"
 #include "test_scenes.h"
 
@@ -117,6 +120,50 @@ TEST_F(OcTreeTest, CorruptOctomapIsReported) {
   ASSERT_GE(d.size(), 1u);
   EXPECT_EQ(d.items()[0].line, 4);
   EXPECT_NE(d.items()[0].message.find("cannot read OctoMap"), std::string::npos) << d.toString();
+}
+
+// B7's construction: B1's obstacles sampled into a 5 cm OctoMap must agree with the primitives for
+// F1: whatever collides with the primitives collides with the map (the voxels cover every surface),
+// and whatever is farther than one voxel diagonal from them is free in the map.
+TEST_F(OcTreeTest, OctoMapOfB1AgreesWithItsPrimitives) {
+  Diagnostics d;
+  auto b1 = loadScene(std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml", d);
+  ASSERT_TRUE(b1.isOk()) << d.toString();
+  auto tree = buildOctoMap(*b1);
+  ASSERT_TRUE(tree.isOk()) << tree.status().toString();
+  const std::string file = (dir_ / "b7.bt").string();
+  ASSERT_TRUE(writeOctoMap(**tree, file).isOk());
+  Scene mapped = *b1;
+  Shape map;
+  map.kind = Shape::Kind::kOcTree;
+  map.file = file;
+  mapped.obstacles = {{"environment", {map}, ""}};
+  auto exact = *CollisionWorld::create(*b1);
+  auto voxels_or = CollisionWorld::create(mapped);
+  ASSERT_TRUE(voxels_or.isOk()) << voxels_or.status().toString();
+  auto voxels = *voxels_or;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(0.5, 19.5), uy(0.5, 9.5), uyaw(-M_PI, M_PI);
+  int colliding = 0, free = 0;
+  for (const char* robot : {"f1", "f2"}) {
+    const BodyId e = exact->robotBody(robot), v = voxels->robotBody(robot);
+    for (int i = 0; i < 300; ++i) {
+      const Pose2 p{ux(rng), uy(rng), uyaw(rng)};
+      if (!exact->insideBounds(e, p)) continue;
+      if (!exact->isStaticValid(e, p)) {
+        ++colliding;
+        EXPECT_FALSE(voxels->isStaticValid(v, p)) << robot << " " << p.x << " " << p.y << " " << p.yaw;
+      } else if (exact->staticClearance(e, p) > 0.09) {
+        ++free;
+        EXPECT_TRUE(voxels->isStaticValid(v, p)) << robot << " " << p.x << " " << p.y << " " << p.yaw;
+      }
+    }
+  }
+  EXPECT_GT(colliding, 50);
+  EXPECT_GT(free, 50);
+  Scene with_mesh = *b1;
+  with_mesh.obstacles.push_back({"m", {map}, ""});
+  EXPECT_FALSE(buildOctoMap(with_mesh).isOk());
 }
 
 }  // namespace

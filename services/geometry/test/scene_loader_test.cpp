@@ -2,6 +2,9 @@
 // them collected at once.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include "asymov/geometry/scene_loader.h"
@@ -210,6 +213,21 @@ TEST(SceneLoader, ReportsAllErrorsAtOnce) {
   EXPECT_GE(r.diagnostics.size(), 4u);
 }
 
+// Regression: a robot with a bad setting was dropped, so every grasp naming it also reported
+// "unknown robot" and its start collisions went unchecked.
+TEST(SceneLoader, BadSettingCausesNoFollowUpErrors) {
+  std::string text = replaced(kBase, "steering: reeds_shepp", "steering: tank");
+  text = replaced(text, "initial: [8, 3, 0]", "initial: [1.2, 1.2, 0]");
+  auto r = load(text);
+  ASSERT_FALSE(r.scene.isOk());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 8, "steering must be")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' starts in collision with robot 'r1'")) << r.text();
+  EXPECT_EQ(r.diagnostics.size(), 2u) << r.text();
+  // A robot whose shapes are bad is left out of the checks, and grasps naming it stay quiet.
+  auto bad_shape = load(replaced(kBase, "box: [1.0, 0.6, 1.0]", "box: [1.0, 0.6, 0]"));
+  EXPECT_EQ(bad_shape.diagnostics.size(), 1u) << bad_shape.text();
+}
+
 TEST(SceneLoader, YamlSyntaxErrorHasALine) {
   auto r = load("bounds: {x: [0, 10], y: [0, 6]}\nrobots: [\n  {name: r1\n");
   ASSERT_FALSE(r.scene.isOk());
@@ -244,6 +262,48 @@ TEST(SceneLoader, AngleExpressions) {
   auto r = load(replaced(kBase, "initial: [1, 1, pi/2]", "initial: {x: 2, y: 3, yaw: -3*pi/4}"));
   ASSERT_TRUE(r.scene.isOk()) << r.text();
   EXPECT_NEAR(r.scene->robot("r1")->initial.yaw, -3 * M_PI / 4, 1e-12);
+}
+
+// Regression guard for "never a crash": deterministic mutations of the B1 scene (lines dropped,
+// values replaced by wrong types) either load or give diagnostics that all carry a line number.
+TEST(SceneLoader, MutatedScenesNeverThrowAndAlwaysNameALine) {
+  std::ifstream in(std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml");
+  ASSERT_TRUE(in.good());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::mt19937 rng(7);
+  const char* junk[] = {"-1", "[", "{}", "abc", "[1, 2]", "{x: 1}", "~", "1e999", "\"(x\"", "pi/0"};
+  int failed = 0;
+  for (int round = 0; round < 150; ++round) {
+    std::vector<std::string> mutated = lines;
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % mutated.size();
+      std::string& line = mutated[at];
+      switch (rng() % 3) {
+        case 0: mutated.erase(mutated.begin() + static_cast<long>(at)); break;
+        case 1: {  // replace the value after some ':' or ',' with junk
+          const std::size_t colon = line.find_first_of(":,", rng() % (line.size() + 1));
+          if (colon != std::string::npos) line = line.substr(0, colon + 1) + " " + junk[rng() % std::size(junk)];
+          break;
+        }
+        default: line.insert(rng() % (line.size() + 1), junk[rng() % std::size(junk)]);
+      }
+    }
+    std::string text;
+    for (const auto& l : mutated) text += l + "\n";
+    Diagnostics d;
+    StatusOr<Scene> scene = invalidArgument("not run");
+    ASSERT_NO_THROW(scene = loadSceneFromString(text, "mutated.yaml", d)) << text;
+    if (scene.isOk()) continue;
+    ++failed;
+    ASSERT_FALSE(d.empty()) << text;
+    for (const auto& item : d.items()) {
+      EXPECT_EQ(item.file, "mutated.yaml");
+      EXPECT_GT(item.line, 0) << item.toString() << "\n" << text;
+    }
+  }
+  EXPECT_GT(failed, 50);  // most mutations break the scene
 }
 
 }  // namespace
