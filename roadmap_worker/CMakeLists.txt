@@ -19,5 +19,6 @@ if(ASYMOV_BUILD_TESTS)
     ASYMOV_PROBLEMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../problems"
     ASYMOV_ROADMAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../services/roadmap/test/data"
     ASYMOV_ROADMAP_CLI="$<TARGET_FILE:asymov-roadmap>")
+  add_dependencies(roadmap_cli_test asymov-roadmap)  # RealBinaryRuns starts the binary
   gtest_discover_tests(roadmap_cli_test DISCOVERY_TIMEOUT 30)
 endif()

@@ -29,6 +29,7 @@ if(ASYMOV_BUILD_TESTS)
     test/query_test.cpp
     test/persistence_test.cpp
     test/path_processing_test.cpp
+    test/b1_roadmap_test.cpp
   )
   target_link_libraries(roadmap_test PRIVATE asymov::roadmap asymov::warnings GTest::gtest_main)
   target_compile_definitions(roadmap_test PRIVATE

@@ -170,15 +170,20 @@ bool Roadmap::staticEdgeValid(const Pose2& a, const Pose2& b) const {
   return true;
 }
 
-std::unordered_map<NodeId, double> Roadmap::boundedDistancesFrom(NodeId source, double bound) const {
+std::unordered_map<NodeId, double> Roadmap::boundedDistancesFrom(NodeId source, double bound,
+                                                                 const std::vector<NodeId>& stop_when_settled) const {
   using Item = std::pair<double, NodeId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   std::unordered_map<NodeId, double> dist{{source, 0.0}};
   open.emplace(0.0, source);
+  std::size_t pending = stop_when_settled.size();
   while (!open.empty()) {
     const auto [d, n] = open.top();
     open.pop();
     if (d > dist[n]) continue;
+    // Settled: stop once every node we care about is settled (their distances are final).
+    if (std::find(stop_when_settled.begin(), stop_when_settled.end(), n) != stop_when_settled.end() && --pending == 0)
+      break;
     for (const auto& [m, e] : adjacency_[static_cast<std::size_t>(n)]) {
       const double nd = d + edges_[static_cast<std::size_t>(e)].length;
       if (nd > bound) continue;
@@ -197,8 +202,12 @@ bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& ac
   // that cycle is useful when the graph joins a and b only by a path cycle_factor times longer (or
   // not at all). Nieuwenhuisen & Overmars 2004.
   double longest = 0.0;
-  for (const auto& [a, d_qa] : accepted) longest = std::max(longest, d_qa);
-  const auto dist = boundedDistancesFrom(b, settings_.cycle_factor * (longest + d_qb));
+  std::vector<NodeId> ends;
+  for (const auto& [a, d_qa] : accepted) {
+    longest = std::max(longest, d_qa);
+    ends.push_back(a);
+  }
+  const auto dist = boundedDistancesFrom(b, settings_.cycle_factor * (longest + d_qb), ends);
   for (const auto& [a, d_qa] : accepted) {
     if (d_qa + d_qb < settings_.min_cycle_length) continue;  // too small a loop to matter
     auto it = dist.find(a);

@@ -159,8 +159,10 @@ class Roadmap {
   bool staticEdgeValid(const Pose2& a, const Pose2& b) const;
   NodeId findRoot(NodeId id) const;
   void unite(NodeId a, NodeId b);
-  // Graph distances from source to every node within `bound` (Dijkstra).
-  std::unordered_map<NodeId, double> boundedDistancesFrom(NodeId source, double bound) const;
+  // Graph distances from source (Dijkstra) to the nodes within `bound`; stops early once all of
+  // `stop_when_settled` are settled. Only the distances of settled nodes and of those nodes are final.
+  std::unordered_map<NodeId, double> boundedDistancesFrom(NodeId source, double bound,
+                                                          const std::vector<NodeId>& stop_when_settled) const;
   // Would an edge (q, b) close a useful cycle with one of q's accepted edges (neighbour, length)?
   bool closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb) const;
   Pose2 sample();
