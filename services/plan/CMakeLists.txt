@@ -32,9 +32,10 @@ if(ASYMOV_BUILD_TESTS)
     test/plan_svg_test.cpp
     test/trajectory_test.cpp
     test/plan_validator_test.cpp
+    test/plan_file_shapes_test.cpp
   )
   target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main)
+  target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main octomap)
   target_compile_definitions(plan_test PRIVATE
     ASYMOV_PLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   gtest_discover_tests(plan_test)
@@ -45,4 +46,12 @@ if(ASYMOV_BUILD_TESTS)
     target_compile_definitions(plan_scene_test PRIVATE ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
     gtest_discover_tests(plan_scene_test)
   endif()
+endif()
+
+if(ASYMOV_BUILD_BENCHMARKS)
+  add_executable(plan_benchmark benchmark/plan_benchmark.cpp test/plan_fixture.cpp)
+  target_include_directories(plan_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(plan_benchmark PRIVATE asymov::plan asymov::warnings benchmark::benchmark)
+  target_compile_definitions(plan_benchmark PRIVATE
+    ASYMOV_PLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 endif()

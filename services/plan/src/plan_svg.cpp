@@ -286,10 +286,19 @@ class SvgWriter {
     } else {
       return;  // purely symbolic actions appear in the action list only
     }
-    out << "<g class=\"action-label\"><circle cx=\"" << num(v.px(at.x)) << "\" cy=\"" << num(v.py(at.y))
-        << "\" r=\"8\" fill=\"white\" stroke=\"" << actionColour(a) << "\"/><text x=\"" << num(v.px(at.x)) << "\" y=\""
-        << num(v.py(at.y) + 3.5) << "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\">" << i + 1
-        << "</text></g>\n";
+    // Nudge the label up until it does not cover an earlier one.
+    double lx = v.px(at.x), ly = v.py(at.y);
+    for (int tries = 0; tries < 20; ++tries) {
+      bool clear = true;
+      for (auto [px, py] : labels_)
+        if (std::hypot(px - lx, py - ly) < 17.0) clear = false;
+      if (clear) break;
+      ly -= 17.0;
+    }
+    labels_.emplace_back(lx, ly);
+    out << "<g class=\"action-label\"><circle cx=\"" << num(lx) << "\" cy=\"" << num(ly) << "\" r=\"8\" fill=\"white\" stroke=\""
+        << actionColour(a) << "\"/><text x=\"" << num(lx) << "\" y=\"" << num(ly + 3.5)
+        << "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\">" << i + 1 << "</text></g>\n";
   }
 
   const PlanFile& plan_;
@@ -298,6 +307,7 @@ class SvgWriter {
   std::vector<std::vector<internal::FclShape>> body_shapes_;
   std::map<std::string, std::string> robot_colour_;
   std::map<std::string, std::vector<internal::Rect>> octree_cells_;
+  std::vector<std::pair<double, double>> labels_;  // placed action labels (pixels)
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "asymov/core/diagnostics.h"
+#include "asymov/plan/plan_json.h"
 #include "asymov/plan/trajectory.h"
 #include "fact_timeline.h"
 #include "fcl_body.h"
@@ -501,6 +502,13 @@ class Checker {
 };
 
 }  // namespace
+
+StatusOr<ValidationReport> validatePlanFile(const std::string& path, const ValidationOptions& options,
+                                            Diagnostics& diagnostics) {
+  auto plan = readPlanJson(path, diagnostics);
+  if (!plan.isOk()) return plan.status();
+  return validatePlan(*plan, options);
+}
 
 bool symbolicChecksAvailable() {
 #ifdef ASYMOV_PLAN_HAVE_SYMBOLIC

@@ -1,5 +1,6 @@
 // Tests of the plan file reader and writer: round trip, schema errors with their JSON path.
 #include "asymov/plan/plan_json.h"
+#include "asymov/plan/plan_validator.h"
 
 #include <filesystem>
 #include <fstream>
@@ -110,6 +111,29 @@ TEST(PlanJsonTest, GraspWithoutRobotAndNonObjectRootAreErrors) {
   Diagnostics d2;
   EXPECT_FALSE(planFromJson(nlohmann::json::array(), "p.json", d2).isOk());
   EXPECT_NE(d2.toString().find("p.json: /: expected an object, got array"), std::string::npos) << d2.toString();
+}
+
+}  // namespace
+}  // namespace asymov::plan
+
+namespace asymov::plan {
+namespace {
+
+TEST(PlanJsonTest, ValidatePlanFileReadsAndChecks) {
+  const std::string path = tempFile("validate_me.json");
+  PlanFile plan = testing::makeRoomPlan();
+  plan.bodies[2].final_pose.x += 1;  // broken on purpose
+  ASSERT_TRUE(writePlanJson(plan, path).isOk());
+  ValidationOptions o;
+  o.check_symbolic = false;
+  Diagnostics diagnostics;
+  auto report = validatePlanFile(path, o, diagnostics);
+  ASSERT_TRUE(report.isOk()) << diagnostics.toString();
+  EXPECT_FALSE(report->valid);
+  EXPECT_NE(report->toString().find("final: fb ends at"), std::string::npos) << report->toString();
+  Diagnostics d2;
+  EXPECT_FALSE(validatePlanFile(tempFile("broken.json", "{"), o, d2).isOk());
+  EXPECT_EQ(d2.size(), 1u);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "asymov/core/diagnostics.h"
+#include "asymov/core/status.h"
 #include "asymov/plan/plan_file.h"
 
 namespace asymov::plan {
@@ -36,6 +38,11 @@ struct ValidationReport {
 };
 
 ValidationReport validatePlan(const PlanFile& plan, const ValidationOptions& options = {});
+
+// `asymov validate PLAN` in one call: reads the plan file (schema errors go to `diagnostics` and give
+// an error status, exit code kExitInputError) and validates it (report.valid false: kExitPlanInvalid).
+StatusOr<ValidationReport> validatePlanFile(const std::string& path, const ValidationOptions& options,
+                                            Diagnostics& diagnostics);
 
 // Was the library built with asymov::symbolic (symbolic checks and conditional obstacles available)?
 bool symbolicChecksAvailable();
