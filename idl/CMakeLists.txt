@@ -6,6 +6,7 @@ set(ASYMOV_IDL_FILES
   presence.idl
   envelope.idl
   task.idl
+  roadmap.idl
 )
 
 set(idl_out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/asymov/idl)

@@ -1,5 +1,5 @@
 # asymov-task: command-line front end of the symbolic engine (plan / validate / bench).
-# The DDS task worker (asymov-task-worker) is not built yet.
+# asymov-task-worker: the symbolic engine served over DDS (idl/task.idl; client in services/symbolic_rpc).
 add_executable(asymov-task
   src/task_main.cpp
   src/plan_command.cpp
@@ -10,7 +10,45 @@ target_compile_definitions(asymov-task PRIVATE
   ASYMOV_DEFAULT_IPC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc")
 target_link_libraries(asymov-task PRIVATE asymov::symbolic asymov::core CLI11::CLI11 asymov::warnings)
 
+add_executable(asymov-task-worker
+  src/worker_main.cpp
+  src/task_worker_app.cpp
+)
+target_include_directories(asymov-task-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov-task-worker PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
+                      asymov::core CLI11::CLI11 asymov::warnings)
+
 if(ASYMOV_BUILD_TESTS)
+  set(_ipc_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc)
+  # Multi-process: starts the real asymov-task-worker and talks to it with TaskServiceClient.
+  add_executable(task_worker_dds_test test/task_worker_dds_test.cpp)
+  target_include_directories(task_worker_dds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
+  target_link_libraries(task_worker_dds_test PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
+                        asymov::warnings GTest::gtest_main)
+  target_compile_definitions(task_worker_dds_test PRIVATE
+    TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>"
+    IPC_DIR="${_ipc_dir}" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
+    FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
+  add_dependencies(task_worker_dds_test asymov-task-worker)
+  gtest_discover_tests(task_worker_dds_test PROPERTIES TIMEOUT 120 LABELS "task_worker;multiprocess")
+
+  # Bad flags are input errors (exit 30) that name the flag.
+  add_test(NAME asymov_task_worker_bad_domain_flag
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task-worker> -DEXPECT=30
+                   "-DARGS=--domain|999" "-DMATCH=--domain" -P ${CMAKE_CURRENT_SOURCE_DIR}/test/expect_exit.cmake)
+  add_test(NAME asymov_task_worker_bad_threads_flag
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task-worker> -DEXPECT=30
+                   "-DARGS=--threads|0" "-DMATCH=--threads" -P ${CMAKE_CURRENT_SOURCE_DIR}/test/expect_exit.cmake)
+
+  # Evaluations/s over DDS vs in process (not a ctest: run build/bin/task_worker_dds_bench).
+  add_executable(task_worker_dds_bench test/task_worker_dds_bench.cpp)
+  target_include_directories(task_worker_dds_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
+  target_link_libraries(task_worker_dds_bench PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
+                        CLI11::CLI11 asymov::warnings)
+  target_compile_definitions(task_worker_dds_bench PRIVATE
+    TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>" IPC_DIR="${_ipc_dir}")
+  add_dependencies(task_worker_dds_bench asymov-task-worker)
+
   set(_ipc ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc)
   set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # CLI runs on small and medium IPC problems (the bench command covers all of them).
