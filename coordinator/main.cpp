@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "asymov/core/exit_codes.h"
+#include "bench_command.h"
 #include "planner_app.h"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-learning", po.no_learning, "ablation: learning actions off");
   plan->add_flag("--no-lazy", po.no_lazy, "ablation: least-commitment choice off (random element)");
   plan->add_flag("--no-blocker-hint", po.no_blocker_hint, "ablation: blocker-aware priorities off");
+  plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak, "ablation: roadmap-distance tie-break off");
   std::string plan_file;
   bool quiet = false;
   auto* validate = app.add_subcommand("validate", "validate PLAN.json independently");
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   init->add_option("--area", io.areas, "ROBOT:REGION — a specific position of the robot (repeatable)");
   init->add_option("-d,--domain", io.domain_out, "domain file to write");
   init->add_option("-p,--problem", io.problem_out, "problem file to write");
+  auto bench_commands = asymov::coordinator::addBenchCommands(app);  // bench, bench-gen, bench-octomap
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : asymov::kExitInputError;
   }
   try {
+    if (auto rc = bench_commands->dispatch()) return *rc;
     if (*plan) return asymov::coordinator::runPlan(po);
     if (*init) return asymov::coordinator::runInit(io);
     return asymov::coordinator::runValidate(plan_file, quiet);

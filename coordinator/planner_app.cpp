@@ -15,6 +15,7 @@
 #include "asymov/hybrid/hybrid_search.h"
 #include "asymov/hybrid/plan_builder.h"
 #include "asymov/hybrid/plan_shortening.h"
+#include "asymov/hybrid/team_schedule.h"
 #include "asymov/plan/plan.h"
 #include "asymov/symbolic/task.h"
 
@@ -53,6 +54,7 @@ int runPlan(const PlanCommandOptions& o) {
   ss.least_commitment = !o.no_lazy;
   ss.blocker_hint = !o.no_blocker_hint;
   ss.trace = o.trace;
+  ss.distance_tiebreak = !o.no_distance_tiebreak;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(stderr,
@@ -77,8 +79,23 @@ int runPlan(const PlanCommandOptions& o) {
   const int removed = hybrid::shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
   hybrid::PlanInputs inputs{absolute(o.scene), absolute(o.domain), absolute(o.problem), o.seed};
   plan::PlanFile plan = hybrid::buildPlan(model, outcome, inputs);
-  // Every plan written has passed the independent checker first.
-  auto report = plan::validatePlan(plan);
+  // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
+  // schedule is kept only if the independent validator accepts it (bodies moving together).
+  const double sequential = plan.makespan();
+  const auto schedule = hybrid::scheduleTeam(model, plan);
+  plan::PlanFile coordinated = plan;
+  hybrid::applySchedule(schedule, coordinated);
+  auto report = plan::validatePlan(coordinated);
+  if (report.valid) {
+    plan = std::move(coordinated);
+  } else {
+    std::cerr << "warning: the concurrent schedule did not validate, keeping the sequential one:\n"
+              << report.toString() << "\n";
+    // Every plan written has passed the independent checker first.
+    report = plan::validatePlan(plan);
+  }
+  plan.statistics["sequential_duration"] = sequential;
+  plan.statistics["makespan"] = plan.makespan();
   plan.statistics["validated"] = report.valid;
   plan.statistics["actions_found"] = found;
   plan.statistics["actions_removed_by_shortening"] = removed;
@@ -98,8 +115,8 @@ int runPlan(const PlanCommandOptions& o) {
     }
   }
   if (!o.quiet) {
-    std::cout << plan.ipc_plan << "; actions = " << plan.actions.size() << "\n; duration = " << plan.makespan()
-              << " s\n";
+    std::cout << plan.ipc_plan << "; actions = " << plan.actions.size() << "\n; makespan = " << plan.makespan()
+              << " s (sequential " << sequential << " s)\n";
     std::cout << "; plan written to " << o.output << (o.svg.empty() ? "" : ", picture to " + o.svg) << "\n";
   }
   if (o.json_stats) std::cout << plan.statistics.dump() << "\n";

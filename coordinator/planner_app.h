@@ -13,7 +13,7 @@ struct PlanCommandOptions {
   double time_limit = 60;
   bool quiet = false, json_stats = false;
   bool trace = false;
-  bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false;
+  bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false, no_distance_tiebreak = false;
   int initial_nodes = 150;
 };
 

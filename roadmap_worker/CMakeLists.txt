@@ -1,5 +1,5 @@
 # roadmap_worker/ — the asymov-roadmap CLI (build/extend/query a roadmap for a scene and robot, print
-# statistics, render SVG). The DDS roadmap worker process will live here too (not yet).
+# statistics, render SVG) and asymov-roadmap-worker (the roadmaps served over DDS, idl/roadmap.idl).
 if(NOT TARGET asymov::roadmap)
   message(WARNING "asymov-roadmap skipped: asymov::roadmap is not defined")
   return()
@@ -21,4 +21,29 @@ if(ASYMOV_BUILD_TESTS)
     ASYMOV_ROADMAP_CLI="$<TARGET_FILE:asymov-roadmap>")
   add_dependencies(roadmap_cli_test asymov-roadmap)  # RealBinaryRuns starts the binary
   gtest_discover_tests(roadmap_cli_test DISCOVERY_TIMEOUT 30)
+endif()
+
+# asymov-roadmap-worker: owns the roadmaps of a scene and serves them over DDS (role "roadmap").
+if(TARGET asymov::transport AND TARGET asymov::idl)
+  # The app class (handlers, registration) as a private library: the worker and its test use it.
+  add_library(asymov_roadmap_worker_app STATIC src/roadmap_worker_app.cpp)
+  target_include_directories(asymov_roadmap_worker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(asymov_roadmap_worker_app PUBLIC asymov::roadmap asymov::geometry asymov::transport
+                        asymov::idl asymov::core PRIVATE asymov::warnings)
+  add_executable(asymov-roadmap-worker src/worker_main.cpp)
+  target_link_libraries(asymov-roadmap-worker PRIVATE asymov_roadmap_worker_app CLI11::CLI11 asymov::warnings)
+
+  if(ASYMOV_BUILD_TESTS)
+    # Multi-process: starts the real asymov-roadmap-worker and compares it with the library.
+    add_executable(roadmap_worker_dds_test test/roadmap_worker_dds_test.cpp)
+    target_include_directories(roadmap_worker_dds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
+    target_link_libraries(roadmap_worker_dds_test PRIVATE asymov_roadmap_worker_app asymov::warnings
+                          GTest::gtest_main)
+    target_compile_definitions(roadmap_worker_dds_test PRIVATE
+      ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+    add_dependencies(roadmap_worker_dds_test asymov-roadmap-worker)
+    gtest_discover_tests(roadmap_worker_dds_test PROPERTIES TIMEOUT 120 LABELS "roadmap_worker;multiprocess")
+  endif()
+else()
+  message(WARNING "asymov-roadmap-worker skipped: asymov::transport or asymov::idl is not defined")
 endif()

@@ -10,6 +10,7 @@ add_library(asymov_hybrid
   src/plan_builder.cpp
   src/plan_shortening.cpp
   src/basic_problem.cpp
+  src/team_schedule.cpp
 )
 add_library(asymov::hybrid ALIAS asymov_hybrid)
 target_include_directories(asymov_hybrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -287,7 +287,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   });
   if (!least_commitment_ && candidates.size() > 1) {
     std::shuffle(candidates.begin(), candidates.end(), model_.rng());
-    candidates.resize(1);
+    candidates.erase(candidates.begin() + 1, candidates.end());
   }
   const bool had_candidates = !candidates.empty();
   while (!candidates.empty() && static_cast<int>(out.size()) < max_results && !deadline.expired()) {

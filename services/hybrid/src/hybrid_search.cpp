@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -30,6 +31,7 @@ struct Candidate {
   std::uint64_t order;  // generation order
   int node;             // parent hybrid state
   ActionId action;
+  double distance = 0;  // roadmap-distance estimate of a motion (tie-break, beyond the paper)
 };
 
 struct Failure {
@@ -89,6 +91,7 @@ class Search {
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
+  double motionDistance(int node_id, ActionId action) const;
   void reportProgress(bool force);
 
   WorldModel& model_;
@@ -169,8 +172,27 @@ void Search::generate(int node_id) {
     double h = evaluate(succ);
     if (h == symbolic::kInfinity) continue;
     ++stats_.generated;
-    frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a});
+    frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
+                         settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0});
   }
+}
+
+double Search::motionDistance(int node_id, ActionId action) const {
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion) return 0;
+  const auto& gs = nodes_[static_cast<std::size_t>(node_id)].geo.front();
+  auto from = gs.poses.find(m.body);
+  const PositionMeaning* to = model_.binding().position(m.to);
+  if (from == gs.poses.end() || to == nullptr) return 0;
+  std::optional<geometry::Pose2> goal;
+  if (to->kind == PositionKind::kGraspApproach) {
+    if (auto o = gs.poses.find(to->object); o != gs.poses.end()) goal = o->second;
+  } else if (to->kind == PositionKind::kInitial) {
+    goal = model_.initialPose(m.body);
+  } else if (!to->region.empty()) {
+    if (const auto* r = model_.scene().region(to->region)) goal = geometry::Pose2{(r->xmin + r->xmax) / 2, (r->ymin + r->ymax) / 2, 0};
+  }
+  return goal ? geometry::distance(from->second, *goal) : 0.0;
 }
 
 std::uint64_t Search::nogoodKey(int node_id, ActionId action, const GeometricState& gs) const {
@@ -392,9 +414,13 @@ SearchOutcome Search::run() {
     double best_p = symbolic::kInfinity;
     for (std::size_t i = 0; i < frontier_.size(); ++i) {
       const double p = priority(frontier_[i]);
-      if (best == frontier_.size() || p < best_p ||
-          (p == best_p && (frontier_[i].depth > frontier_[best].depth ||
-                           (frontier_[i].depth == frontier_[best].depth && frontier_[i].order > frontier_[best].order)))) {
+      // Ties: deeper first (hill climbing), then the shorter motion, then the newest.
+      auto better = [&](const Candidate& x, const Candidate& y) {
+        if (x.depth != y.depth) return x.depth > y.depth;
+        if (x.distance != y.distance) return x.distance < y.distance;
+        return x.order > y.order;
+      };
+      if (best == frontier_.size() || p < best_p || (p == best_p && better(frontier_[i], frontier_[best]))) {
         best = i;
         best_p = p;
       }

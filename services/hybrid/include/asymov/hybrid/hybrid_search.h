@@ -27,6 +27,7 @@ struct SearchSettings {
   bool learning = true;
   bool least_commitment = true;
   bool blocker_hint = true;          // beyond the paper: prefer moving what blocked a failed motion
+  bool distance_tiebreak = true;     // beyond the paper: break ties by the motion's distance estimate
   int max_geometric_states = 12;     // per hybrid state
   int backprop_depth = 12;           // how many earlier actions may be re-instantiated
   int backprop_budget = 60;          // validations per back-propagation

@@ -1,0 +1,126 @@
+// RoadmapWorkerApp: the roadmap worker process's core — one scene (CollisionWorld) and the roadmaps
+// of the robots (TI) and robot+object compositions (TA) learned on it, served over DDS by an
+// RpcServer (role "roadmap") with the methods of idl/roadmap.idl: load_scene, extend, path,
+// validate_path, status. The handlers are plain functions too (payload in, payload or status out).
+#pragma once
+
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+#include <fastcdr/exceptions/Exception.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <shared_mutex>
+#include <string>
+#include <tuple>
+
+#include "asymov/core/status.h"
+#include "asymov/geometry/collision_world.h"
+#include "asymov/geometry/scene.h"
+#include "asymov/roadmap/roadmap.h"
+#include "asymov/transport/participant.h"
+#include "asymov/transport/rpc_server.h"
+#include "asymov/transport/rpc_types.h"
+
+namespace asymov::roadmap_worker {
+
+// CDR (with encapsulation header) of one generated roadmap.idl type.
+template <typename T>
+transport::Bytes encodeMessage(const T& message) {
+  transport::Bytes out(T::getCdrSerializedSize(message) + 8);
+  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(out.data()), out.size());
+  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+  cdr.serialize_encapsulation();
+  message.serialize(cdr);
+  out.resize(cdr.getSerializedDataLength());
+  return out;
+}
+
+// Decodes `bytes` as a T: INVALID_ARGUMENT naming `what` when truncated or garbage,
+// FAILED_PRECONDITION when its protocol_version differs from this build's.
+template <typename T>
+StatusOr<T> decodeMessage(const transport::Bytes& bytes, const std::string& what) {
+  T message;
+  try {
+    eprosima::fastcdr::FastBuffer buffer(const_cast<char*>(reinterpret_cast<const char*>(bytes.data())),
+                                         bytes.size());
+    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+    cdr.read_encapsulation();
+    message.deserialize(cdr);
+  } catch (const eprosima::fastcdr::exception::Exception& e) {
+    return invalidArgument("malformed " + what + " payload (" + std::to_string(bytes.size()) + " bytes): " + e.what());
+  } catch (const std::exception& e) {
+    return invalidArgument("malformed " + what + " payload: " + e.what());
+  }
+  if (message.protocol_version() != transport::protocolVersion()) {
+    return failedPrecondition(what + ": protocol version " + std::to_string(message.protocol_version()) +
+                              ", this build speaks " + std::to_string(transport::protocolVersion()));
+  }
+  return message;
+}
+
+struct RoadmapWorkerOptions {
+  std::string worker_id = "roadmap-worker";
+  std::size_t threads = 2;
+};
+
+class RoadmapWorkerApp {
+ public:
+  // Without DDS (handlers called directly); participant == nullptr.
+  RoadmapWorkerApp() = default;
+  // Creates the RpcServer on `participant` and registers the handlers.
+  static StatusOr<std::unique_ptr<RoadmapWorkerApp>> create(std::shared_ptr<transport::Participant> participant,
+                                                            RoadmapWorkerOptions options);
+  RoadmapWorkerApp(const RoadmapWorkerApp&) = delete;
+  RoadmapWorkerApp& operator=(const RoadmapWorkerApp&) = delete;
+  ~RoadmapWorkerApp();
+
+  StatusOr<transport::Bytes> handleLoadScene(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleExtend(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handlePath(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleValidatePath(const transport::RequestContext& context,
+                                                const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleStatus(const transport::RequestContext& context, const transport::Bytes& payload);
+
+  std::size_t roadmapCount() const;
+
+ private:
+  // One learned roadmap; its mutex serialises extend/addNode against queries.
+  struct Entry {
+    std::unique_ptr<roadmap::Roadmap> roadmap;
+    std::mutex mutex;
+  };
+  // The scene and its roadmaps; replaced as a whole by load_scene.
+  struct World {
+    std::string file_name;
+    geometry::Scene scene;
+    std::shared_ptr<const geometry::CollisionWorld> collision;
+    std::mutex roadmaps_mutex;
+    std::map<geometry::BodyId, std::shared_ptr<Entry>> roadmaps;
+  };
+
+  std::shared_ptr<World> currentWorld() const;
+  // The roadmap of robot[+object] (created with `seed` when `create`); NOT_FOUND / INVALID_ARGUMENT
+  // for unknown names, FAILED_PRECONDITION when there is no scene or (create == false) no roadmap.
+  StatusOr<std::shared_ptr<Entry>> roadmapFor(World& world, const std::string& robot, const std::string& object,
+                                               bool reversed, std::uint64_t seed, bool create);
+
+  mutable std::mutex world_mutex_;
+  std::shared_ptr<World> world_;
+  std::unique_ptr<transport::RpcServer> server_;
+};
+
+// The body of `world` named `name` (as CollisionWorld::bodyName gives it); kNoBody if none.
+geometry::BodyId findBody(const geometry::CollisionWorld& world, const std::string& name);
+// The roadmap settings the worker uses for a robot of the scene (steering and turning radius from
+// the robot model, everything else the library's defaults).
+roadmap::RoadmapSettings settingsFor(const geometry::RobotModel& robot, std::uint64_t seed);
+// Validity of `body` along the waypoints and the straight interpolation between consecutive ones
+// (every <= 2 cm and <= 1 degree): -1 when valid, else the index of the first invalid waypoint (or
+// of the end of the first invalid segment).
+int firstInvalidWaypoint(const geometry::CollisionWorld& world, geometry::BodyId body,
+                         const std::vector<geometry::Pose2>& waypoints,
+                         const std::vector<geometry::PlacedBody>& others, bool allow_grasp_overlap);
+
+}  // namespace asymov::roadmap_worker
