@@ -61,7 +61,11 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
         motion.body = m.body;
         motion.robot = sb->robot;
         if (sb->kind == SymbolicBody::Kind::kComposed) motion.carried.push_back(sb->object);
-        for (const auto& tp : timed) motion.waypoints.push_back({tp.t, tp.pose.x, tp.pose.y, tp.pose.yaw});
+        for (const auto& tp : timed) {
+          // A zero-length step (a Reeds–Shepp cusp kept twice) takes no time: keep one waypoint.
+          if (!motion.waypoints.empty() && tp.t <= motion.waypoints.back().t + 1e-9) continue;
+          motion.waypoints.push_back({tp.t, tp.pose.x, tp.pose.y, tp.pose.yaw});
+        }
         if (motion.waypoints.size() == 1) {  // staying put still takes a moment
           auto w = motion.waypoints.front();
           w.t += 0.1;
