@@ -4,9 +4,6 @@
 // validate_path, status. The handlers are plain functions too (payload in, payload or status out).
 #pragma once
 
-#include <fastcdr/Cdr.h>
-#include <fastcdr/FastBuffer.h>
-#include <fastcdr/exceptions/Exception.h>
 
 #include <map>
 #include <memory>
@@ -20,45 +17,15 @@
 #include "asymov/geometry/scene.h"
 #include "asymov/roadmap/roadmap.h"
 #include "asymov/transport/participant.h"
+#include "asymov/transport/cdr_codec.h"
 #include "asymov/transport/rpc_server.h"
 #include "asymov/transport/rpc_types.h"
 
 namespace asymov::roadmap_worker {
 
-// CDR (with encapsulation header) of one generated roadmap.idl type.
-template <typename T>
-transport::Bytes encodeMessage(const T& message) {
-  transport::Bytes out(T::getCdrSerializedSize(message) + 8);
-  eprosima::fastcdr::FastBuffer buffer(reinterpret_cast<char*>(out.data()), out.size());
-  eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-  cdr.serialize_encapsulation();
-  message.serialize(cdr);
-  out.resize(cdr.getSerializedDataLength());
-  return out;
-}
-
-// Decodes `bytes` as a T: INVALID_ARGUMENT naming `what` when truncated or garbage,
-// FAILED_PRECONDITION when its protocol_version differs from this build's.
-template <typename T>
-StatusOr<T> decodeMessage(const transport::Bytes& bytes, const std::string& what) {
-  T message;
-  try {
-    eprosima::fastcdr::FastBuffer buffer(const_cast<char*>(reinterpret_cast<const char*>(bytes.data())),
-                                         bytes.size());
-    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
-    cdr.read_encapsulation();
-    message.deserialize(cdr);
-  } catch (const eprosima::fastcdr::exception::Exception& e) {
-    return invalidArgument("malformed " + what + " payload (" + std::to_string(bytes.size()) + " bytes): " + e.what());
-  } catch (const std::exception& e) {
-    return invalidArgument("malformed " + what + " payload: " + e.what());
-  }
-  if (message.protocol_version() != transport::protocolVersion()) {
-    return failedPrecondition(what + ": protocol version " + std::to_string(message.protocol_version()) +
-                              ", this build speaks " + std::to_string(transport::protocolVersion()));
-  }
-  return message;
-}
+// CDR encoding of the roadmap.idl payload types (shared with every DDS service).
+using transport::decodeMessage;
+using transport::encodeMessage;
 
 struct RoadmapWorkerOptions {
   std::string worker_id = "roadmap-worker";
