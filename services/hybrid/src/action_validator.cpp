@@ -164,8 +164,14 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const geometry::GraspModel* grasp = scene.grasp(sb->robot, target.object);
       if (o == gs.poses.end() || grasp == nullptr) break;
       const Pose2 inv = grasp->object_in_robot.inverse();
-      addIfFree(o->second.compose(inv));
-      if (grasp->both_ends) addIfFree(flipped(o->second).compose(inv));
+      std::vector<Pose2> grasps{o->second.compose(inv)};
+      if (grasp->both_ends) grasps.push_back(flipped(o->second).compose(inv));
+      for (const auto& q : grasps) {
+        // Pre-grasp configurations straight behind the grasp one: the last stretch of the approach
+        // slides the forks in along the robot's axis (a car-like robot cannot curve into a pallet).
+        for (double back : {1.0, 2.0}) map.addNode(q.compose(Pose2{-back, 0.0, 0.0}));
+        addIfFree(q);
+      }
       break;
     }
     case PositionKind::kInRegion: {
