@@ -12,10 +12,7 @@
 #include "asymov/core/exit_codes.h"
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/hybrid/basic_problem.h"
-#include "asymov/hybrid/hybrid_search.h"
-#include "asymov/hybrid/plan_builder.h"
-#include "asymov/hybrid/plan_shortening.h"
-#include "asymov/hybrid/team_schedule.h"
+#include "asymov/hybrid/planning_pipeline.h"
 #include "asymov/plan/plan.h"
 #include "asymov/symbolic/task.h"
 
@@ -29,32 +26,22 @@ int inputError(const Diagnostics& diagnostics, const Status& status) {
   return kExitInputError;
 }
 
-std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
-
 }  // namespace
 
 int runPlan(const PlanCommandOptions& o) {
-  Diagnostics diagnostics;
-  auto scene = geometry::loadScene(o.scene, diagnostics);
-  if (!scene.isOk()) return inputError(diagnostics, scene.status());
-  auto task = symbolic::loadTask(o.domain, o.problem, diagnostics);
-  if (!task.isOk()) return inputError(diagnostics, task.status());
-  auto world = geometry::CollisionWorld::create(*scene);
-  if (!world.isOk()) return inputError(diagnostics, world.status());
-  auto binding = hybrid::DomainBinding::create(**task, *scene, **world, o.problem, diagnostics);
-  if (!binding.isOk()) return inputError(diagnostics, binding.status());
-
-  hybrid::WorldSettings ws;
-  ws.seed = o.seed;
-  ws.initial_nodes = o.initial_nodes;
-  hybrid::WorldModel model(*scene, *world, *task, *binding, ws);
-  hybrid::SearchSettings ss;
-  ss.back_propagation = !o.no_backprop;
-  ss.learning = !o.no_learning;
-  ss.least_commitment = !o.no_lazy;
-  ss.blocker_hint = !o.no_blocker_hint;
-  ss.trace = o.trace;
-  ss.distance_tiebreak = !o.no_distance_tiebreak;
+  hybrid::PlanningRequest request;
+  request.scene_file = o.scene;
+  request.domain_file = o.domain;
+  request.problem_file = o.problem;
+  request.time_limit = o.time_limit;
+  request.world.seed = o.seed;
+  request.world.initial_nodes = o.initial_nodes;
+  request.search.back_propagation = !o.no_backprop;
+  request.search.learning = !o.no_learning;
+  request.search.least_commitment = !o.no_lazy;
+  request.search.blocker_hint = !o.no_blocker_hint;
+  request.search.trace = o.trace;
+  request.search.distance_tiebreak = !o.no_distance_tiebreak;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(stderr,
@@ -64,46 +51,20 @@ int runPlan(const PlanCommandOptions& o) {
                  static_cast<unsigned long long>(s.back_propagations),
                  static_cast<unsigned long long>(s.learning_actions));
   };
-  auto outcome = hybrid::hybridSearch(model, ss, Deadline::in(std::chrono::duration<double>(o.time_limit)), progress);
-  if (!outcome.status.isOk()) {
-    std::cerr << "no plan: " << outcome.status.toString() << "\n";
-    switch (outcome.status.code()) {
-      case StatusCode::kNotFound: return kExitUnsolvable;
-      case StatusCode::kFailedPrecondition: return kExitGeometricFailure;
-      case StatusCode::kDeadlineExceeded:
-      case StatusCode::kCancelled: return kExitTimeLimit;
-      default: return kExitInternalError;
+  auto result = hybrid::runPlanningPipeline(request, progress);
+  if (!result.diagnostics.empty()) std::cerr << result.diagnostics;
+  if (!result.plan) {
+    if (result.exit_code != kExitInputError) {
+      std::cerr << (result.exit_code == kExitInternalError ? "internal error: " : "no plan: ")
+                << result.status.toString() << "\n";
     }
+    return result.exit_code;
   }
-  const std::size_t found = outcome.steps.size();
-  const int removed = hybrid::shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
-  hybrid::PlanInputs inputs{absolute(o.scene), absolute(o.domain), absolute(o.problem), o.seed};
-  plan::PlanFile plan = hybrid::buildPlan(model, outcome, inputs);
-  // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
-  // schedule is kept only if the independent validator accepts it (bodies moving together).
-  const double sequential = plan.makespan();
-  const auto schedule = hybrid::scheduleTeam(model, plan);
-  plan::PlanFile coordinated = plan;
-  hybrid::applySchedule(schedule, coordinated);
-  auto report = plan::validatePlan(coordinated);
-  if (report.valid) {
-    plan = std::move(coordinated);
-  } else {
+  if (!result.schedule_warning.empty()) {
     std::cerr << "warning: the concurrent schedule did not validate, keeping the sequential one:\n"
-              << report.toString() << "\n";
-    // Every plan written has passed the independent checker first.
-    report = plan::validatePlan(plan);
+              << result.schedule_warning << "\n";
   }
-  plan.statistics["sequential_duration"] = sequential;
-  plan.statistics["makespan"] = plan.makespan();
-  plan.statistics["validated"] = report.valid;
-  plan.statistics["actions_found"] = found;
-  plan.statistics["actions_removed_by_shortening"] = removed;
-  plan.statistics["validation_samples"] = report.samples_checked;
-  if (!report.valid) {
-    std::cerr << "internal error: the plan found does not pass the independent validator:\n" << report.toString() << "\n";
-    return kExitInternalError;
-  }
+  const plan::PlanFile& plan = *result.plan;
   if (auto st = plan::writePlanJson(plan, o.output); !st.isOk()) {
     std::cerr << "error: " << st.toString() << "\n";
     return kExitInputError;
@@ -116,7 +77,7 @@ int runPlan(const PlanCommandOptions& o) {
   }
   if (!o.quiet) {
     std::cout << plan.ipc_plan << "; actions = " << plan.actions.size() << "\n; makespan = " << plan.makespan()
-              << " s (sequential " << sequential << " s)\n";
+              << " s (sequential " << result.sequential_duration << " s)\n";
     std::cout << "; plan written to " << o.output << (o.svg.empty() ? "" : ", picture to " + o.svg) << "\n";
   }
   if (o.json_stats) std::cout << plan.statistics.dump() << "\n";

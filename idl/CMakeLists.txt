@@ -44,3 +44,6 @@ target_link_libraries(asymov_idl PUBLIC fastrtps fastcdr PRIVATE asymov::warning
 # Generated code is not ours to fix: keep the project's warnings but do not fail on unused
 # parameters in it.
 target_compile_options(asymov_idl PRIVATE -Wno-unused-parameter)
+
+# ROS 2 wire types (nav_msgs, visualization_msgs, asymov_msgs ...): asymov::ros2_idl.
+add_subdirectory(ros2)

@@ -1,0 +1,38 @@
+// The planning pipeline, from files to a validated plan: load the scene and the PDDL files, bind
+// them, run the hybrid search, shorten the plan, extract the trajectories, coordinate the team and
+// re-validate with the independent checker. The `asymov plan` command (embedded) and the
+// coordinator service (distributed) both run exactly this.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "asymov/core/deadline.h"
+#include "asymov/core/status.h"
+#include "asymov/hybrid/hybrid_search.h"
+#include "asymov/hybrid/world_model.h"
+#include "asymov/plan/plan_file.h"
+
+namespace asymov::hybrid {
+
+struct PlanningRequest {
+  std::string scene_file, domain_file, problem_file;
+  WorldSettings world;
+  SearchSettings search;
+  double time_limit = 60;  // seconds, for the search
+  CancelToken cancel;      // cancels the search (the requester went away)
+};
+
+struct PlanningResult {
+  int exit_code = 0;        // asymov/core/exit_codes.h
+  Status status;            // why there is no plan
+  std::string diagnostics;  // "file:line:col: message" lines of an input error
+  std::optional<plan::PlanFile> plan;  // present only when it passed the independent validator
+  SearchStats stats;
+  double sequential_duration = 0;
+  std::string schedule_warning;  // the concurrent schedule was rejected and the sequential one kept
+};
+
+PlanningResult runPlanningPipeline(const PlanningRequest& request, const ProgressFn& progress = {});
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,101 @@
+// The planning pipeline: files -> bound problem -> hybrid search -> shortening -> extraction ->
+// team schedule -> independent validation.
+#include "asymov/hybrid/planning_pipeline.h"
+
+#include <filesystem>
+
+#include "asymov/core/diagnostics.h"
+#include "asymov/core/exit_codes.h"
+#include "asymov/geometry/scene_loader.h"
+#include "asymov/hybrid/plan_builder.h"
+#include "asymov/hybrid/plan_shortening.h"
+#include "asymov/hybrid/team_schedule.h"
+#include "asymov/plan/plan.h"
+#include "asymov/symbolic/task.h"
+
+namespace asymov::hybrid {
+
+namespace {
+
+PlanningResult inputError(const Diagnostics& diagnostics, const Status& status) {
+  PlanningResult r;
+  r.exit_code = kExitInputError;
+  r.status = status;
+  r.diagnostics = diagnostics.toString();
+  if (diagnostics.empty()) r.diagnostics = "error: " + status.toString() + "\n";
+  return r;
+}
+
+std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+
+int exitCodeOf(const Status& status) {
+  switch (status.code()) {
+    case StatusCode::kNotFound: return kExitUnsolvable;
+    case StatusCode::kFailedPrecondition: return kExitGeometricFailure;
+    case StatusCode::kDeadlineExceeded:
+    case StatusCode::kCancelled: return kExitTimeLimit;
+    default: return kExitInternalError;
+  }
+}
+
+}  // namespace
+
+PlanningResult runPlanningPipeline(const PlanningRequest& request, const ProgressFn& progress) {
+  Diagnostics diagnostics;
+  auto scene = geometry::loadScene(request.scene_file, diagnostics);
+  if (!scene.isOk()) return inputError(diagnostics, scene.status());
+  auto task = symbolic::loadTask(request.domain_file, request.problem_file, diagnostics);
+  if (!task.isOk()) return inputError(diagnostics, task.status());
+  auto world = geometry::CollisionWorld::create(*scene);
+  if (!world.isOk()) return inputError(diagnostics, world.status());
+  auto binding = DomainBinding::create(**task, *scene, **world, request.problem_file, diagnostics);
+  if (!binding.isOk()) return inputError(diagnostics, binding.status());
+
+  WorldModel model(*scene, *world, *task, *binding, request.world);
+  PlanningResult result;
+  auto outcome = hybridSearch(model, request.search,
+                              Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel),
+                              progress);
+  result.stats = outcome.stats;
+  if (!outcome.status.isOk()) {
+    result.status = outcome.status;
+    result.exit_code = exitCodeOf(outcome.status);
+    return result;
+  }
+  const std::size_t found = outcome.steps.size();
+  const int removed = shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
+  PlanInputs inputs{absolute(request.scene_file), absolute(request.domain_file), absolute(request.problem_file),
+                    request.world.seed};
+  plan::PlanFile plan = buildPlan(model, outcome, inputs);
+  // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
+  // schedule is kept only if the independent validator accepts it (bodies moving together).
+  const double sequential = plan.makespan();
+  const auto schedule = scheduleTeam(model, plan);
+  plan::PlanFile coordinated = plan;
+  applySchedule(schedule, coordinated);
+  auto report = plan::validatePlan(coordinated);
+  if (report.valid) {
+    plan = std::move(coordinated);
+  } else {
+    result.schedule_warning = report.toString();
+    // Every plan handed out has passed the independent checker first.
+    report = plan::validatePlan(plan);
+  }
+  plan.statistics["sequential_duration"] = sequential;
+  plan.statistics["makespan"] = plan.makespan();
+  plan.statistics["validated"] = report.valid;
+  plan.statistics["actions_found"] = found;
+  plan.statistics["actions_removed_by_shortening"] = removed;
+  plan.statistics["validation_samples"] = report.samples_checked;
+  result.sequential_duration = sequential;
+  if (!report.valid) {
+    result.exit_code = kExitInternalError;
+    result.status = internalError("the plan found does not pass the independent validator:\n" + report.toString());
+    return result;
+  }
+  result.exit_code = kExitSolved;
+  result.plan = std::move(plan);
+  return result;
+}
+
+}  // namespace asymov::hybrid

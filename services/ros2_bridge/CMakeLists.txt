@@ -1,0 +1,1 @@
+# placeholder: replaced by the owner of services/ros2_bridge
