@@ -4,7 +4,7 @@
   default): shared memory between processes of one host, UDPv4 to other hosts, multicast discovery.
   Participant lease 2 s (announced every 0.5 s) instead of Fast DDS's 20 s, so a crashed peer is
   removed quickly. SHM segment 4 MiB so large request batches fit.
-  Selected by --transport shm+udp or ASYMOV_TRANSPORT=shm+udp.
+  Selected by option 'transport' shm+udp or ASYMOV_TRANSPORT=shm+udp.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -3,7 +3,7 @@
   shm_only.xml — participant profile "asymov_participant_shm_only" (transport mode "shm-only"):
   shared memory only (discovery included), so only processes of this host that share /dev/shm
   see each other. Participant lease 2 s (announced every 0.5 s). SHM segment 4 MiB.
-  Selected by --transport shm-only or ASYMOV_TRANSPORT=shm-only.
+  Selected by option 'transport' shm-only or ASYMOV_TRANSPORT=shm-only.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

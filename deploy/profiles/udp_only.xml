@@ -4,7 +4,7 @@
   UDPv4 only, no shared memory. Use it across containers or users that do not share /dev/shm
   (they discover each other but exchange no data over SHM). Multicast discovery, participant
   lease 2 s (announced every 0.5 s).
-  Selected by --transport udp-only or ASYMOV_TRANSPORT=udp-only.
+  Selected by option 'transport' udp-only or ASYMOV_TRANSPORT=udp-only.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

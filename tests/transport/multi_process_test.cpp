@@ -313,6 +313,32 @@ TEST_F(MultiProcessTest, RequestReplyThroughDiscoveryServer) {
   expectEchoes(*client, 10);
 }
 
+TEST_F(MultiProcessTest, RequestReplyThroughDiscoveryServerOverUdpOnly) {
+  // What hosts that must not share memory use (the network-namespace test): discovery server, UDP data.
+  const int port = 20000 + (::getpid() + 7) % 20000;
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  ChildProcess discovery(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+                         (log_dir_ / "discovery.log").string());
+  ASSERT_GT(discovery.pid(), 0);
+  options_.mode = TransportMode::kDiscoveryClientUdp;
+  options_.discovery_server = address;
+  auto server = startServer(id("dsudp"), {"--discovery-server", address});
+  auto p = participant();
+  auto client = connect(p, id("dsudp"));
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 10);
+}
+
+TEST_F(MultiProcessTest, RequestReplyWithStaticUnicastPeers) {
+  options_.mode = TransportMode::kStaticPeers;
+  options_.peers = {"127.0.0.1"};
+  auto server = startServer(id("peers"), {"--peers", "127.0.0.1"});
+  auto p = participant();
+  auto client = connect(p, id("peers"));
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 10);
+}
+
 TEST_F(MultiProcessTest, CallWithoutServerIsUnavailableAtOnce) {
   auto p = participant();
   RpcClientOptions options;

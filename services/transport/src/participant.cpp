@@ -102,6 +102,10 @@ std::string ParticipantFactory::participantProfileName(TransportMode mode) {
       return "asymov_participant_shm_only";
     case TransportMode::kDiscoveryClient:
       return "asymov_participant_discovery_client";
+    case TransportMode::kDiscoveryClientUdp:
+      return "asymov_participant_discovery_client_udp";
+    case TransportMode::kStaticPeers:
+      return "asymov_participant_static_peers";
   }
   return {};
 }
@@ -115,7 +119,10 @@ std::string ParticipantFactory::participantProfileFile(TransportMode mode) {
     case TransportMode::kShmOnly:
       return "shm_only.xml";
     case TransportMode::kDiscoveryClient:
+    case TransportMode::kDiscoveryClientUdp:
       return "discovery_client.xml";
+    case TransportMode::kStaticPeers:
+      return "static_peers.xml";
   }
   return {};
 }
@@ -145,7 +152,9 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
                               ":1:1: participant profile '" + profile + "' not found (malformed XML?)");
   }
   qos.name(name);
-  if (options.mode == TransportMode::kDiscoveryClient && !options.discovery_server.empty()) {
+  const bool client =
+      options.mode == TransportMode::kDiscoveryClient || options.mode == TransportMode::kDiscoveryClientUdp;
+  if (client && !options.discovery_server.empty()) {
     auto address = parseServerAddress(options.discovery_server);
     if (!address.isOk()) return address.status();
     eprosima::fastrtps::rtps::RemoteServerAttributes server;
@@ -158,6 +167,18 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
     discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
     discovery.m_DiscoveryServers.clear();
     discovery.m_DiscoveryServers.push_back(server);
+  }
+  if (options.mode == TransportMode::kStaticPeers) {
+    // Port 0: the UDP transport expands each address to the metatraffic unicast ports of the first
+    // participant ids (maxInitialPeersRange in static_peers.xml).
+    auto& peers = qos.wire_protocol().builtin.initialPeersList;
+    peers.clear();
+    for (const auto& ip : options.peers) {
+      eprosima::fastrtps::rtps::Locator_t locator;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ip);
+      locator.port = 0;
+      peers.push_back(locator);
+    }
   }
   fdds::DomainParticipant* raw = factory->create_participant(options.domain_id, qos);
   if (raw == nullptr) {

@@ -44,8 +44,11 @@ StatusOr<TransportMode> parseTransportMode(std::string_view text) {
   if (text == "udp-only" || text == "udp") return TransportMode::kUdpOnly;
   if (text == "shm-only" || text == "shm") return TransportMode::kShmOnly;
   if (text == "discovery-client" || text == "client") return TransportMode::kDiscoveryClient;
+  if (text == "discovery-client-udp" || text == "client-udp") return TransportMode::kDiscoveryClientUdp;
+  if (text == "static-peers" || text == "peers") return TransportMode::kStaticPeers;
   return invalidArgument("unknown transport '" + std::string(text) +
-                         "' (expected shm+udp, udp-only, shm-only or discovery-client)");
+                         "' (expected shm+udp, udp-only, shm-only, discovery-client, discovery-client-udp or "
+                         "static-peers)");
 }
 
 std::string_view transportModeName(TransportMode mode) {
@@ -58,6 +61,10 @@ std::string_view transportModeName(TransportMode mode) {
       return "shm-only";
     case TransportMode::kDiscoveryClient:
       return "discovery-client";
+    case TransportMode::kDiscoveryClientUdp:
+      return "discovery-client-udp";
+    case TransportMode::kStaticPeers:
+      return "static-peers";
   }
   return "?";
 }
@@ -97,11 +104,16 @@ void addTransportFlags(CLI::App& app, TransportFlagValues& values) {
       ->group("Transport");
   app.add_option_function<std::string>(
          "--transport", [&values](const std::string& v) { values.transport = v; },
-         "shm+udp (default) | udp-only | shm-only | discovery-client (env ASYMOV_TRANSPORT)")
+         "shm+udp (default) | udp-only | shm-only | discovery-client | discovery-client-udp | static-peers "
+         "(env ASYMOV_TRANSPORT)")
       ->group("Transport");
   app.add_option_function<std::string>(
          "--discovery-server", [&values](const std::string& v) { values.discovery_server = v; },
          "IP:PORT of a Fast DDS discovery server; implies discovery-client (env ASYMOV_DISCOVERY_SERVER)")
+      ->group("Transport");
+  app.add_option_function<std::string>(
+         "--peers", [&values](const std::string& v) { values.peers = v; },
+         "comma-separated IPv4 addresses of every host of the team; implies static-peers (env ASYMOV_PEERS)")
       ->group("Transport");
   app.add_option_function<std::string>(
          "--profiles", [&values](const std::string& v) { values.profiles_dir = v; },
@@ -139,13 +151,35 @@ StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& fl
   if (auto server = pick(flags.discovery_server, "--discovery-server", "ASYMOV_DISCOVERY_SERVER")) {
     auto parsed = parseServerAddress(server->first);
     if (!parsed.isOk()) return fromSource(parsed.status(), server->second, server->first);
-    if (mode_given && options.mode != TransportMode::kDiscoveryClient) {
+    if (mode_given && options.mode != TransportMode::kDiscoveryClient &&
+        options.mode != TransportMode::kDiscoveryClientUdp) {
       return invalidArgument(server->second + "='" + server->first +
-                             "' needs transport discovery-client, not " +
+                             "' needs transport discovery-client or discovery-client-udp, not " +
                              std::string(transportModeName(options.mode)));
     }
-    options.mode = TransportMode::kDiscoveryClient;
+    if (!mode_given) options.mode = TransportMode::kDiscoveryClient;
     options.discovery_server = parsed->ip + ":" + std::to_string(parsed->port);
+  }
+  if (auto peers = pick(flags.peers, "--peers", "ASYMOV_PEERS")) {
+    if (mode_given && options.mode != TransportMode::kStaticPeers) {
+      return invalidArgument(peers->second + "='" + peers->first + "' needs transport static-peers, not " +
+                             std::string(transportModeName(options.mode)));
+    }
+    options.mode = TransportMode::kStaticPeers;
+    std::string_view rest = peers->first;
+    while (!rest.empty()) {
+      std::size_t comma = rest.find(',');
+      std::string_view item = rest.substr(0, comma);
+      if (!isIpv4(item)) {
+        return invalidArgument(peers->second + "='" + peers->first + "': '" + std::string(item) +
+                               "' is not an IPv4 address");
+      }
+      options.peers.emplace_back(item);
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    }
+  }
+  if (options.mode == TransportMode::kStaticPeers && options.peers.empty()) {
+    return invalidArgument("transport static-peers needs --peers IP,IP,... (or ASYMOV_PEERS)");
   }
   if (auto dir = pick(flags.profiles_dir, "--profiles", "ASYMOV_PROFILES")) options.profiles_dir = dir->first;
   return options;

@@ -32,7 +32,8 @@ TEST(TransportOptions, ParsesModesAndAliases) {
   EXPECT_EQ(bad.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(bad.status().message().find("tcp"), std::string::npos);
   for (auto mode : {TransportMode::kShmUdp, TransportMode::kUdpOnly, TransportMode::kShmOnly,
-                    TransportMode::kDiscoveryClient}) {
+                    TransportMode::kDiscoveryClient, TransportMode::kDiscoveryClientUdp,
+                    TransportMode::kStaticPeers}) {
     EXPECT_EQ(*parseTransportMode(transportModeName(mode)), mode);
   }
 }
@@ -106,6 +107,26 @@ TEST(TransportOptions, DiscoveryServerImpliesClientMode) {
   conflicting.transport = "udp-only";
   conflicting.discovery_server = "127.0.0.1";
   EXPECT_FALSE(resolveTransportOptions(conflicting, fakeEnv({})).isOk());
+}
+
+TEST(TransportOptions, PeersImplyStaticPeersAndAreChecked) {
+  auto options = resolveTransportOptions({}, fakeEnv({{"ASYMOV_PEERS", "10.0.0.1,10.0.0.2"}}));
+  ASSERT_TRUE(options.isOk()) << options.status().toString();
+  EXPECT_EQ(options->mode, TransportMode::kStaticPeers);
+  EXPECT_EQ(options->peers, (std::vector<std::string>{"10.0.0.1", "10.0.0.2"}));
+  auto bad = resolveTransportOptions({}, fakeEnv({{"ASYMOV_PEERS", "10.0.0.1,host-b"}}));
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_NE(bad.status().message().find("ASYMOV_PEERS"), std::string::npos);
+  EXPECT_NE(bad.status().message().find("host-b"), std::string::npos);
+  TransportFlagValues without;
+  without.transport = "static-peers";
+  EXPECT_FALSE(resolveTransportOptions(without, fakeEnv({})).isOk());
+  TransportFlagValues udp_client;
+  udp_client.transport = "discovery-client-udp";
+  udp_client.discovery_server = "127.0.0.1:12000";
+  auto client = resolveTransportOptions(udp_client, fakeEnv({}));
+  ASSERT_TRUE(client.isOk()) << client.status().toString();
+  EXPECT_EQ(client->mode, TransportMode::kDiscoveryClientUdp);
 }
 
 TEST(TransportOptions, CliFlagsAreParsed) {

@@ -1,5 +1,6 @@
 // TransportOptions: which DDS domain and transport a process uses, from command-line flags or the
-// environment (ASYMOV_DOMAIN_ID, ASYMOV_TRANSPORT, ASYMOV_DISCOVERY_SERVER, ASYMOV_PROFILES), plus a
+// environment (ASYMOV_DOMAIN_ID, ASYMOV_TRANSPORT, ASYMOV_DISCOVERY_SERVER, ASYMOV_PEERS,
+// ASYMOV_PROFILES), plus a
 // CLI11 helper that adds --domain/--transport/--discovery-server/--profiles to any app.
 #pragma once
 
@@ -8,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "asymov/core/status.h"
 
@@ -22,6 +24,8 @@ enum class TransportMode {
   kUdpOnly,          // "udp-only"
   kShmOnly,          // "shm-only"
   kDiscoveryClient,  // "discovery-client": discovery through a Fast DDS discovery server
+  kDiscoveryClientUdp,  // "discovery-client-udp": the same, data over UDPv4 only (no SHM)
+  kStaticPeers,      // "static-peers": UDPv4 only, discovery by unicast to listed hosts (--peers)
 };
 
 // Highest domain id Fast DDS can map to UDP ports with the default port parameters.
@@ -32,11 +36,14 @@ struct TransportOptions {
   TransportMode mode = TransportMode::kShmUdp;
   // "IP:PORT" of the discovery server (kDiscoveryClient only); empty = the profile's template.
   std::string discovery_server;
+  // IPv4 addresses of the hosts to discover (kStaticPeers only): every host of the team.
+  std::vector<std::string> peers;
   // Directory holding the XML profiles; empty = ASYMOV_PROFILES_DIR compiled into the library.
   std::string profiles_dir;
 };
 
-// "shm+udp" | "default", "udp-only" | "udp", "shm-only" | "shm", "discovery-client" | "client".
+// "shm+udp" | "default", "udp-only" | "udp", "shm-only" | "shm", "discovery-client" | "client",
+// "discovery-client-udp" | "client-udp", "static-peers" | "peers".
 StatusOr<TransportMode> parseTransportMode(std::string_view text);
 std::string_view transportModeName(TransportMode mode);
 StatusOr<std::uint32_t> parseDomainId(std::string_view text);
@@ -54,9 +61,10 @@ struct TransportFlagValues {
   std::optional<std::string> transport;
   std::optional<std::string> discovery_server;
   std::optional<std::string> profiles_dir;
+  std::optional<std::string> peers;  // "IP,IP,..."
 };
 
-// Adds --domain, --transport, --discovery-server and --profiles to `app`, storing into `values`.
+// Adds --domain, --transport, --discovery-server, --peers and --profiles to `app`, storing into `values`.
 void addTransportFlags(CLI::App& app, TransportFlagValues& values);
 
 using EnvLookup = std::function<const char*(const char*)>;
