@@ -65,3 +65,14 @@ add_subdirectory(coordinator)
 if(ASYMOV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# --- Installation (deploy/systemd/install.sh: cmake --install build --prefix /usr/local) ---------
+# The processes and the XML profiles; installed processes find the profiles through ASYMOV_PROFILES
+# (deploy/systemd/asymov.env).
+set(ASYMOV_INSTALLED_PROGRAMS asymov asymov-task asymov-roadmap asymov-task-worker asymov-roadmap-worker)
+if(TARGET asymov-coordinator)
+  list(APPEND ASYMOV_INSTALLED_PROGRAMS asymov-coordinator)
+endif()
+install(TARGETS ${ASYMOV_INSTALLED_PROGRAMS} RUNTIME DESTINATION bin)
+install(DIRECTORY deploy/profiles/ DESTINATION share/asymov/profiles FILES_MATCHING PATTERN "*.xml")
+install(FILES README.md ARCHITECTURE.md DESTINATION share/doc/asymov)

@@ -148,7 +148,15 @@ StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& fl
     options.mode = *parsed;
     mode_given = true;
   }
-  if (auto server = pick(flags.discovery_server, "--discovery-server", "ASYMOV_DISCOVERY_SERVER")) {
+  auto server = pick(flags.discovery_server, "--discovery-server", "ASYMOV_DISCOVERY_SERVER");
+  if (!server) {
+    // ROS 2's variable: "IP:PORT;IP:PORT" where the position is the server id; asymov uses server 0.
+    if (auto ros = lookup("ROS_DISCOVERY_SERVER")) {
+      std::string first = ros->substr(0, ros->find(';'));
+      if (!first.empty()) server = std::make_pair(first, std::string("ROS_DISCOVERY_SERVER"));
+    }
+  }
+  if (server) {
     auto parsed = parseServerAddress(server->first);
     if (!parsed.isOk()) return fromSource(parsed.status(), server->second, server->first);
     if (mode_given && options.mode != TransportMode::kDiscoveryClient &&

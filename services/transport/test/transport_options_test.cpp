@@ -109,6 +109,17 @@ TEST(TransportOptions, DiscoveryServerImpliesClientMode) {
   EXPECT_FALSE(resolveTransportOptions(conflicting, fakeEnv({})).isOk());
 }
 
+TEST(TransportOptions, RosDiscoveryServerIsHonouredAfterOurs) {
+  auto ros = resolveTransportOptions({}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888;10.1.2.4:11811"}}));
+  ASSERT_TRUE(ros.isOk()) << ros.status().toString();
+  EXPECT_EQ(ros->mode, TransportMode::kDiscoveryClient);
+  EXPECT_EQ(ros->discovery_server, "10.1.2.3:11888");
+  auto ours = resolveTransportOptions(
+      {}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888"}, {"ASYMOV_DISCOVERY_SERVER", "10.9.9.9:12000"}}));
+  ASSERT_TRUE(ours.isOk());
+  EXPECT_EQ(ours->discovery_server, "10.9.9.9:12000");
+}
+
 TEST(TransportOptions, PeersImplyStaticPeersAndAreChecked) {
   auto options = resolveTransportOptions({}, fakeEnv({{"ASYMOV_PEERS", "10.0.0.1,10.0.0.2"}}));
   ASSERT_TRUE(options.isOk()) << options.status().toString();

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# deploy/systemd/install.sh — installs the built binaries and profiles under /usr/local (cmake
+# --install) and the systemd units. Then edit /etc/asymov/asymov.env and, e.g.:
+#   systemctl enable --now asymov-coordinator asymov-roadmap-worker@1 asymov-roadmap-worker@2
+# A host that only adds roadmap workers enables only asymov-roadmap-worker@N.
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$repo/build}"
+cmake --install "$build" --prefix /usr/local
+install -d /etc/asymov
+[[ -f /etc/asymov/asymov.env ]] || install -m 0644 "$repo/deploy/systemd/asymov.env" /etc/asymov/asymov.env
+for unit in asymov.target asymov-coordinator.service asymov-roadmap-worker@.service asymov-task-worker.service; do
+  install -m 0644 "$repo/deploy/systemd/$unit" /etc/systemd/system/$unit
+done
+if systemctl is-system-running >/dev/null 2>&1; then systemctl daemon-reload; fi
+echo "installed; edit /etc/asymov/asymov.env, then systemctl enable --now asymov-coordinator asymov-roadmap-worker@1"

@@ -1,0 +1,11 @@
+# deploy/ end to end: launch.sh starts a team that plans and stops cleanly on SIGINT; the systemd
+# units' command lines start the real processes.
+if(TARGET asymov-coordinator)
+  add_test(NAME deploy.LaunchScriptTeamPlansAndStops
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
+                   ${CMAKE_SOURCE_DIR}/problems/b5 211)
+  add_test(NAME deploy.SystemdUnitsStartTheRealProcesses
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov> 212)
+  set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.SystemdUnitsStartTheRealProcesses
+                       PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")
+endif()
