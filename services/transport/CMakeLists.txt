@@ -8,6 +8,7 @@ add_library(asymov_transport
   src/rpc_server.cpp
   src/presence.cpp
   src/shm_cleanup.cpp
+  src/service_main.cpp
 )
 add_library(asymov::transport ALIAS asymov_transport)
 target_include_directories(asymov_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,62 +1,34 @@
 // asymov-task-worker: serves the symbolic engine over DDS (RpcServer, role "task"; methods of
 // idl/task.idl) until SIGTERM or SIGINT. Prints "READY <id>" once the server exists.
 // Exit codes: 0 after a signal, 30 on bad flags, 40 when DDS cannot be set up.
-#include <signal.h>
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
-#include <cstdio>
+#include <memory>
 #include <string>
 
-#include "asymov/core/exit_codes.h"
-#include "asymov/transport/participant.h"
-#include "asymov/transport/transport_options.h"
+#include "asymov/transport/service_main.h"
 #include "task_worker_app.h"
 
 int main(int argc, char** argv) {
   using namespace asymov;
-  // Block the termination signals before any thread starts, so that only sigwait sees them.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-
-  CLI::App app{"asymov-task-worker: batched heuristic evaluation and symbolic queries over DDS"};
   task_worker::TaskWorkerOptions options;
-  options.worker_id = "task-" + std::to_string(::getpid());
-  app.add_option("--id", options.worker_id, "worker id clients address (default task-<pid>)");
-  app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
-  transport::TransportFlagValues flags;
-  transport::addTransportFlags(app, flags);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : kExitInputError;
-  }
-  auto transport_options = transport::resolveTransportOptions(flags);
-  if (!transport_options.isOk()) {
-    std::fprintf(stderr, "asymov-task-worker: %s\n", transport_options.status().toString().c_str());
-    return kExitInputError;
-  }
-  auto participant = transport::ParticipantFactory::create(*transport_options, "task-worker-" + options.worker_id);
-  if (!participant.isOk()) {
-    std::fprintf(stderr, "asymov-task-worker: %s\n", participant.status().toString().c_str());
-    return kExitUnavailable;
-  }
-  auto worker = task_worker::TaskWorkerApp::create(*participant, options);
-  if (!worker.isOk()) {
-    std::fprintf(stderr, "asymov-task-worker: %s\n", worker.status().toString().c_str());
-    return worker.status().code() == StatusCode::kInvalidArgument ? kExitInputError : kExitUnavailable;
-  }
-  std::printf("READY %s (domain %u, %zu threads)\n", options.worker_id.c_str(), transport_options->domain_id,
-              options.threads);
-  std::fflush(stdout);
-  int sig = 0;
-  sigwait(&signals, &sig);
-  std::fprintf(stderr, "asymov-task-worker %s: signal %d, %zu problems loaded, stopping\n", options.worker_id.c_str(),
-               sig, (*worker)->problemCount());
-  worker->reset();
-  return 0;
+  transport::ServiceMainSpec spec;
+  spec.program = "asymov-task-worker";
+  spec.description = "batched heuristic evaluation and symbolic queries over DDS";
+  spec.id_prefix = "task";
+  spec.add_flags = [&options](CLI::App& app) {
+    app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
+  };
+  spec.start = [&options](const std::shared_ptr<transport::Participant>& participant,
+                          const std::string& id) -> StatusOr<transport::RunningService> {
+    options.worker_id = id;
+    auto worker = task_worker::TaskWorkerApp::create(participant, options);
+    if (!worker.isOk()) return worker.status();
+    std::shared_ptr<task_worker::TaskWorkerApp> app(std::move(*worker));
+    const std::size_t threads = options.threads;
+    return transport::RunningService{
+        app, [app, threads] {
+          return std::to_string(threads) + " threads, " + std::to_string(app->problemCount()) + " problems loaded";
+        }};
+  };
+  return transport::serviceMain(argc, argv, spec);
 }

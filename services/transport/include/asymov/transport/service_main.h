@@ -1,0 +1,42 @@
+// serviceMain: the start-up and shutdown every asymov DDS process shares (the task worker, the
+// roadmap worker, the coordinator): block SIGTERM/SIGINT before any thread starts, parse the
+// service's flags plus the transport flags, create the participant, start the service, print
+// "READY <id>" on stdout, wait for a termination signal, stop the service, exit 0.
+// Exit codes: 0 after a signal, 30 on bad flags (or a start-up INVALID_ARGUMENT), 40 when DDS or the
+// service cannot be set up.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "asymov/core/status.h"
+
+namespace CLI {
+class App;
+}
+
+namespace asymov::transport {
+
+class Participant;
+
+// A started service: `describe` gives the line printed after READY and at shutdown (e.g. "3
+// roadmaps"); destroying the object stops the service.
+struct RunningService {
+  std::shared_ptr<void> handle;
+  std::function<std::string()> describe;
+};
+
+struct ServiceMainSpec {
+  std::string program;      // "asymov-task-worker"
+  std::string description;  // one line for --help
+  std::string id_prefix;    // default id is "<prefix>-<pid>"
+  // Adds the service's own flags (the transport flags and --id are added by serviceMain).
+  std::function<void(CLI::App&)> add_flags;
+  // Starts the service on the participant under `id`.
+  std::function<StatusOr<RunningService>(const std::shared_ptr<Participant>&, const std::string& id)> start;
+};
+
+int serviceMain(int argc, char** argv, const ServiceMainSpec& spec);
+
+}  // namespace asymov::transport

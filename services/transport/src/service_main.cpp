@@ -1,0 +1,63 @@
+// serviceMain: shared start-up / shutdown of the asymov DDS processes.
+#include "asymov/transport/service_main.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "asymov/core/exit_codes.h"
+#include "asymov/transport/participant.h"
+#include "asymov/transport/transport_options.h"
+
+namespace asymov::transport {
+
+int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
+  // Block the termination signals before any thread starts, so that only sigwait sees them.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  CLI::App app{spec.program + ": " + spec.description};
+  std::string id = spec.id_prefix + "-" + std::to_string(::getpid());
+  app.add_option("--id", id, "id clients address (default " + spec.id_prefix + "-<pid>)");
+  if (spec.add_flags) spec.add_flags(app);
+  TransportFlagValues flags;
+  addTransportFlags(app, flags);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : kExitInputError;
+  }
+  auto options = resolveTransportOptions(flags);
+  if (!options.isOk()) {
+    std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), options.status().toString().c_str());
+    return kExitInputError;
+  }
+  auto participant = ParticipantFactory::create(*options, spec.program + "-" + id);
+  if (!participant.isOk()) {
+    std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), participant.status().toString().c_str());
+    return kExitUnavailable;
+  }
+  auto service = spec.start(*participant, id);
+  if (!service.isOk()) {
+    std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), service.status().toString().c_str());
+    return service.status().code() == StatusCode::kInvalidArgument ? kExitInputError : kExitUnavailable;
+  }
+  const std::string what = service->describe ? service->describe() : std::string();
+  std::printf("READY %s (domain %u, %s%s%s)\n", id.c_str(), options->domain_id,
+              std::string(transportModeName(options->mode)).c_str(), what.empty() ? "" : ", ", what.c_str());
+  std::fflush(stdout);
+  int sig = 0;
+  sigwait(&signals, &sig);
+  std::fprintf(stderr, "%s %s: signal %d%s%s, stopping\n", spec.program.c_str(), id.c_str(), sig,
+               service->describe ? ", " : "", service->describe ? service->describe().c_str() : "");
+  service->handle.reset();
+  return kExitSolved;
+}
+
+}  // namespace asymov::transport
