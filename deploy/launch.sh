@@ -42,7 +42,9 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$workers" =~ ^[0-9]+$ ]] || { echo "launch.sh: --workers needs a number, got '$workers'" >&2; exit 1; }
 [[ "$task_workers" =~ ^[0-9]+$ ]] || { echo "launch.sh: --task-workers needs a number" >&2; exit 1; }
-for exe in asymov-coordinator asymov-roadmap-worker asymov-task-worker; do
+needed=(asymov-coordinator asymov-roadmap-worker)
+[[ $task_workers == 0 ]] || needed+=(asymov-task-worker)
+for exe in "${needed[@]}"; do
   [[ -x "$bin/$exe" ]] || { echo "launch.sh: $bin/$exe not found (build first: deploy/build.sh)" >&2; exit 1; }
 done
 [[ -n "$log_dir" ]] || log_dir="$(mktemp -d "${TMPDIR:-/tmp}/asymov-team.XXXXXX")"

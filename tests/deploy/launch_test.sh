@@ -15,6 +15,9 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; cat "$work/launch.out"; for f in "$work"/logs/*.log; do echo "-- $f"; tail -n 20 "$f"; done; exit 1; }
 
+# Job control on: otherwise bash starts background jobs with SIGINT ignored, as if Ctrl-C could
+# never reach them (a terminal's Ctrl-C reaches a foreground launch.sh either way).
+set -m
 "$repo/deploy/launch.sh" --workers 2 --domain "$domain" --bin "$bin" --log-dir "$work/logs" >"$work/launch.out" 2>&1 &
 launch_pid=$!
 deadline=$((SECONDS + 60))

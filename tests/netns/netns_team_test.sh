@@ -63,8 +63,6 @@ for h in "${hosts[@]}"; do
   ip -n "$sw" link set "${tag}${h}1" master br0
   ip -n "$sw" link set "${tag}${h}1" up
 done
-ip netns exec "${tag}b" ping -c 1 -W 2 "${addr[a]}" >/dev/null || fail "host b cannot reach host a"
-ip netns exec "${tag}c" ping -c 1 -W 2 "${addr[a]}" >/dev/null || fail "host c cannot reach host a"
 
 # --- the team ----------------------------------------------------------------------------------
 server="${addr[a]}:11811"
@@ -100,15 +98,16 @@ elapsed=$((SECONDS - start))
 [[ $rc == 0 ]] || fail "asymov plan --distributed exited with $rc"
 "$bin/asymov" validate "$work/plan.json" >"$work/validate.log" 2>&1 || fail "the plan does not validate"
 
-# Both remote workers must have served roadmaps (the coordinator logs each assignment).
+stats=$(grep '^{' "$work/plan.log" | tail -n 1)
+echo "PASS: B1 planned across 3 namespaces (UDP only, discovery server) in ${elapsed} s wall"
+echo "per-host figures (from the plan statistics):"
 for h in b c; do
-  grep -q "worker-$h-$tag" "$work/coordinator.log" || fail "the coordinator never used worker-$h-$tag"
+  w="worker-$h-$tag"
+  req=$(grep -o "\"$w\":{\"dropped\":[a-z]*,\"requests\":[0-9]*}" <<<"$stats" | grep -o '[0-9]*}$' | tr -d '}')
+  maps=$(grep -o "\"roadmaps_by_worker\":{[^}]*}" <<<"$stats" | grep -o "\"$w\":[0-9]*" | cut -d: -f2)
+  [[ -n "$req" && "$req" -gt 0 ]] || fail "host $h served no roadmap requests"
+  echo "  host $h ($w): ${req} roadmap requests, ${maps:-0} roadmaps grown"
 done
-echo "PASS: plan across 3 namespaces in ${elapsed} s ($(grep -c '"name"' "$work/plan.json") named entries)"
-echo "per-host figures:"
-for h in b c; do
-  echo "  host $h (worker-$h): $(grep -c "worker-$h-$tag" "$work/coordinator.log") coordinator log lines naming it"
-done
-grep -h "statistics\|expansions" "$work/plan.log" | tail -n 1
+echo "  plan: $(grep -o '"actions":[0-9]*' <<<"$stats" | head -n 1), $(grep -o '"planning_seconds":[0-9.]*' <<<"$stats")"
 status=0
 exit 0
