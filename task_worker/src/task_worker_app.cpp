@@ -149,6 +149,12 @@ StatusOr<Bytes> TaskWorkerApp::handleEvaluate(const RequestContext& context, con
   for (double c : costs) {
     if (!(c >= 0)) return invalidArgument("evaluate: cost override entries must be >= 0 (or +inf)");
   }
+  for (std::int32_t f : request->fact_costs_of()) {
+    if (f < 0 || static_cast<std::size_t>(f) >= ground.numFacts()) {
+      return invalidArgument("evaluate: fact " + std::to_string(f) + " out of range [0, " +
+                             std::to_string(ground.numFacts()) + ")");
+    }
+  }
   std::vector<symbolic::State> states;
   states.reserve(num_states);
   std::span<const std::uint64_t> words(request->state_words());
@@ -172,6 +178,8 @@ StatusOr<Bytes> TaskWorkerApp::handleEvaluate(const RequestContext& context, con
     e.dead_end(r.dead_end);
     e.relaxed_plan(std::vector<std::int32_t>(r.relaxed_plan.begin(), r.relaxed_plan.end()));
     e.helpful_actions(std::vector<std::int32_t>(r.helpful_actions.begin(), r.helpful_actions.end()));
+    // Relaxed costs from the exploration of this state (the hybrid search prices blocking-fact subgoals).
+    for (std::int32_t f : request->fact_costs_of()) e.fact_costs().push_back(heuristic->factCost(f));
     reply.results().push_back(std::move(e));
   }
   (*problem)->release(*kind, std::move(heuristic));

@@ -203,6 +203,39 @@ TEST_F(TaskWorkerDdsTest, SameValuesAsLibraryOnIpcProblemsAndB1) {
   }
 }
 
+TEST_F(TaskWorkerDdsTest, FactCostsMatchTheLibrary) {
+  // The hybrid search prices blocking-fact subgoals by their relaxed cost in each evaluated state.
+  ASSERT_NO_FATAL_FAILURE(startWorker());
+  const auto files = problemFiles();
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.name);
+    auto task = loadLocal(f);
+    ASSERT_TRUE(task);
+    loadRemote(f.name, f);
+    auto states = sampleStates(*task, 20, 5);
+    std::vector<symbolic::FactId> facts;
+    for (std::size_t i = 0; i < task->numFacts(); i += 3) facts.push_back(static_cast<symbolic::FactId>(i));
+    std::vector<double> costs(task->numActions(), 2.0);
+    auto remote = client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, costs, facts,
+                                                 Deadline::in(kLong)).get();
+    ASSERT_TRUE(remote.isOk()) << remote.status().toString();
+    ASSERT_EQ(remote->size(), states.size());
+    symbolic::FFHeuristic local(task);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      EXPECT_EQ(local.value(states[i], costs), (*remote)[i].result.h) << "state " << i;
+      ASSERT_EQ((*remote)[i].fact_costs.size(), facts.size());
+      for (std::size_t k = 0; k < facts.size(); ++k) {
+        EXPECT_EQ(local.factCost(facts[k]), (*remote)[i].fact_costs[k]) << "state " << i << " fact " << facts[k];
+      }
+    }
+    // A fact id out of range is a clear INVALID_ARGUMENT, not a crash.
+    std::vector<symbolic::FactId> bad{static_cast<symbolic::FactId>(task->numFacts())};
+    auto refused = client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, {}, bad, Deadline::in(kLong)).get();
+    ASSERT_FALSE(refused.isOk());
+    EXPECT_EQ(refused.status().code(), StatusCode::kInvalidArgument);
+  }
+}
+
 TEST_F(TaskWorkerDdsTest, TwoProblemsLoadedAtOnce) {
   ASSERT_NO_FATAL_FAILURE(startWorker());
   auto files = problemFiles();

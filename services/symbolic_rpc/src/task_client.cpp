@@ -107,10 +107,11 @@ std::future<StatusOr<ProblemInfo>> TaskServiceClient::loadFiles(const std::strin
   return load(problem_id, baseName(domain_path), *domain, baseName(problem_path), *problem, std::move(deadline));
 }
 
-std::future<StatusOr<std::vector<symbolic::HeuristicResult>>> TaskServiceClient::evaluate(
-    const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
-    std::span<const double> cost_override, Deadline deadline) {
-  using Result = StatusOr<std::vector<symbolic::HeuristicResult>>;
+std::future<transport::RpcReply> TaskServiceClient::sendEvaluate(const std::string& problem_id, HeuristicKind kind,
+                                                                 std::span<const symbolic::State> states,
+                                                                 std::span<const double> cost_override,
+                                                                 std::span<const symbolic::FactId> fact_costs_of,
+                                                                 Deadline deadline) {
   task::EvaluateRequest request;
   request.protocol_version(transport::protocolVersion());
   request.problem_id(problem_id);
@@ -121,27 +122,64 @@ std::future<StatusOr<std::vector<symbolic::HeuristicResult>>> TaskServiceClient:
   for (const auto& s : states) words.insert(words.end(), s.words().begin(), s.words().end());
   request.state_words(std::move(words));
   request.cost_override(std::vector<double>(cost_override.begin(), cost_override.end()));
-  std::size_t expected = states.size();
-  auto reply = rpc_->call(kMethodEvaluate, encodeMessage(request), std::move(deadline));
-  return then<Result>(std::move(reply), [expected](const transport::Bytes& payload) -> Result {
-    auto decoded = decodeMessage<task::EvaluateReply>(payload, "evaluate reply");
-    if (!decoded.isOk()) return decoded.status();
-    if (decoded->results().size() != expected) {
-      return internalError("evaluate reply has " + std::to_string(decoded->results().size()) + " results for " +
-                           std::to_string(expected) + " states");
+  request.fact_costs_of(std::vector<std::int32_t>(fact_costs_of.begin(), fact_costs_of.end()));
+  return rpc_->call(kMethodEvaluate, encodeMessage(request), std::move(deadline));
+}
+
+namespace {
+
+StatusOr<std::vector<TaskServiceClient::Evaluation>> decodeEvaluations(const transport::Bytes& payload,
+                                                                      std::size_t expected, std::size_t facts) {
+  auto decoded = decodeMessage<task::EvaluateReply>(payload, "evaluate reply");
+  if (!decoded.isOk()) return decoded.status();
+  if (decoded->results().size() != expected) {
+    return internalError("evaluate reply has " + std::to_string(decoded->results().size()) + " results for " +
+                         std::to_string(expected) + " states");
+  }
+  std::vector<TaskServiceClient::Evaluation> results;
+  results.reserve(expected);
+  for (auto& e : decoded->results()) {
+    if (e.fact_costs().size() != facts) {
+      return internalError("evaluate reply has " + std::to_string(e.fact_costs().size()) + " fact costs for " +
+                           std::to_string(facts) + " facts asked");
     }
+    TaskServiceClient::Evaluation r;
+    r.result.h = e.h();
+    r.result.dead_end = e.dead_end();
+    r.result.relaxed_plan.assign(e.relaxed_plan().begin(), e.relaxed_plan().end());
+    r.result.helpful_actions.assign(e.helpful_actions().begin(), e.helpful_actions().end());
+    r.fact_costs = std::move(e.fact_costs());
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+}  // namespace
+
+std::future<StatusOr<std::vector<symbolic::HeuristicResult>>> TaskServiceClient::evaluate(
+    const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
+    std::span<const double> cost_override, Deadline deadline) {
+  using Result = StatusOr<std::vector<symbolic::HeuristicResult>>;
+  auto reply = sendEvaluate(problem_id, kind, states, cost_override, {}, std::move(deadline));
+  return then<Result>(std::move(reply), [expected = states.size()](const transport::Bytes& payload) -> Result {
+    auto evaluations = decodeEvaluations(payload, expected, 0);
+    if (!evaluations.isOk()) return evaluations.status();
     std::vector<symbolic::HeuristicResult> results;
     results.reserve(expected);
-    for (auto& e : decoded->results()) {
-      symbolic::HeuristicResult r;
-      r.h = e.h();
-      r.dead_end = e.dead_end();
-      r.relaxed_plan.assign(e.relaxed_plan().begin(), e.relaxed_plan().end());
-      r.helpful_actions.assign(e.helpful_actions().begin(), e.helpful_actions().end());
-      results.push_back(std::move(r));
-    }
+    for (auto& e : *evaluations) results.push_back(std::move(e.result));
     return results;
   });
+}
+
+std::future<StatusOr<std::vector<TaskServiceClient::Evaluation>>> TaskServiceClient::evaluateWithFactCosts(
+    const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
+    std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of, Deadline deadline) {
+  using Result = StatusOr<std::vector<Evaluation>>;
+  auto reply = sendEvaluate(problem_id, kind, states, cost_override, fact_costs_of, std::move(deadline));
+  return then<Result>(std::move(reply),
+                      [expected = states.size(), facts = fact_costs_of.size()](const transport::Bytes& payload) {
+                        return decodeEvaluations(payload, expected, facts);
+                      });
 }
 
 std::future<StatusOr<std::vector<symbolic::ActionId>>> TaskServiceClient::applicable(const std::string& problem_id,

@@ -58,6 +58,14 @@ class TaskServiceClient {
   std::future<StatusOr<std::vector<symbolic::HeuristicResult>>> evaluate(
       const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
       std::span<const double> cost_override, Deadline deadline);
+  // The same, plus the relaxed cost of each fact of `fact_costs_of` in each state (+inf: unreachable).
+  struct Evaluation {
+    symbolic::HeuristicResult result;
+    std::vector<double> fact_costs;
+  };
+  std::future<StatusOr<std::vector<Evaluation>>> evaluateWithFactCosts(
+      const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
+      std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of, Deadline deadline);
   std::future<StatusOr<std::vector<symbolic::ActionId>>> applicable(const std::string& problem_id,
                                                                     const symbolic::State& state, Deadline deadline);
   // FAILED_PRECONDITION when `action` is not applicable in `state`.
@@ -72,6 +80,10 @@ class TaskServiceClient {
 
  private:
   explicit TaskServiceClient(std::unique_ptr<transport::RpcClient> rpc);
+  std::future<transport::RpcReply> sendEvaluate(const std::string& problem_id, HeuristicKind kind,
+                                                std::span<const symbolic::State> states,
+                                                std::span<const double> cost_override,
+                                                std::span<const symbolic::FactId> fact_costs_of, Deadline deadline);
   std::unique_ptr<transport::RpcClient> rpc_;
 };
 
