@@ -10,6 +10,7 @@ PACKAGES=(
   libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  cyclonedds-dev cyclonedds-tools
   iproute2 procps
 )
 

@@ -1,1 +1,30 @@
-# placeholder: replaced by the owner of services/ros2_bridge
+# asymov::ros2 — the ROS 2 bridge: scene, plan, progress and results published with ROS 2 topic and
+# type names and QoS over plain Fast DDS, plan requests accepted from ROS 2 nodes (docs/ros2.md).
+add_library(asymov_ros2
+  src/topics.cpp
+  src/messages.cpp
+  src/ros2_qos.cpp
+  src/dds_conversions.cpp
+  src/markers.cpp
+  src/ros2_bridge.cpp
+)
+add_library(asymov::ros2 ALIAS asymov_ros2)
+target_include_directories(asymov_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov_ros2
+  PUBLIC asymov::core asymov::geometry asymov::plan asymov::transport
+  PRIVATE asymov::ros2_idl spdlog::spdlog asymov::warnings)
+
+if(ASYMOV_BUILD_TESTS)
+  add_executable(ros2_bridge_test test/robot_paths_test.cpp test/markers_test.cpp test/wire_layout_test.cpp
+                                 test/ros2_bridge_test.cpp)
+  # The tests read the DDS types and the internal conversions directly.
+  target_include_directories(ros2_bridge_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(ros2_bridge_test PRIVATE asymov::ros2 asymov::ros2_idl asymov::warnings GTest::gtest_main)
+  gtest_discover_tests(ros2_bridge_test PROPERTIES TIMEOUT 60 LABELS "ros2")
+endif()
+
+# Conversion + serialisation cost of plans of growing size (not a ctest).
+add_executable(ros2_bridge_benchmark bench/ros2_bridge_benchmark.cpp)
+target_include_directories(ros2_bridge_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ros2_bridge_benchmark PRIVATE asymov::ros2 asymov::ros2_idl benchmark::benchmark asymov::warnings)

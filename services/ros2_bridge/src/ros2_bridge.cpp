@@ -1,0 +1,277 @@
+// Ros2Bridge: Fast DDS writers and a reader with ROS 2 names and QoS, and the conversions in between.
+#include "asymov/ros2/ros2_bridge.h"
+
+#include <asymov_msgs/msg/PlanProgressPubSubTypes.h>
+#include <asymov_msgs/msg/PlanRequestPubSubTypes.h>
+#include <asymov_msgs/msg/PlanResultPubSubTypes.h>
+#include <nav_msgs/msg/PathPubSubTypes.h>
+#include <spdlog/spdlog.h>
+#include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <thread>
+
+#include "internal/dds_conversions.h"
+#include "internal/markers.h"
+#include "internal/ros2_qos.h"
+
+namespace asymov::ros2 {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+namespace internal {
+
+// Takes PlanRequest samples on the listener thread and hands them to the current handler.
+class RequestListener : public fdds::DataReaderListener {
+ public:
+  void setHandler(Ros2Bridge::PlanRequestHandler handler) {
+    std::lock_guard lock(mutex_);
+    handler_ = std::move(handler);
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    asymov_msgs::msg::PlanRequest sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      Ros2Bridge::PlanRequestHandler handler;
+      {
+        std::lock_guard lock(mutex_);
+        handler = handler_;
+      }
+      if (!handler) {
+        spdlog::warn("ros2: plan request '{}' dropped: no handler", sample.correlation_id());
+        continue;
+      }
+      try {
+        handler(fromDds(sample));
+      } catch (const std::exception& e) {
+        spdlog::error("ros2: plan request handler threw: {}", e.what());
+      } catch (...) {
+        spdlog::error("ros2: plan request handler threw an unknown exception");
+      }
+      sample = asymov_msgs::msg::PlanRequest();
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  Ros2Bridge::PlanRequestHandler handler_;
+};
+
+struct BridgeEndpoints {
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::DataWriter* scene_markers = nullptr;
+  fdds::DataWriter* plan_markers = nullptr;
+  fdds::DataWriter* progress = nullptr;
+  fdds::DataWriter* result = nullptr;
+  fdds::DataReader* request = nullptr;
+  RequestListener request_listener;
+  mutable std::mutex mutex;                               // guards path_writers and serialises writes
+  std::map<std::string, fdds::DataWriter*> path_writers;  // by DDS topic name
+
+  std::vector<fdds::DataWriter*> writers() const {
+    std::vector<fdds::DataWriter*> all{scene_markers, plan_markers, progress, result};
+    for (const auto& [topic, writer] : path_writers) all.push_back(writer);
+    return all;
+  }
+};
+
+}  // namespace internal
+
+namespace {
+
+template <typename PubSubT>
+StatusOr<fdds::DataWriter*> makeWriter(transport::Participant& participant, const std::string& topic_name,
+                                       internal::Latching latching) {
+  auto topic = participant.topic<PubSubT>(topic_name);
+  if (!topic.isOk()) return topic.status();
+  fdds::DataWriter* writer =
+      participant.publisher()->create_datawriter(*topic, internal::rosWriterQos(latching));
+  if (writer == nullptr) return internalError("ros2: cannot create a writer on topic '" + topic_name + "'");
+  return writer;
+}
+
+Status write(fdds::DataWriter* writer, void* sample) {
+  if (!writer->write(sample)) {
+    return unavailable("ros2: DDS write on topic '" + writer->get_topic()->get_name() + "' failed");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Ros2Bridge::Ros2Bridge(std::shared_ptr<transport::Participant> participant)
+    : participant_(std::move(participant)), endpoints_(std::make_unique<internal::BridgeEndpoints>()) {}
+
+StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(const transport::TransportOptions& options,
+                                                         const std::string& name) {
+  auto participant = transport::ParticipantFactory::create(options, name);
+  if (!participant.isOk()) return participant.status();
+  return create(*participant);
+}
+
+StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(
+    std::shared_ptr<transport::Participant> participant) {
+  if (participant == nullptr || participant->get() == nullptr) {
+    return invalidArgument("ros2: Ros2Bridge::create needs a participant");
+  }
+  std::unique_ptr<Ros2Bridge> bridge(new Ros2Bridge(participant));
+  auto& e = *bridge->endpoints_;
+  e.publisher = participant->publisher();
+  e.subscriber = participant->subscriber();
+  using internal::Latching;
+  auto scene = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, kSceneMarkersTopic,
+                                                                          Latching::kTransientLocal);
+  if (!scene.isOk()) return scene.status();
+  e.scene_markers = *scene;
+  auto plan = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, kPlanMarkersTopic,
+                                                                         Latching::kTransientLocal);
+  if (!plan.isOk()) return plan.status();
+  e.plan_markers = *plan;
+  auto progress = makeWriter<asymov_msgs::msg::PlanProgressPubSubType>(*participant, kPlanProgressTopic,
+                                                                       Latching::kVolatile);
+  if (!progress.isOk()) return progress.status();
+  e.progress = *progress;
+  auto result =
+      makeWriter<asymov_msgs::msg::PlanResultPubSubType>(*participant, kPlanResultTopic, Latching::kVolatile);
+  if (!result.isOk()) return result.status();
+  e.result = *result;
+
+  auto request_topic = participant->topic<asymov_msgs::msg::PlanRequestPubSubType>(kPlanRequestTopic);
+  if (!request_topic.isOk()) return request_topic.status();
+  e.request = e.subscriber->create_datareader(*request_topic, internal::rosReaderQos(Latching::kVolatile),
+                                              &e.request_listener, fdds::StatusMask::data_available());
+  if (e.request == nullptr) {
+    return internalError(std::string("ros2: cannot create a reader on topic '") + kPlanRequestTopic + "'");
+  }
+  return bridge;
+}
+
+Ros2Bridge::~Ros2Bridge() {
+  auto& e = *endpoints_;
+  if (e.request != nullptr) {
+    e.request->set_listener(nullptr);
+    e.subscriber->delete_datareader(e.request);
+  }
+  std::lock_guard lock(e.mutex);
+  for (fdds::DataWriter* writer : e.writers()) {
+    if (writer != nullptr) e.publisher->delete_datawriter(writer);
+  }
+}
+
+Status Ros2Bridge::publishScene(const geometry::Scene& scene) {
+  auto markers = internal::sceneMarkers(scene);
+  std::lock_guard lock(endpoints_->mutex);
+  // A new scene clears the last plan: each robot's path becomes its initial pose, the plan markers a
+  // lone DELETEALL. These small first samples also bring ROS 2 readers in sync with the writers
+  // before a large (fragmented) plan follows.
+  for (const geometry::RobotModel& robot : scene.robots) {
+    auto writer = pathWriter(robot.name);
+    if (!writer.isOk()) return writer.status();
+    auto path =
+        internal::toDds(RobotPath{robot.name, {{0.0, robot.initial.x, robot.initial.y, robot.initial.yaw}}});
+    if (Status s = write(*writer, &path); !s.isOk()) return s;
+  }
+  auto cleared = internal::planMarkers(plan::PlanFile{}, {});
+  if (Status s = write(endpoints_->plan_markers, &cleared); !s.isOk()) return s;
+  return write(endpoints_->scene_markers, &markers);
+}
+
+Status Ros2Bridge::publishPlan(const plan::PlanFile& plan) {
+  std::vector<RobotPath> paths = robotPaths(plan);
+  auto markers = internal::planMarkers(plan, paths);
+  auto& e = *endpoints_;
+  std::lock_guard lock(e.mutex);
+  for (const RobotPath& path : paths) {
+    auto writer = pathWriter(path.robot);
+    if (!writer.isOk()) return writer.status();
+    auto sample = internal::toDds(path);
+    if (Status s = write(*writer, &sample); !s.isOk()) return s;
+  }
+  return write(e.plan_markers, &markers);
+}
+
+StatusOr<fdds::DataWriter*> Ros2Bridge::pathWriter(const std::string& robot) {
+  auto& e = *endpoints_;
+  std::string topic = robotPathTopic(robot);
+  if (auto it = e.path_writers.find(topic); it != e.path_writers.end()) return it->second;
+  auto writer =
+      makeWriter<nav_msgs::msg::PathPubSubType>(*participant_, topic, internal::Latching::kTransientLocal);
+  if (!writer.isOk()) return writer.status();
+  e.path_writers.emplace(topic, *writer);
+  return *writer;
+}
+
+Status Ros2Bridge::publishProgress(const PlanProgressMsg& progress) {
+  auto sample = internal::toDds(progress);
+  std::lock_guard lock(endpoints_->mutex);
+  return write(endpoints_->progress, &sample);
+}
+
+Status Ros2Bridge::publishResult(const PlanResultMsg& result) {
+  auto sample = internal::toDds(result);
+  std::lock_guard lock(endpoints_->mutex);
+  return write(endpoints_->result, &sample);
+}
+
+void Ros2Bridge::onPlanRequest(PlanRequestHandler handler) {
+  endpoints_->request_listener.setHandler(std::move(handler));
+}
+
+bool Ros2Bridge::waitForAcknowledgments(const Deadline& deadline) {
+  std::vector<fdds::DataWriter*> writers;
+  {
+    std::lock_guard lock(endpoints_->mutex);
+    writers = endpoints_->writers();
+  }
+  // Progress is transient: a reader that lags behind on it must not hold up the process exit.
+  std::erase(writers, endpoints_->progress);
+  for (fdds::DataWriter* writer : writers) {
+    double left = std::clamp(deadline.secondsLeft(), 0.0, 1e6);
+    auto sec = static_cast<std::int32_t>(left);
+    auto nanosec = static_cast<std::uint32_t>((left - sec) * 1e9);
+    if (writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nanosec)) !=
+        ReturnCode::RETCODE_OK) {
+      spdlog::warn("ros2: not every reader of '{}' acknowledged in time", writer->get_topic()->get_name());
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Ros2Bridge::waitForResultSubscribers(int count, const Deadline& deadline) const {
+  while (resultSubscribers() < count) {
+    if (deadline.expired()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+int Ros2Bridge::resultSubscribers() const {
+  fdds::PublicationMatchedStatus status;
+  endpoints_->result->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+int Ros2Bridge::requestPublishers() const {
+  fdds::SubscriptionMatchedStatus status;
+  endpoints_->request->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+std::vector<std::string> Ros2Bridge::pathTopics() const {
+  std::lock_guard lock(endpoints_->mutex);
+  std::vector<std::string> topics;
+  for (const auto& [topic, writer] : endpoints_->path_writers) topics.push_back(topic);
+  return topics;
+}
+
+}  // namespace asymov::ros2

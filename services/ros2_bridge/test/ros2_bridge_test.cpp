@@ -1,0 +1,315 @@
+// Ros2Bridge over Fast DDS, seen from a second participant like a ROS 2 node would: ROS topic and
+// type names on the wire (from discovery), ROS QoS (late joiners get the latched topics, the result
+// topic is volatile), and every message's contents.
+#include "asymov/ros2/ros2_bridge.h"
+
+#include <asymov_msgs/msg/PlanRequestPubSubTypes.h>
+#include <asymov_msgs/msg/PlanResultPubSubTypes.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/msg/PathPubSubTypes.h>
+#include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "internal/ros2_qos.h"
+#include "private_domain.h"
+
+namespace asymov::ros2 {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+using namespace std::chrono_literals;
+
+constexpr auto kWait = 20s;  // bound of every wait (discovery on loopback takes milliseconds)
+
+std::uint32_t privateDomain() { return testing::privateDomainId(); }
+
+// The "ROS 2 node": a bare participant that records what remote writers it discovers.
+class Peer : public fdds::DomainParticipantListener {
+ public:
+  explicit Peer(std::uint32_t domain) {
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        domain, fdds::PARTICIPANT_QOS_DEFAULT, this, fdds::StatusMask::none());
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  }
+  ~Peer() override {
+    participant_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status != eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
+    std::lock_guard lock(mutex_);
+    writer_types_[info.info.topicName().to_string()] = info.info.typeName().to_string();
+    changed_.notify_all();
+  }
+  // The type name announced by the remote writer of `topic` ("" if none within kWait).
+  std::string remoteWriterType(const std::string& topic) {
+    std::unique_lock lock(mutex_);
+    changed_.wait_for(lock, kWait, [&] { return writer_types_.count(topic) != 0; });
+    auto it = writer_types_.find(topic);
+    return it == writer_types_.end() ? "" : it->second;
+  }
+  template <typename PubSubT>
+  fdds::Topic* topic(const std::string& name) {
+    fdds::TypeSupport type(new PubSubT());
+    type.register_type(participant_);
+    if (auto* existing = participant_->find_topic(name, eprosima::fastrtps::Duration_t(0, 0)))
+      return existing;
+    return participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  }
+  fdds::Publisher* publisher() const { return publisher_; }
+  fdds::Subscriber* subscriber() const { return subscriber_; }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::map<std::string, std::string> writer_types_;
+};
+
+// A reader collecting every sample of one topic.
+template <typename PubSubT>
+class Collector : public fdds::DataReaderListener {
+ public:
+  using Data = typename PubSubT::type;
+  Collector(Peer& peer, const std::string& topic, internal::Latching latching) : peer_(peer) {
+    reader_ =
+        peer.subscriber()->create_datareader(peer.topic<PubSubT>(topic), internal::rosReaderQos(latching),
+                                             this, fdds::StatusMask::data_available());
+  }
+  ~Collector() override {
+    reader_->set_listener(nullptr);
+    peer_.subscriber()->delete_datareader(reader_);
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    Data sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard lock(mutex_);
+      samples_.push_back(sample);
+      changed_.notify_all();
+    }
+  }
+  // Samples once there are at least `count` (fewer after kWait).
+  std::vector<Data> waitFor(std::size_t count) {
+    std::unique_lock lock(mutex_);
+    changed_.wait_for(lock, kWait, [&] { return samples_.size() >= count; });
+    return samples_;
+  }
+  bool waitMatched() {
+    for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
+      fdds::SubscriptionMatchedStatus status;
+      reader_->get_subscription_matched_status(status);
+      if (status.current_count > 0) return true;
+      std::this_thread::sleep_for(5ms);
+    }
+    return false;
+  }
+  fdds::DataReader* reader() const { return reader_; }
+
+ private:
+  Peer& peer_;
+  fdds::DataReader* reader_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Data> samples_;
+};
+
+plan::PlanFile smallPlan() {
+  plan::PlanFile plan;
+  plan.bodies.push_back({"f1", "robot", {}, {0, 0, 0}, {4, 0, 0}});
+  plan.bodies.push_back({"f2", "robot", {}, {0, 5, 0}, {0, 5, 0}});
+  plan::PlanAction go{0, "(goto f1 a b ti)", "goto", 0.0, 4.0, {}, "", ""};
+  go.motions.push_back({"f1", "f1", {}, {{0, 0, 0, 0}, {2, 2, 0, 0}, {4, 4, 0, 0}}});
+  plan.actions.push_back(go);
+  return plan;
+}
+
+class Ros2BridgeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    transport::TransportOptions options;
+    options.domain_id = privateDomain();
+    auto bridge = Ros2Bridge::create(options, "ros2_bridge_test");
+    ASSERT_TRUE(bridge.isOk()) << bridge.status().message();
+    bridge_ = std::move(*bridge);
+    peer_ = std::make_unique<Peer>(privateDomain());
+  }
+  void TearDown() override {
+    bridge_.reset();
+    peer_.reset();
+  }
+  std::unique_ptr<Ros2Bridge> bridge_;
+  std::unique_ptr<Peer> peer_;
+};
+
+TEST_F(Ros2BridgeTest, WriterTypeNamesOnTheWireAreRos2Names) {
+  ASSERT_TRUE(bridge_->publishPlan(smallPlan()).isOk());
+  EXPECT_EQ(peer_->remoteWriterType("rt/asymov/f1/path"), "nav_msgs::msg::dds_::Path_");
+  EXPECT_EQ(peer_->remoteWriterType("rt/asymov/f2/path"), "nav_msgs::msg::dds_::Path_");
+  EXPECT_EQ(peer_->remoteWriterType(kPlanMarkersTopic), "visualization_msgs::msg::dds_::MarkerArray_");
+  EXPECT_EQ(peer_->remoteWriterType(kSceneMarkersTopic), "visualization_msgs::msg::dds_::MarkerArray_");
+  EXPECT_EQ(peer_->remoteWriterType(kPlanResultTopic), "asymov_msgs::msg::dds_::PlanResult_");
+  EXPECT_EQ(peer_->remoteWriterType(kPlanProgressTopic), "asymov_msgs::msg::dds_::PlanProgress_");
+  EXPECT_EQ(bridge_->pathTopics(), (std::vector<std::string>{"rt/asymov/f1/path", "rt/asymov/f2/path"}));
+}
+
+TEST_F(Ros2BridgeTest, LateJoinersGetTheLastPlanAndScene) {
+  geometry::Scene scene;
+  scene.regions.push_back({"goal", 1, 2, 1, 2});
+  ASSERT_TRUE(bridge_->publishScene(scene).isOk());
+  plan::PlanFile old_plan = smallPlan();
+  old_plan.actions[0].motions[0].waypoints.pop_back();
+  ASSERT_TRUE(bridge_->publishPlan(old_plan).isOk());
+  ASSERT_TRUE(bridge_->publishPlan(smallPlan()).isOk());
+  // Readers created after the writes, as RViz 2 subscribing late: TRANSIENT_LOCAL, depth 1 = last only.
+  Collector<nav_msgs::msg::PathPubSubType> path(*peer_, "rt/asymov/f1/path",
+                                                internal::Latching::kTransientLocal);
+  Collector<visualization_msgs::msg::MarkerArrayPubSubType> plan_markers(*peer_, kPlanMarkersTopic,
+                                                                         internal::Latching::kTransientLocal);
+  Collector<visualization_msgs::msg::MarkerArrayPubSubType> scene_markers(
+      *peer_, kSceneMarkersTopic, internal::Latching::kTransientLocal);
+  auto paths = path.waitFor(1);
+  ASSERT_EQ(paths.size(), 1U);
+  EXPECT_EQ(paths[0].header().frame_id(), "map");
+  ASSERT_EQ(paths[0].poses().size(), 3U);  // the newer plan
+  EXPECT_DOUBLE_EQ(paths[0].poses()[2].pose().position().x(), 4.0);
+  EXPECT_EQ(paths[0].poses()[2].header().stamp().sec(), 4);
+  auto markers = plan_markers.waitFor(1);
+  ASSERT_EQ(markers.size(), 1U);
+  ASSERT_GE(markers[0].markers().size(), 3U);  // DELETEALL + two LINE_STRIPs
+  EXPECT_EQ(markers[0].markers()[1].type(), visualization_msgs::msg::Marker_Constants::LINE_STRIP);
+  EXPECT_EQ(markers[0].markers()[1].points().size(), 3U);
+  auto scenes = scene_markers.waitFor(1);
+  ASSERT_EQ(scenes.size(), 1U);
+  ASSERT_EQ(scenes[0].markers().size(), 2U);
+  EXPECT_EQ(scenes[0].markers()[1].ns(), "regions");
+}
+
+TEST_F(Ros2BridgeTest, ANewSceneResetsPathsAndClearsPlanMarkers) {
+  ASSERT_TRUE(bridge_->publishPlan(smallPlan()).isOk());
+  geometry::Scene scene;
+  geometry::RobotModel f1;
+  f1.name = "f1";
+  f1.initial = {7, 8, 0};
+  scene.robots.push_back(f1);
+  ASSERT_TRUE(bridge_->publishScene(scene).isOk());
+  Collector<nav_msgs::msg::PathPubSubType> path(*peer_, "rt/asymov/f1/path",
+                                                internal::Latching::kTransientLocal);
+  Collector<visualization_msgs::msg::MarkerArrayPubSubType> plan_markers(*peer_, kPlanMarkersTopic,
+                                                                         internal::Latching::kTransientLocal);
+  auto paths = path.waitFor(1);
+  ASSERT_EQ(paths.size(), 1U);
+  ASSERT_EQ(paths[0].poses().size(), 1U);
+  EXPECT_DOUBLE_EQ(paths[0].poses()[0].pose().position().x(), 7.0);
+  auto markers = plan_markers.waitFor(1);
+  ASSERT_EQ(markers.size(), 1U);
+  ASSERT_EQ(markers[0].markers().size(), 1U);
+  EXPECT_EQ(markers[0].markers()[0].action(), visualization_msgs::msg::Marker_Constants::DELETEALL);
+}
+
+TEST_F(Ros2BridgeTest, ResultTopicIsVolatile) {
+  // A reader asking for TRANSIENT_LOCAL cannot match a VOLATILE writer: Fast DDS reports the
+  // incompatible durability instead of matching.
+  Collector<asymov_msgs::msg::PlanResultPubSubType> latched(*peer_, kPlanResultTopic,
+                                                            internal::Latching::kTransientLocal);
+  fdds::RequestedIncompatibleQosStatus status;
+  for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
+    latched.reader()->get_requested_incompatible_qos_status(status);
+    if (status.total_count > 0) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  EXPECT_GT(status.total_count, 0);
+  EXPECT_EQ(status.last_policy_id, fdds::DURABILITY_QOS_POLICY_ID);
+  EXPECT_EQ(bridge_->resultSubscribers(), 0);
+}
+
+TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<PlanRequestMsg> received;
+  bridge_->onPlanRequest([&](const PlanRequestMsg& request) {
+    std::lock_guard lock(mutex);
+    received.push_back(request);
+    cv.notify_all();
+  });
+  Collector<asymov_msgs::msg::PlanResultPubSubType> results(*peer_, kPlanResultTopic,
+                                                            internal::Latching::kVolatile);
+  auto* writer = peer_->publisher()->create_datawriter(
+      peer_->topic<asymov_msgs::msg::PlanRequestPubSubType>(kPlanRequestTopic),
+      internal::rosWriterQos(internal::Latching::kVolatile));
+  ASSERT_NE(writer, nullptr);
+  ASSERT_TRUE(results.waitMatched());
+  for (auto until = std::chrono::steady_clock::now() + kWait;
+       bridge_->requestPublishers() == 0 && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(bridge_->requestPublishers(), 1);
+  // Both sides of both topics matched (each side discovers the other on its own schedule).
+  ASSERT_TRUE(bridge_->waitForResultSubscribers(1, Deadline::in(kWait)));
+  for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
+    fdds::PublicationMatchedStatus status;
+    writer->get_publication_matched_status(status);
+    if (status.current_count > 0) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  EXPECT_EQ(bridge_->resultSubscribers(), 1);
+
+  asymov_msgs::msg::PlanRequest request;
+  request.correlation_id("ros-node-1");
+  request.scene_yaml("bounds: [0, 1, 0, 1]\n");
+  request.scene_file_name("scene.yaml");
+  request.domain_pddl(std::string(100000, 'd'));  // larger than one UDP datagram
+  request.domain_file_name("domain.pddl");
+  request.problem_pddl("(define (problem p))");
+  request.problem_file_name("problem.pddl");
+  request.seed(7);
+  request.time_limit(2.5);
+  ASSERT_TRUE(writer->write(&request));
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(cv.wait_for(lock, kWait, [&] { return !received.empty(); }));
+    EXPECT_EQ(received[0],
+              (PlanRequestMsg{"ros-node-1", "bounds: [0, 1, 0, 1]\n", "scene.yaml", std::string(100000, 'd'),
+                              "domain.pddl", "(define (problem p))", "problem.pddl", 7, 2.5}));
+  }
+
+  PlanResultMsg result = solvedResult("ros-node-1", smallPlan());
+  ASSERT_TRUE(bridge_->publishResult(result).isOk());
+  EXPECT_TRUE(bridge_->waitForAcknowledgments(Deadline::in(kWait)));
+  auto got = results.waitFor(1);
+  ASSERT_EQ(got.size(), 1U);
+  EXPECT_EQ(got[0].correlation_id(), "ros-node-1");
+  EXPECT_EQ(got[0].exit_code(), 0);
+  EXPECT_EQ(got[0].plan_json(), result.plan_json);
+  ASSERT_EQ(got[0].robot_names().size(), 2U);
+  EXPECT_EQ(got[0].robot_names()[0], "f1");
+  ASSERT_EQ(got[0].paths().size(), 2U);
+  EXPECT_EQ(got[0].paths()[0].poses().size(), 3U);
+  EXPECT_EQ(got[0].paths()[1].header().frame_id(), "map");
+  peer_->publisher()->delete_datawriter(writer);
+}
+
+}  // namespace
+}  // namespace asymov::ros2
