@@ -1,4 +1,5 @@
-// `asymov`: plan a task-and-motion problem (embedded services) or validate a plan file.
+// `asymov`: plan a task-and-motion problem (embedded services, or --distributed through a running
+// asymov-coordinator) or validate a plan file.
 #include <CLI/CLI.hpp>
 
 #include "asymov/core/exit_codes.h"
@@ -27,6 +28,11 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-lazy", po.no_lazy, "ablation: least-commitment choice off (random element)");
   plan->add_flag("--no-blocker-hint", po.no_blocker_hint, "ablation: blocker-aware priorities off");
   plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak, "ablation: roadmap-distance tie-break off");
+  plan->add_flag("--distributed", po.distributed, "send the request to a running asymov-coordinator over DDS");
+  plan->add_option("--wait-coordinator", po.wait_coordinator, "--distributed: seconds to find a coordinator (default 10)")
+      ->check(CLI::Range(0.0, 3600.0));
+  plan->add_option("--coordinator", po.coordinator_id, "--distributed: the coordinator id (default: any)");
+  asymov::transport::addTransportFlags(*plan, po.transport);
   std::string plan_file;
   bool quiet = false;
   auto* validate = app.add_subcommand("validate", "validate PLAN.json independently");

@@ -29,6 +29,7 @@ int inputError(const Diagnostics& diagnostics, const Status& status) {
 }  // namespace
 
 int runPlan(const PlanCommandOptions& o) {
+  if (o.distributed) return runPlanDistributed(o);
   hybrid::PlanningRequest request;
   request.scene_file = o.scene;
   request.domain_file = o.domain;
@@ -52,6 +53,10 @@ int runPlan(const PlanCommandOptions& o) {
                  static_cast<unsigned long long>(s.learning_actions));
   };
   auto result = hybrid::runPlanningPipeline(request, progress);
+  return reportPlanningResult(o, result);
+}
+
+int reportPlanningResult(const PlanCommandOptions& o, const hybrid::PlanningResult& result) {
   if (!result.diagnostics.empty()) std::cerr << result.diagnostics;
   if (!result.plan) {
     if (result.exit_code != kExitInputError) {

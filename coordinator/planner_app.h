@@ -1,9 +1,14 @@
 // PlannerApp: the `asymov` command line — plan (the embedded default: coordinator search, roadmap
-// and task services in one process) and validate (the independent plan checker).
+// and task services in one process; --distributed: sent to a running asymov-coordinator) and
+// validate (the independent plan checker).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "asymov/hybrid/planning_pipeline.h"
+#include "asymov/transport/transport_options.h"
 
 namespace asymov::coordinator {
 
@@ -15,6 +20,11 @@ struct PlanCommandOptions {
   bool trace = false;
   bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false, no_distance_tiebreak = false;
   int initial_nodes = 150;
+  // --distributed: the request goes to a running asymov-coordinator over DDS.
+  bool distributed = false;
+  double wait_coordinator = 10;  // seconds to find a coordinator
+  std::string coordinator_id;    // empty: the first live coordinator
+  transport::TransportFlagValues transport;
 };
 
 struct InitCommandOptions {
@@ -25,6 +35,10 @@ struct InitCommandOptions {
 
 // Each returns a process exit code (asymov/core/exit_codes.h).
 int runPlan(const PlanCommandOptions& options);
+// Writes the plan (JSON, SVG) and prints what `asymov plan` prints; returns the exit code.
+int reportPlanningResult(const PlanCommandOptions& options, const hybrid::PlanningResult& result);
+// `asymov plan --distributed` (distributed_plan.cpp).
+int runPlanDistributed(const PlanCommandOptions& options);
 int runValidate(const std::string& plan_file, bool quiet);
 int runInit(const InitCommandOptions& options);
 

@@ -7,6 +7,7 @@ set(ASYMOV_IDL_FILES
   envelope.idl
   task.idl
   roadmap.idl
+  plan_service.idl
 )
 
 set(idl_out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/asymov/idl)

@@ -28,7 +28,7 @@ if(TARGET asymov::transport AND TARGET asymov::idl)
   # The app class (handlers, registration) as a private library: the worker and its test use it.
   add_library(asymov_roadmap_worker_app STATIC src/roadmap_worker_app.cpp)
   target_include_directories(asymov_roadmap_worker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(asymov_roadmap_worker_app PUBLIC asymov::roadmap asymov::geometry asymov::transport
+  target_link_libraries(asymov_roadmap_worker_app PUBLIC asymov::roadmap_rpc asymov::roadmap asymov::geometry asymov::transport
                         asymov::idl asymov::core PRIVATE asymov::warnings)
   add_executable(asymov-roadmap-worker src/worker_main.cpp)
   target_link_libraries(asymov-roadmap-worker PRIVATE asymov_roadmap_worker_app CLI11::CLI11 asymov::warnings)
@@ -43,6 +43,12 @@ if(TARGET asymov::transport AND TARGET asymov::idl)
       ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
     add_dependencies(roadmap_worker_dds_test asymov-roadmap-worker)
     gtest_discover_tests(roadmap_worker_dds_test PROPERTIES TIMEOUT 120 LABELS "roadmap_worker;multiprocess")
+
+    # The "grow" handler (distributed roadmaps, persistence, reuse) called directly, without DDS.
+    add_executable(roadmap_worker_grow_test test/roadmap_worker_grow_test.cpp)
+    target_link_libraries(roadmap_worker_grow_test PRIVATE asymov_roadmap_worker_app asymov::warnings GTest::gtest_main)
+    target_compile_definitions(roadmap_worker_grow_test PRIVATE PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+    gtest_discover_tests(roadmap_worker_grow_test)
   endif()
 else()
   message(WARNING "asymov-roadmap-worker skipped: asymov::transport or asymov::idl is not defined")

@@ -1,11 +1,13 @@
 // asymov-roadmap-worker: serves roadmaps over DDS (RpcServer, role "roadmap"; methods of
-// idl/roadmap.idl) until SIGTERM or SIGINT. Prints "READY <id>" once the server exists.
+// idl/roadmap.idl) until SIGTERM or SIGINT; --roadmap-dir persists the coordinator's roadmaps.
+// Prints "READY <id>" once the server exists.
 // Exit codes: 0 after a signal, 30 on bad flags, 40 when DDS cannot be set up.
 #include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "asymov/core/exit_codes.h"
@@ -27,6 +29,11 @@ int main(int argc, char** argv) {
   options.worker_id = "roadmap-" + std::to_string(::getpid());
   app.add_option("--id", options.worker_id, "worker id clients address (default roadmap-<pid>)");
   app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
+  app.add_option("--roadmap-dir", options.roadmap_dir,
+                 "persist every roadmap state grown for a coordinator here (reloaded after a restart)");
+  app.add_option("--grow-delay-ms", options.grow_delay_ms,
+                 "wait this long before each grow (simulates a slow host; fault tests)")
+      ->check(CLI::Range(0, 600000));
   transport::TransportFlagValues flags;
   transport::addTransportFlags(app, flags);
   try {
@@ -34,6 +41,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : kExitInputError;
+  }
+  if (!options.roadmap_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.roadmap_dir, error);
+    if (error || !std::filesystem::is_directory(options.roadmap_dir)) {
+      std::fprintf(stderr, "asymov-roadmap-worker: --roadmap-dir %s: cannot create the directory (%s)\n",
+                   options.roadmap_dir.c_str(), error.message().c_str());
+      return kExitInputError;
+    }
   }
   auto transport_options = transport::resolveTransportOptions(flags);
   if (!transport_options.isOk()) {

@@ -51,7 +51,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   auto binding = DomainBinding::create(**task, *scene, **world, request.problem_file, diagnostics);
   if (!binding.isOk()) return inputError(diagnostics, binding.status());
 
-  WorldModel model(*scene, *world, *task, *binding, request.world);
+  WorldModel model(*scene, *world, *task, *binding, request.world, request.roadmaps);
+  model.prefetchRoadmaps();
   PlanningResult result;
   auto outcome = hybridSearch(model, request.search,
                               Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel),
@@ -92,6 +93,13 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     result.exit_code = kExitInternalError;
     result.status = internalError("the plan found does not pass the independent validator:\n" + report.toString());
     return result;
+  }
+  if (request.extra_validation) {
+    if (Status extra = request.extra_validation(plan, plan.statistics); !extra.isOk()) {
+      result.exit_code = kExitInternalError;
+      result.status = internalError("the plan was rejected by the further validation: " + extra.toString());
+      return result;
+    }
   }
   result.exit_code = kExitSolved;
   result.plan = std::move(plan);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
 
 namespace asymov::hybrid {
 
@@ -47,14 +48,28 @@ std::pair<std::string, std::vector<std::string>> parseAtom(std::string text) {
 
 }  // namespace
 
+std::unique_ptr<roadmap::Roadmap> EmbeddedRoadmapBackend::create(const RoadmapSpec& spec, int n_nodes,
+                                                                 const Deadline& deadline) {
+  auto map = std::make_unique<roadmap::Roadmap>(spec.world, spec.body, spec.type, spec.settings);
+  map->extend(n_nodes, deadline);
+  return map;
+}
+
+int EmbeddedRoadmapBackend::extend(const RoadmapSpec& /*spec*/, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
+                                   const Deadline& deadline) {
+  return map->extend(n_nodes, deadline);
+}
+
 WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::CollisionWorld> world,
                        std::shared_ptr<const symbolic::GroundTask> task,
-                       std::shared_ptr<const DomainBinding> binding, WorldSettings settings)
+                       std::shared_ptr<const DomainBinding> binding, WorldSettings settings,
+                       std::shared_ptr<RoadmapBackend> backend)
     : scene_(std::move(scene)),
       world_(std::move(world)),
       task_(std::move(task)),
       binding_(std::move(binding)),
       settings_(settings),
+      backend_(backend ? std::move(backend) : std::make_shared<EmbeddedRoadmapBackend>()),
       rng_(settings.seed * 7919 + 13) {
   for (const auto& obstacle : scene_.obstacles) {
     if (obstacle.absent_when.empty()) continue;
@@ -65,12 +80,19 @@ WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::Co
   }
 }
 
-roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline& deadline) {
-  auto it = roadmaps_.find(body);
-  if (it != roadmaps_.end()) return *it->second;
+std::optional<RoadmapSpec> WorldModel::roadmapSpec(const std::string& body) const {
   const SymbolicBody* sb = binding_->body(body);
-  roadmap::RoadmapSettings rs;
+  if (sb == nullptr || sb->kind == SymbolicBody::Kind::kObject) return std::nullopt;
   const geometry::RobotModel* robot = scene_.robot(sb->robot);
+  if (robot == nullptr) return std::nullopt;
+  RoadmapSpec spec;
+  spec.name = body;
+  spec.body = sb->body;
+  spec.body_name = world_->bodyName(sb->body);
+  spec.world = world_;
+  roadmap::RoadmapSettings& rs = spec.settings;
+  // std::hash<std::string> is the same in every process built with this toolchain (libstdc++'s
+  // murmur hash), so the workers receive the same seed the embedded mode uses.
   rs.seed = settings_.seed * 1000003ULL + std::hash<std::string>{}(body) % 1000003ULL;
   rs.steering = robot->steering;
   rs.turning_radius = robot->turning_radius > 0 ? robot->turning_radius : 1.0;
@@ -78,16 +100,37 @@ roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline&
   // Learning actions must be able to add nodes in narrow passages even once the free space looks
   // covered: a generous coverage criterion.
   rs.max_consecutive_failures = 2000;
-  auto type = sb->kind == SymbolicBody::Kind::kComposed ? roadmap::RoadmapType::kTransfer
+  spec.type = sb->kind == SymbolicBody::Kind::kComposed ? roadmap::RoadmapType::kTransfer
                                                         : roadmap::RoadmapType::kTransit;
-  auto map = std::make_unique<roadmap::Roadmap>(world_, sb->body, type, rs);
-  map->extend(settings_.initial_nodes, deadline);
+  return spec;
+}
+
+void WorldModel::prefetchRoadmaps() {
+  std::vector<RoadmapSpec> specs;
+  // Robots first (the search needs them first), then the composed robots.
+  for (auto kind : {SymbolicBody::Kind::kRobot, SymbolicBody::Kind::kComposed}) {
+    for (const auto& [name, sb] : binding_->bodies()) {
+      if (sb.kind != kind || roadmaps_.count(name) != 0) continue;
+      if (auto spec = roadmapSpec(name)) specs.push_back(std::move(*spec));
+    }
+  }
+  backend_->prefetch(specs, settings_.initial_nodes);
+}
+
+roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline& deadline) {
+  auto it = roadmaps_.find(body);
+  if (it != roadmaps_.end()) return *it->second;
+  auto spec = roadmapSpec(body);
+  if (!spec) throw std::invalid_argument("WorldModel::roadmapOf: '" + body + "' is not a robot or composed robot");
+  auto map = backend_->create(*spec, settings_.initial_nodes, deadline);
   ++version_;
   return *roadmaps_.emplace(body, std::move(map)).first->second;
 }
 
 int WorldModel::grow(const std::string& body, int n, const Deadline& deadline) {
-  int added = roadmapOf(body, deadline).extend(n, deadline);
+  roadmapOf(body, deadline);
+  auto spec = roadmapSpec(body);
+  int added = backend_->extend(*spec, roadmaps_.at(body), n, deadline);
   ++version_;
   return added;
 }

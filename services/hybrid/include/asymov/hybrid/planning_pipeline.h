@@ -4,8 +4,12 @@
 // coordinator service (distributed) both run exactly this.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
@@ -21,6 +25,13 @@ struct PlanningRequest {
   SearchSettings search;
   double time_limit = 60;  // seconds, for the search
   CancelToken cancel;      // cancels the search (the requester went away)
+  // Where the roadmaps grow: null = in this process; the coordinator service passes the roadmap
+  // workers (roadmap_rpc::DistributedRoadmapBackend). Its initial roadmaps are prefetched.
+  std::shared_ptr<RoadmapBackend> roadmaps;
+  // Optional further check of the plan once the independent validator accepted it (the workers'
+  // validate_path in distributed mode); adds its figures to `statistics`, a non-OK status rejects
+  // the plan (internal error).
+  std::function<Status(const plan::PlanFile&, nlohmann::json& statistics)> extra_validation;
 };
 
 struct PlanningResult {

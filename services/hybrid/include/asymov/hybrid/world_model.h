@@ -1,7 +1,9 @@
 // WorldModel: the geometric services the hybrid search needs — the scene, its collision world, the
 // symbolic/geometric binding, and the roadmaps (one per body and roadmap type: TI for robots alone,
-// TA for composed robots), created and grown on demand. The embedded implementation of the roadmap
-// service (the roadmap workers serve the same roadmaps over DDS in distributed mode).
+// TA for composed robots), created and grown on demand through a RoadmapBackend: embedded (grown in
+// this process) or distributed (grown by the roadmap workers over DDS, services/roadmap_rpc). The
+// search queries the local copy in both modes; growth is deterministic for (scene, body, settings,
+// seed, sequence of operations), so both modes give the same roadmaps and the same plan.
 #pragma once
 
 #include <map>
@@ -27,11 +29,46 @@ struct WorldSettings {
   int region_samples = 12;        // samples drawn into a goal/specific region when it lacks nodes
 };
 
+// What a roadmap is: the body it belongs to and everything its growth depends on.
+struct RoadmapSpec {
+  std::string name;       // the symbolic body ("f1", "f1-bb")
+  std::string body_name;  // CollisionWorld::bodyName ("f1", "f1-bb", "f1-bb~")
+  geometry::BodyId body = geometry::kNoBody;
+  roadmap::RoadmapType type = roadmap::RoadmapType::kTransit;
+  roadmap::RoadmapSettings settings;
+  std::shared_ptr<const geometry::CollisionWorld> world;
+};
+
+// Where roadmaps grow. Both calls must give exactly the roadmap that local growth would give (the
+// same nodes and edges in the same order); they never fail (a distributed backend falls back to
+// local growth when no worker can serve, and reports it in statistics()).
+class RoadmapBackend {
+ public:
+  virtual ~RoadmapBackend() = default;
+  // The initial roadmaps of these bodies will be needed: a backend may start growing them now.
+  virtual void prefetch(const std::vector<RoadmapSpec>& /*specs*/, int /*n_nodes*/) {}
+  // A new roadmap grown by n_nodes.
+  virtual std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes, const Deadline& deadline) = 0;
+  // Grows `map` (which may hold nodes the search added with addNode since the backend delivered it)
+  // by n_nodes; may replace `map` by an equal roadmap. Returns the number of nodes added.
+  virtual int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
+                     const Deadline& deadline) = 0;
+};
+
+// Grows every roadmap in this process (the default).
+class EmbeddedRoadmapBackend : public RoadmapBackend {
+ public:
+  std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes, const Deadline& deadline) override;
+  int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
+             const Deadline& deadline) override;
+};
+
 class WorldModel {
  public:
+  // backend == nullptr: an EmbeddedRoadmapBackend.
   WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::CollisionWorld> world,
              std::shared_ptr<const symbolic::GroundTask> task, std::shared_ptr<const DomainBinding> binding,
-             WorldSettings settings);
+             WorldSettings settings, std::shared_ptr<RoadmapBackend> backend = nullptr);
 
   const geometry::Scene& scene() const { return scene_; }
   const geometry::CollisionWorld& world() const { return *world_; }
@@ -46,6 +83,12 @@ class WorldModel {
   // Learning action: grows the body's roadmap by n nodes; returns nodes added.
   int grow(const std::string& body, int n, const Deadline& deadline);
   std::size_t totalNodes() const;
+  // What the roadmap of a robot or composed robot is (settings derived from the world seed and the
+  // body name); nullopt for other names.
+  std::optional<RoadmapSpec> roadmapSpec(const std::string& body) const;
+  // Asks the backend to start growing the initial roadmaps of every robot and composed robot.
+  void prefetchRoadmaps();
+  RoadmapBackend& backend() { return *backend_; }
   // Version counter: incremented on every growth (the dynamic heuristic and nogoods depend on it).
   int roadmapVersion() const { return version_; }
 
@@ -73,6 +116,7 @@ class WorldModel {
   std::shared_ptr<const symbolic::GroundTask> task_;
   std::shared_ptr<const DomainBinding> binding_;
   WorldSettings settings_;
+  std::shared_ptr<RoadmapBackend> backend_;
   std::map<std::string, std::unique_ptr<roadmap::Roadmap>> roadmaps_;
   struct Conditional {
     geometry::BodyId body;

@@ -1,0 +1,170 @@
+// `asymov plan --distributed`: finds a coordinator through presence (role "coordinator"), sends the
+// files' contents as a PlanRequest, prints the progress samples of its request, and handles the
+// result exactly like the embedded mode (same plan.json / SVG / output / exit codes). Exit 40 with a
+// clear message when no coordinator answers in time or the coordinator is lost mid-request.
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "asymov/core/exit_codes.h"
+#include "asymov/plan/plan_json.h"
+#include "asymov/transport/cdr_codec.h"
+#include "asymov/transport/presence.h"
+#include "asymov/transport/rpc_client.h"
+#include "asymov/transport/subscriber.h"
+#include "coordinator_service.h"
+#include "planner_app.h"
+
+namespace asymov::coordinator {
+
+namespace {
+
+int unavailableError(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return kExitUnavailable;
+}
+
+StatusOr<plan_service::InputFile> readInput(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return notFound("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  plan_service::InputFile file;
+  file.name(std::filesystem::path(path).filename().string());
+  file.text(text.str());
+  return file;
+}
+
+std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+
+}  // namespace
+
+int runPlanDistributed(const PlanCommandOptions& o) {
+  auto transport_options = transport::resolveTransportOptions(o.transport);
+  if (!transport_options.isOk()) {
+    std::cerr << "error: " << transport_options.status().toString() << "\n";
+    return kExitInputError;
+  }
+  plan_service::PlanRequest request;
+  request.protocol_version(transport::protocolVersion());
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  request.request_id(std::string(host) + "-" + std::to_string(::getpid()) + "-1");
+  auto scene = readInput(o.scene);
+  auto domain = readInput(o.domain);
+  auto problem = readInput(o.problem);
+  for (const auto* f : {&scene, &domain, &problem}) {
+    if (!f->isOk()) {
+      std::cerr << "error: " << f->status().message() << "\n";
+      return kExitInputError;
+    }
+  }
+  request.scene(*scene);
+  request.domain(*domain);
+  request.problem(*problem);
+  request.seed(o.seed);
+  request.time_limit(o.time_limit);
+  request.initial_nodes(o.initial_nodes);
+  request.back_propagation(!o.no_backprop);
+  request.learning(!o.no_learning);
+  request.least_commitment(!o.no_lazy);
+  request.blocker_hint(!o.no_blocker_hint);
+  request.distance_tiebreak(!o.no_distance_tiebreak);
+
+  auto participant = transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
+  if (!participant.isOk()) return unavailableError("cannot join DDS: " + participant.status().toString());
+  auto monitor = transport::PresenceMonitor::create(*participant);
+  if (!monitor.isOk()) return unavailableError(monitor.status().toString());
+  const Deadline find_deadline = Deadline::in(std::chrono::duration<double>(o.wait_coordinator));
+  std::string coordinator = o.coordinator_id;
+  while (coordinator.empty() || !(*monitor)->worker(coordinator)) {
+    if (coordinator.empty()) {
+      for (const auto& w : (*monitor)->liveWorkers()) {
+        if (w.role == kCoordinatorRole) {
+          coordinator = w.worker_id;
+          break;
+        }
+      }
+      if (!coordinator.empty()) break;
+    }
+    if (find_deadline.expired()) {
+      return unavailableError("no asymov coordinator" + (o.coordinator_id.empty() ? "" : " '" + o.coordinator_id + "'") +
+                              " answered within " + std::to_string(o.wait_coordinator) + " s on DDS domain " +
+                              std::to_string(transport_options->domain_id) + " (transport " +
+                              std::string(transport::transportModeName(transport_options->mode)) +
+                              "); start asymov-coordinator, or plan without --distributed");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  transport::RpcClientOptions client_options;
+  client_options.server_id = coordinator;
+  client_options.flush_delay = std::chrono::microseconds(0);
+  auto client = transport::RpcClient::create(*participant, client_options);
+  if (!client.isOk()) return unavailableError(client.status().toString());
+  if (Status st = (*client)->waitForServer(find_deadline.within(std::chrono::seconds(5))); !st.isOk()) {
+    return unavailableError("coordinator " + coordinator + " does not answer: " + st.toString());
+  }
+  // Progress of this request only.
+  std::atomic<bool> quiet{o.quiet};
+  transport::Subscriber<plan_service::PlanProgressPubSubType>::Callbacks callbacks;
+  const std::string id = request.request_id();
+  callbacks.on_sample = [&quiet, id](plan_service::PlanProgress&& s, const transport::fdds::SampleInfo&) {
+    if (quiet || s.request_id() != id) return;
+    std::fprintf(stderr,
+                 "[%6.2fs] expanded %llu  frontier %u  roadmap nodes %llu  best h %.1f  back-propagations %llu  "
+                 "learning %llu\n",
+                 s.seconds(), static_cast<unsigned long long>(s.expansions()), s.frontier(),
+                 static_cast<unsigned long long>(s.roadmap_nodes()), s.best_h(),
+                 static_cast<unsigned long long>(s.back_propagations()),
+                 static_cast<unsigned long long>(s.learning_actions()));
+  };
+  auto progress = transport::Subscriber<plan_service::PlanProgressPubSubType>::create(
+      *participant, kPlanProgressTopic, transport::kRpcReaderProfile, callbacks);
+  if (!progress.isOk()) return unavailableError(progress.status().toString());
+  if (!o.quiet) std::fprintf(stderr, "; sent to coordinator %s\n", coordinator.c_str());
+
+  // Generous: the search's limit plus extraction, validation and the wait for workers.
+  const Deadline reply_deadline = Deadline::in(std::chrono::duration<double>(2 * o.time_limit + 120));
+  auto reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
+  progress->reset();
+  if (!reply.status.isOk()) {
+    if (reply.status.code() == StatusCode::kUnavailable) {
+      return unavailableError("coordinator " + coordinator +
+                              " was lost during the request (it died or restarted): " + reply.status.message());
+    }
+    return unavailableError("coordinator " + coordinator + " gave no result: " + reply.status.toString());
+  }
+  auto result = transport::decodeMessage<plan_service::PlanResult>(reply.payload, "plan result");
+  if (!result.isOk()) return unavailableError("coordinator " + coordinator + ": " + result.status().toString());
+  hybrid::PlanningResult planning;
+  planning.exit_code = result->exit_code();
+  planning.status = Status(static_cast<StatusCode>(result->status_code()), result->status_text());
+  planning.diagnostics = result->diagnostics();
+  planning.schedule_warning = result->schedule_warning();
+  planning.sequential_duration = result->sequential_duration();
+  if (planning.exit_code == kExitUnavailable) return unavailableError(planning.status.message());
+  if (!result->plan_json().empty()) {
+    nlohmann::json doc = nlohmann::json::parse(result->plan_json(), nullptr, false);
+    Diagnostics diagnostics;
+    auto plan = doc.is_discarded() ? StatusOr<plan::PlanFile>(invalidArgument("not JSON"))
+                                   : plan::planFromJson(doc, "plan from " + coordinator, diagnostics);
+    if (!plan.isOk()) {
+      std::cerr << "internal error: the coordinator's plan cannot be read: " << plan.status().toString() << "\n"
+                << diagnostics.toString();
+      return kExitInternalError;
+    }
+    // The inputs as this client knows them (the coordinator planned from temporary copies).
+    plan->scene_file = absolute(o.scene);
+    plan->domain_file = absolute(o.domain);
+    plan->problem_file = absolute(o.problem);
+    planning.plan = std::move(*plan);
+  }
+  return reportPlanningResult(o, planning);
+}
+
+}  // namespace asymov::coordinator

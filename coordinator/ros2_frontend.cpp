@@ -1,0 +1,129 @@
+// Ros2Frontend: ROS 2 requests queued to a planning thread, results and progress back to ROS 2, the
+// scene and the plan of every request published.
+#include "ros2_frontend.h"
+
+#include <spdlog/spdlog.h>
+
+#include "asymov/core/diagnostics.h"
+#include "asymov/core/exit_codes.h"
+#include "asymov/geometry/scene_loader.h"
+#include "asymov/plan/plan_json.h"
+
+namespace asymov::coordinator {
+
+plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
+  plan_service::PlanRequest r;
+  r.protocol_version(transport::protocolVersion());
+  r.request_id(msg.correlation_id);
+  auto file = [](const std::string& name, const std::string& text, const char* fallback) {
+    plan_service::InputFile f;
+    f.name(name.empty() ? fallback : name);
+    f.text(text);
+    return f;
+  };
+  r.scene(file(msg.scene_file_name, msg.scene_yaml, "scene.yaml"));
+  r.domain(file(msg.domain_file_name, msg.domain_pddl, "domain.pddl"));
+  r.problem(file(msg.problem_file_name, msg.problem_pddl, "problem.pddl"));
+  r.seed(msg.seed == 0 ? 1 : msg.seed);
+  r.time_limit(msg.time_limit > 0 ? msg.time_limit : 60.0);
+  r.initial_nodes(150);
+  r.back_propagation(true);
+  r.learning(true);
+  r.least_commitment(true);
+  r.blocker_hint(true);
+  r.distance_tiebreak(true);
+  return r;
+}
+
+StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(std::shared_ptr<transport::Participant> participant,
+                                                            CoordinatorService& service) {
+  auto bridge = ros2::Ros2Bridge::create(std::move(participant));
+  if (!bridge.isOk()) return bridge.status();
+  std::unique_ptr<Ros2Frontend> self(new Ros2Frontend(std::move(*bridge), service));
+  Ros2Frontend* raw = self.get();
+  self->bridge_->onPlanRequest([raw](const ros2::PlanRequestMsg& msg) {
+    std::lock_guard<std::mutex> lock(raw->mutex_);
+    if (raw->stopping_) return;
+    raw->queue_.push_back(msg);
+    raw->changed_.notify_all();
+  });
+  service.setObserver([raw](const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
+    raw->publish(request, result);
+  });
+  self->thread_ = std::thread([raw] { raw->run(); });
+  return self;
+}
+
+Ros2Frontend::Ros2Frontend(std::unique_ptr<ros2::Ros2Bridge> bridge, CoordinatorService& service)
+    : bridge_(std::move(bridge)), service_(service) {}
+
+Ros2Frontend::~Ros2Frontend() {
+  bridge_->onPlanRequest({});
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    queue_.clear();
+    cancel_.cancel();
+    changed_.notify_all();
+  }
+  if (thread_.joinable()) thread_.join();
+  service_.setObserver({});
+  bridge_->waitForAcknowledgments(Deadline::in(std::chrono::seconds(2)));
+}
+
+void Ros2Frontend::publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
+  Diagnostics diagnostics;
+  auto scene = geometry::loadSceneFromString(request.scene().text(), request.scene().name(), diagnostics);
+  if (scene.isOk()) {
+    if (Status st = bridge_->publishScene(*scene); !st.isOk()) spdlog::warn("ros2: scene not published: {}", st.toString());
+  }
+  if (result.plan_json().empty()) return;
+  auto doc = nlohmann::json::parse(result.plan_json(), nullptr, false);
+  auto plan = plan::planFromJson(doc, "plan", diagnostics);
+  if (!plan.isOk()) return;
+  if (Status st = bridge_->publishPlan(*plan); !st.isOk()) spdlog::warn("ros2: plan not published: {}", st.toString());
+}
+
+void Ros2Frontend::run() {
+  while (true) {
+    ros2::PlanRequestMsg msg;
+    CancelToken cancel;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      msg = std::move(queue_.front());
+      queue_.pop_front();
+      cancel = cancel_;
+    }
+    spdlog::info("ros2: plan request {}", msg.correlation_id);
+    // The result topic is VOLATILE: give the requester's reader a moment to match first.
+    if (!bridge_->waitForResultSubscribers(1, Deadline::in(std::chrono::seconds(5), cancel))) {
+      spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway", msg.correlation_id);
+    }
+    const std::string id = msg.correlation_id;
+    auto progress = [this, id](const hybrid::SearchStats& s, std::size_t frontier) {
+      ros2::PlanProgressMsg p;
+      p.correlation_id = id;
+      p.seconds = s.seconds;
+      p.expansions = s.expansions;
+      p.roadmap_nodes = s.roadmap_nodes;
+      p.text = "frontier " + std::to_string(frontier) + ", best h " + std::to_string(s.best_h);
+      (void)bridge_->publishProgress(p);
+    };
+    const auto result = service_.plan(fromRos2(msg), cancel, progress);
+    ros2::PlanResultMsg out;
+    out.correlation_id = id;
+    if (!result.plan_json().empty()) {
+      Diagnostics diagnostics;
+      auto plan = plan::planFromJson(nlohmann::json::parse(result.plan_json(), nullptr, false), "plan", diagnostics);
+      if (plan.isOk()) out = ros2::solvedResult(id, *plan);
+    }
+    out.exit_code = result.exit_code();
+    out.status = result.exit_code() == kExitSolved ? "OK" : result.status_text();
+    out.diagnostics = result.diagnostics();
+    if (Status st = bridge_->publishResult(out); !st.isOk()) spdlog::warn("ros2: result not published: {}", st.toString());
+  }
+}
+
+}  // namespace asymov::coordinator

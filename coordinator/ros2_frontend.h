@@ -1,0 +1,45 @@
+// Ros2Frontend: asymov-coordinator --ros2. Creates the ROS 2 bridge (asymov::ros2::Ros2Bridge) on the
+// coordinator's participant, publishes the scene and the plan of every finished request (whatever
+// its source) for RViz 2, and serves asymov_msgs/PlanRequest from ROS 2 nodes through the same
+// CoordinatorService (one plan at a time), answering with asymov_msgs/PlanResult and progress.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "asymov/core/status.h"
+#include "asymov/ros2/ros2_bridge.h"
+#include "coordinator_service.h"
+
+namespace asymov::coordinator {
+
+class Ros2Frontend {
+ public:
+  static StatusOr<std::unique_ptr<Ros2Frontend>> create(std::shared_ptr<transport::Participant> participant,
+                                                        CoordinatorService& service);
+  ~Ros2Frontend();  // cancels the ROS 2 request being planned, drops the queued ones
+  Ros2Frontend(const Ros2Frontend&) = delete;
+  Ros2Frontend& operator=(const Ros2Frontend&) = delete;
+
+ private:
+  Ros2Frontend(std::unique_ptr<ros2::Ros2Bridge> bridge, CoordinatorService& service);
+  void run();
+  void publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result);
+
+  std::unique_ptr<ros2::Ros2Bridge> bridge_;
+  CoordinatorService& service_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<ros2::PlanRequestMsg> queue_;
+  bool stopping_ = false;
+  CancelToken cancel_;
+  std::thread thread_;
+};
+
+// The asymov request of a ROS 2 one (seed 0 -> 1, time limit <= 0 -> 60 s, default search settings).
+plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg);
+
+}  // namespace asymov::coordinator

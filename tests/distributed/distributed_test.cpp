@@ -1,0 +1,380 @@
+// Distributed planning with real processes: asymov-coordinator, asymov-roadmap-worker × N and
+// `asymov plan --distributed`, spawned as children on a DDS domain of their own (40..79, by pid).
+// The plans are checked with `asymov validate` and against the embedded plan of the same seed.
+// Faults: a worker SIGKILLed or SIGSTOPped mid-plan, a worker stuck in a request, a worker joining
+// late, the coordinator killed mid-request, no worker / no coordinator at all. Every wait is for an
+// event (a log line, an exit, a status) with a generous bound; no assertion on wall time.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "asymov/roadmap_rpc/roadmap_client.h"
+#include "asymov/transport/participant.h"
+#include "asymov/transport/shm_cleanup.h"
+#include "child_process.h"
+
+namespace asymov {
+namespace {
+
+using namespace std::chrono_literals;
+using transport::testing::ChildProcess;
+namespace fs = std::filesystem;
+
+constexpr auto kStart = 30s;  // a process printing READY on a loaded machine
+constexpr auto kPlan = 120s;  // a whole plan (B1 takes a few seconds)
+
+class DistributedTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    tag_ = std::string(info->name()) + "-" + std::to_string(::getpid());
+    domain_ = 40 + static_cast<std::uint32_t>(::getpid() % 40);
+    dir_ = fs::temp_directory_path() / ("asymov_distributed_" + tag_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    clients_.clear();
+    children_.clear();
+    // Workers and coordinators killed with SIGKILL leave their shared memory behind.
+    transport::cleanStaleSharedMemory();
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  std::string id(const std::string& name) const { return name + "-" + std::to_string(::getpid()); }
+  std::vector<std::string> domainFlags() const { return {"--domain", std::to_string(domain_)}; }
+
+  ChildProcess& spawn(const std::string& bin, std::vector<std::string> args, const std::string& log) {
+    children_.push_back(std::make_unique<ChildProcess>(bin, args, (dir_ / (log + ".log")).string()));
+    EXPECT_GT(children_.back()->pid(), 0);
+    return *children_.back();
+  }
+  ChildProcess& startWorker(const std::string& name, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"--id", id(name), "--threads", "2"};
+    for (auto& a : domainFlags()) args.push_back(a);
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto& child = spawn(ROADMAP_WORKER_BIN, args, name);
+    EXPECT_TRUE(child.waitForLog("READY " + id(name), kStart)) << child.log();
+    return child;
+  }
+  ChildProcess& startCoordinator(const std::string& name, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"--id", id(name)};
+    for (auto& a : domainFlags()) args.push_back(a);
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto& child = spawn(COORDINATOR_BIN, args, name);
+    EXPECT_TRUE(child.waitForLog("READY " + id(name), kStart)) << child.log();
+    return child;
+  }
+  // `asymov plan PROBLEM... -o OUT [--distributed ...]`, started (not waited for).
+  ChildProcess& startPlan(const std::string& name, const std::string& problem, bool distributed,
+                          std::vector<std::string> extra = {}) {
+    const std::string p = std::string(PROBLEMS_DIR) + "/" + problem;
+    std::vector<std::string> args{"plan", p + "/scene.yaml", p + "/domain.pddl", p + "/problem.pddl",
+                                  "-o", planPath(name), "--seed", "3"};
+    if (distributed) {
+      args.push_back("--distributed");
+      for (auto& a : domainFlags()) args.push_back(a);
+    }
+    args.insert(args.end(), extra.begin(), extra.end());
+    return spawn(ASYMOV_BIN, args, name);
+  }
+  int finish(ChildProcess& child) {
+    EXPECT_TRUE(child.waitExit(kPlan)) << "did not exit in time:\n" << child.log();
+    return child.exitCode().value_or(-1);
+  }
+  std::string planPath(const std::string& name) const { return (dir_ / (name + ".json")).string(); }
+  nlohmann::json readPlan(const std::string& name) const {
+    std::ifstream in(planPath(name));
+    return nlohmann::json::parse(in, nullptr, false);
+  }
+  static std::vector<std::string> actions(const nlohmann::json& plan) {
+    std::vector<std::string> out;
+    if (plan.is_object() && plan.contains("actions")) {
+      for (const auto& a : plan["actions"]) out.push_back(a.value("pddl", ""));
+    }
+    return out;
+  }
+  int validate(const std::string& name) {
+    auto& child = spawn(ASYMOV_BIN, {"validate", planPath(name)}, name + "-validate");
+    return finish(child);
+  }
+  // The embedded plan of the same problem and seed (the reference).
+  std::vector<std::string> embeddedActions(const std::string& problem) {
+    EXPECT_EQ(finish(startPlan("embedded", problem, false)), 0);
+    return actions(readPlan("embedded"));
+  }
+
+  std::shared_ptr<transport::Participant> participant() {
+    if (!participant_) {
+      transport::TransportOptions options;
+      options.domain_id = domain_;
+      auto p = transport::ParticipantFactory::create(options, "test-" + tag_);
+      EXPECT_TRUE(p.isOk()) << p.status().toString();
+      if (p.isOk()) participant_ = *p;
+    }
+    return participant_;
+  }
+  // The worker's status through a client of its own (kept for the whole test).
+  StatusOr<roadmap_rpc::WorkerStatus> status(const std::string& name) {
+    auto& client = clients_[name];
+    if (!client) {
+      auto created = roadmap_rpc::RoadmapClient::create(participant(), id(name));
+      if (!created.isOk()) return created.status();
+      client = std::move(*created);
+    }
+    if (Status st = client->waitForWorker(Deadline::in(kStart)); !st.isOk()) return st;
+    return client->status(Deadline::in(kStart));
+  }
+  // Waits until the worker has served at least one roadmap.
+  bool waitForRoadmaps(const std::string& name) {
+    const auto until = std::chrono::steady_clock::now() + kPlan;
+    while (std::chrono::steady_clock::now() < until) {
+      auto s = status(name);
+      if (s.isOk() && s->grow_requests > 0 && !s->roadmaps.empty()) return true;
+      std::this_thread::sleep_for(50ms);
+    }
+    return false;
+  }
+
+  std::string tag_;
+  std::uint32_t domain_ = 0;
+  fs::path dir_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::shared_ptr<transport::Participant> participant_;
+  std::map<std::string, std::unique_ptr<roadmap_rpc::RoadmapClient>> clients_;
+};
+
+// 1. Coordinator + 2 workers: a valid plan, the same actions as the embedded plan of the seed,
+// roadmaps grown on both workers and the trajectories re-checked by them.
+TEST_F(DistributedTest, TwoWorkersPlanB1LikeEmbedded) {
+  const auto reference = embeddedActions("b1");
+  ASSERT_FALSE(reference.empty());
+  startWorker("w1");
+  startWorker("w2");
+  startCoordinator("c", {"--min-workers", "2"});
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(validate("distributed"), 0);
+  const auto doc = readPlan("distributed");
+  EXPECT_EQ(actions(doc), reference);
+  const auto& stats = doc["statistics"]["distributed"];
+  EXPECT_EQ(stats["local_fallbacks"], 0);
+  EXPECT_EQ(stats["roadmaps_by_worker"].size(), 2u) << stats.dump();
+  EXPECT_GT(doc["statistics"]["remote_validation"]["valid"].get<int>(), 0);
+  EXPECT_EQ(doc["statistics"]["remote_validation"]["invalid"], 0);
+  for (const auto* w : {"w1", "w2"}) {
+    auto s = status(w);
+    ASSERT_TRUE(s.isOk()) << s.status().toString();
+    EXPECT_GT(s->grow_requests, 0u) << w;
+    EXPECT_FALSE(s->roadmaps.empty()) << w;
+  }
+}
+
+// 2. A worker SIGKILLed once it has roadmaps: its requests are re-sent, the plan stays the same.
+TEST_F(DistributedTest, WorkerKilledMidPlan) {
+  const auto reference = embeddedActions("b1");
+  auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
+  startWorker("w2", {"--grow-delay-ms", "700"});
+  startCoordinator("c", {"--min-workers", "2"});
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_TRUE(waitForRoadmaps("w1"));
+  w1.signal(SIGKILL);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(validate("distributed"), 0);
+  const auto doc = readPlan("distributed");
+  EXPECT_EQ(actions(doc), reference);
+  const auto& stats = doc["statistics"]["distributed"];
+  const auto& dropped = stats["pool_since_start"]["dropped_workers"];
+  ASSERT_EQ(dropped.size(), 1u) << stats.dump();
+  EXPECT_EQ(dropped[0]["worker"], id("w1"));
+  // Re-sent requests, or roadmaps moved to w2 with their snapshot.
+  const int moved = stats["sources"].value("snapshot", 0);
+  EXPECT_GE(stats["resent_requests"].get<int>() + moved, 1) << stats.dump();
+}
+
+// 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same.
+TEST_F(DistributedTest, WorkerStoppedMidPlan) {
+  const auto reference = embeddedActions("b1");
+  auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
+  startWorker("w2", {"--grow-delay-ms", "700"});
+  startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_TRUE(waitForRoadmaps("w1"));
+  w1.signal(SIGSTOP);
+  const int rc = finish(plan);
+  w1.signal(SIGCONT);
+  w1.signal(SIGKILL);
+  ASSERT_EQ(rc, 0) << plan.log();
+  EXPECT_EQ(validate("distributed"), 0);
+  const auto doc = readPlan("distributed");
+  EXPECT_EQ(actions(doc), reference);
+  const auto& dropped = doc["statistics"]["distributed"]["pool_since_start"]["dropped_workers"];
+  ASSERT_GE(dropped.size(), 1u) << doc["statistics"].dump();
+  EXPECT_EQ(dropped[0]["worker"], id("w1"));
+}
+
+// 3b. A worker alive but stuck in its requests (DDS liveliness fine): detected by the attempt
+// deadline, its requests re-sent to the other worker.
+TEST_F(DistributedTest, StuckWorkerDetectedByDeadline) {
+  const auto reference = embeddedActions("b1");
+  startWorker("stuck", {"--grow-delay-ms", "600000"});
+  startWorker("w2");
+  startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "2"});
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  const auto doc = readPlan("distributed");
+  EXPECT_EQ(actions(doc), reference);
+  const auto& stats = doc["statistics"]["distributed"];
+  const auto& dropped = stats["pool_since_start"]["dropped_workers"];
+  ASSERT_EQ(dropped.size(), 1u) << stats.dump();
+  EXPECT_EQ(dropped[0]["worker"], id("stuck"));
+  EXPECT_NE(dropped[0]["reason"].get<std::string>().find("no answer within"), std::string::npos);
+  EXPECT_GE(stats["resent_requests"].get<int>(), 1);
+}
+
+// 4. A worker started after the coordinator receives work.
+TEST_F(DistributedTest, LateWorkerReceivesWork) {
+  startWorker("w1");
+  auto& coordinator = startCoordinator("c", {"--min-workers", "1"});
+  startWorker("late");
+  ASSERT_TRUE(coordinator.waitForLog("roadmap worker " + id("late") + " joined", kStart)) << coordinator.log();
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  auto s = status("late");
+  ASSERT_TRUE(s.isOk()) << s.status().toString();
+  EXPECT_GT(s->grow_requests, 0u);
+  EXPECT_FALSE(s->roadmaps.empty());
+}
+
+// 5. The coordinator killed mid-request: the client fails with exit 40 and says so; a new
+// coordinator plans with the same workers, which serve the roadmaps they already have.
+TEST_F(DistributedTest, CoordinatorKilledThenReplaced) {
+  // Slow workers: the plan is still running when the coordinator dies.
+  startWorker("w1", {"--grow-delay-ms", "1000"});
+  startWorker("w2", {"--grow-delay-ms", "1000"});
+  auto& first = startCoordinator("c1", {"--min-workers", "2"});
+  auto& plan = startPlan("lost", "b1", true);
+  ASSERT_TRUE(waitForRoadmaps("w1"));
+  first.signal(SIGKILL);
+  EXPECT_EQ(finish(plan), 40) << plan.log();
+  EXPECT_NE(plan.log().find("was lost during the request"), std::string::npos) << plan.log();
+  std::uint64_t before = 0;
+  for (const auto* w : {"w1", "w2"}) {
+    auto s = status(w);
+    ASSERT_TRUE(s.isOk()) << w << ": " << s.status().toString();
+    before += s->grow_reused;
+  }
+  startCoordinator("c2", {"--min-workers", "2"});
+  auto& again = startPlan("again", "b1", true, {"--coordinator", id("c2")});
+  ASSERT_EQ(finish(again), 0) << again.log();
+  EXPECT_EQ(validate("again"), 0);
+  std::uint64_t reused = 0;
+  for (const auto* w : {"w1", "w2"}) {
+    auto s = status(w);
+    ASSERT_TRUE(s.isOk());
+    reused += s->grow_reused;
+  }
+  EXPECT_GT(reused, before) << "the workers regrew every roadmap instead of serving the ones they kept";
+  const auto doc = readPlan("again");
+  EXPECT_GE(doc["statistics"]["distributed"]["sources"].value("memory", 0), 1) << doc["statistics"].dump();
+}
+
+// A worker restarted with the same --roadmap-dir serves the roadmaps it persisted from its files
+// (no regrowth), and the plan is the same.
+TEST_F(DistributedTest, RestartedWorkerReloadsPersistedRoadmaps) {
+  const std::string dir = (dir_ / "roadmaps").string();
+  auto& w1 = startWorker("w1", {"--roadmap-dir", dir});
+  startCoordinator("c", {"--min-workers", "1"});
+  ASSERT_EQ(finish(startPlan("first", "b1", true)), 0);
+  w1.signal(SIGTERM);
+  ASSERT_TRUE(w1.waitExit(kStart));
+  EXPECT_FALSE(fs::is_empty(dir));
+  startWorker("w1b", {"--roadmap-dir", dir});
+  auto& again = startPlan("again", "b1", true);
+  ASSERT_EQ(finish(again), 0) << again.log();
+  const auto doc = readPlan("again");
+  EXPECT_EQ(actions(doc), actions(readPlan("first")));
+  const auto& sources = doc["statistics"]["distributed"]["sources"];
+  EXPECT_GE(sources.value("file", 0), 1) << sources.dump();
+  EXPECT_EQ(sources.value("grown", 0), 0) << sources.dump();
+  auto s = status("w1b");
+  ASSERT_TRUE(s.isOk()) << s.status().toString();
+  EXPECT_GT(s->grow_loaded, 0u);
+}
+
+// SIGTERM to a coordinator mid-request: the request gets an UNAVAILABLE result (exit 40, says so),
+// the coordinator exits 0.
+TEST_F(DistributedTest, CoordinatorSigtermAnswersTheRunningRequest) {
+  startWorker("w1", {"--grow-delay-ms", "3000"});  // the plan takes >= 9 s
+  auto& coordinator = startCoordinator("c", {"--min-workers", "1"});
+  auto& plan = startPlan("stopped", "b1", true);
+  ASSERT_TRUE(coordinator.waitForLog("request ", kPlan)) << coordinator.log();
+  std::this_thread::sleep_for(500ms);
+  coordinator.signal(SIGTERM);
+  EXPECT_EQ(finish(plan), 40) << plan.log();
+  EXPECT_NE(plan.log().find("shut down"), std::string::npos) << plan.log();
+  ASSERT_TRUE(coordinator.waitExit(kStart)) << coordinator.log();
+  EXPECT_EQ(coordinator.exitCode(), 0) << coordinator.log();
+}
+
+// 6a. No coordinator: `asymov plan --distributed` gives up with exit 40 and says why.
+TEST_F(DistributedTest, NoCoordinatorFailsClearly) {
+  auto& plan = startPlan("none", "b5", true, {"--wait-coordinator", "2"});
+  EXPECT_EQ(finish(plan), 40);
+  EXPECT_NE(plan.log().find("no asymov coordinator answered within"), std::string::npos) << plan.log();
+}
+
+// 6b. A coordinator but no roadmap worker: the request fails with UNAVAILABLE (exit 40), bounded.
+TEST_F(DistributedTest, NoWorkerFailsClearly) {
+  startCoordinator("c", {"--min-workers", "1", "--worker-wait", "2"});
+  auto& plan = startPlan("none", "b5", true);
+  EXPECT_EQ(finish(plan), 40);
+  EXPECT_NE(plan.log().find("waited for 1 roadmap worker(s)"), std::string::npos) << plan.log();
+}
+
+// The coordinator with --embedded-roadmaps needs no worker and gives the embedded plan (B5).
+TEST_F(DistributedTest, EmbeddedRoadmapsCoordinator) {
+  const auto reference = embeddedActions("b5");
+  startCoordinator("c", {"--embedded-roadmaps"});
+  auto& plan = startPlan("distributed", "b5", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(actions(readPlan("distributed")), reference);
+}
+
+// Bad input travels back with the client's file names and exit 30.
+TEST_F(DistributedTest, InputErrorNamesTheClientsFile) {
+  const fs::path bad = dir_ / "bad";
+  fs::create_directories(bad);
+  fs::copy_file(std::string(PROBLEMS_DIR) + "/b5/scene.yaml", bad / "scene.yaml");
+  fs::copy_file(std::string(PROBLEMS_DIR) + "/b5/domain.pddl", bad / "domain.pddl");
+  std::ofstream(bad / "problem.pddl") << "(define (problem p) (:domain\n";
+  startCoordinator("c", {"--embedded-roadmaps"});
+  auto& plan = spawn(ASYMOV_BIN,
+                     {"plan", (bad / "scene.yaml").string(), (bad / "domain.pddl").string(),
+                      (bad / "problem.pddl").string(), "-o", planPath("bad"), "--distributed", "--domain",
+                      std::to_string(domain_)},
+                     "bad");
+  EXPECT_EQ(finish(plan), 30) << plan.log();
+  EXPECT_NE(plan.log().find("problem.pddl:"), std::string::npos) << plan.log();
+  EXPECT_EQ(plan.log().find("asymov-coordinator-"), std::string::npos) << plan.log();
+}
+
+// asymov-coordinator --ros2 against a ROS 2 node of another DDS vendor (tests/ros2_interop's Cyclone
+// DDS program): a broken request answered with exit 30, then a plan with its path and markers.
+TEST_F(DistributedTest, Ros2NodeGetsItsPlanFromTheCoordinator) {
+  if (!fs::exists(CYCLONE_ROS2_NODE)) GTEST_SKIP() << CYCLONE_ROS2_NODE << " not built (Cyclone DDS missing?)";
+  startCoordinator("c", {"--ros2", "--embedded-roadmaps", "--transport", "udp-only"});
+  ::unsetenv("CYCLONEDDS_URI");
+  auto& node = spawn(CYCLONE_ROS2_NODE, {std::to_string(domain_), std::string(PROBLEMS_DIR) + "/b5", "f1", "90"}, "node");
+  EXPECT_EQ(finish(node), 0) << node.log();
+  EXPECT_NE(node.log().find("broken request -> exit 30"), std::string::npos) << node.log();
+}
+
+}  // namespace
+}  // namespace asymov
