@@ -10,10 +10,11 @@ target_link_libraries(asymov_bench
 
 # The plan service (CoordinatorService) as a private library: asymov-coordinator and the client side
 # of `asymov plan --distributed` share its names and types.
-add_library(asymov_coordinator_service STATIC coordinator_service.cpp)
+add_library(asymov_coordinator_service STATIC coordinator_service.cpp remote_heuristic.cpp)
 target_include_directories(asymov_coordinator_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(asymov_coordinator_service
-  PUBLIC asymov::roadmap_rpc asymov::hybrid asymov::plan asymov::transport asymov::idl asymov::core
+  PUBLIC asymov::roadmap_rpc asymov::symbolic_rpc asymov::hybrid asymov::plan asymov::transport asymov::idl
+         asymov::core
   PRIVATE spdlog::spdlog asymov::warnings)
 
 add_executable(asymov main.cpp planner_app.cpp distributed_plan.cpp)

@@ -168,7 +168,7 @@ std::string checkAgainstPrimitives(const std::string& plan_file, const std::stri
   return valid ? "valid against the exact primitives" : "INVALID against the exact primitives: " + report.toString();
 }
 
-BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o) {
+BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o, const std::string& variant) {
   BenchRun run;
   auto files = resolveProblem(name, seed, o);
   if (!files.isOk()) {
@@ -177,15 +177,18 @@ BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions&
     run.note = files.status().toString();
     return run;
   }
-  const std::string stem = (fs::path(o.work_dir) / (name + "-seed" + std::to_string(seed))).string();
+  std::string tag = variant;
+  std::replace(tag.begin(), tag.end(), ' ', '_');
+  const std::string stem = (fs::path(o.work_dir) / (name + tag + "-seed" + std::to_string(seed))).string();
   std::vector<std::string> args = {o.asymov_exe, "plan", files->scene, files->domain, files->problem, "-o", stem + ".json",
                                    "--seed", std::to_string(seed), "--time-limit", std::to_string(o.time_limit),
                                    "--quiet", "--json-stats"};
   args.insert(args.end(), o.plan_args.begin(), o.plan_args.end());
+  if (!variant.empty()) args.push_back(variant);
   std::error_code ec;
   fs::remove(stem + ".json", ec);
   run = runChild(args, stem + ".out", stem + ".err", o.time_limit + o.kill_grace);
-  run.problem = name;
+  run.problem = variant.empty() ? name : name + " " + variant;
   run.seed = seed;
   const auto stats = lastJsonLine(stem + ".out");
   run.planning_seconds = stats.contains("planning_seconds") ? number(stats, "planning_seconds") : run.wall_seconds;
@@ -264,12 +267,12 @@ BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs
 std::string formatTable(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %7s %9s %9s %7s %9s %9s %8s %8s %6s %8s\n", "problem", "solved", "med_t[s]",
+  std::snprintf(line, sizeof line, "%-28s %7s %9s %9s %7s %9s %9s %8s %8s %6s %8s\n", "problem", "solved", "med_t[s]",
                 "max_t[s]", "actions", "path[m]", "mkspan[s]", "nodes", "backprop", "learn", "mem[MB]");
   out << line;
   for (const auto& r : rows) {
     const std::string solved = std::to_string(r.solved) + "/" + std::to_string(r.total);
-    std::snprintf(line, sizeof line, "%-14s %7s %9.2f %9.2f %7.1f %9.1f %9.1f %8.0f %8.1f %6.1f %8.1f\n", r.problem.c_str(),
+    std::snprintf(line, sizeof line, "%-28s %7s %9.2f %9.2f %7.1f %9.1f %9.1f %8.0f %8.1f %6.1f %8.1f\n", r.problem.c_str(),
                   solved.c_str(), r.median_time, r.max_time, r.actions, r.path_length, r.makespan, r.roadmap_nodes,
                   r.back_propagations, r.learning_actions, static_cast<double>(r.peak_rss_kb) / 1024.0);
     out << line;
@@ -378,10 +381,14 @@ int runBench(const BenchOptions& options) {
                           << " s; plans and logs in " << o.work_dir << "\n";
   std::vector<BenchRun> runs;
   std::vector<BenchRow> rows;
-  for (const auto& n : names) {
+  std::vector<std::string> variants{""};
+  if (o.ablations) variants.insert(variants.end(), kAblations.begin(), kAblations.end());
+  for (const auto& problem : names) {
+   for (const auto& variant : variants) {
+    const std::string n = variant.empty() ? problem : problem + " " + variant;
     for (int i = 0; i < o.seeds; ++i) {
       const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
-      BenchRun r = runOne(n, seed, o);
+      BenchRun r = runOne(problem, seed, o, variant);
       if (!o.quiet) {
         std::cout << "  " << n << " seed " << seed << ": " << (r.solved ? "solved" : "not solved") << " (exit "
                   << r.exit_code << (r.killed ? ", killed" : "") << ") " << r.planning_seconds << " s"
@@ -395,6 +402,7 @@ int runBench(const BenchOptions& options) {
       runs.push_back(r);
     }
     rows.push_back(summarize(n, runs));
+   }
   }
   std::cout << formatTable(rows);
   if (!o.svg.empty()) {
@@ -444,6 +452,8 @@ std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
   c->bench_->add_option("--csv", b.csv, "write one row per run");
   c->bench_->add_option("--svg", b.svg, "write the B6 curve (time against size) as SVG");
   c->bench_->add_option("--plan-arg", b.plan_args, "extra argument for `asymov plan`, e.g. --plan-arg=--no-backprop (repeatable)");
+  c->bench_->add_flag("--ablations", b.ablations,
+                      "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak");
   c->bench_->add_flag("--quiet", b.quiet, "only the table");
   c->gen_ = app.add_subcommand("bench-gen", "write a B6 warehouse instance (scene.yaml, domain.pddl, problem.pddl)");
   c->gen_->add_option("--rooms", c->gen_spec_.rooms, "rooms (8 x 8 m, in a grid, 2 m doors)");

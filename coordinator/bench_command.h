@@ -30,6 +30,9 @@ struct BenchOptions {
   std::string svg;           // B6 curve: planning time against size
   std::string asymov_exe;    // default: this executable
   std::vector<std::string> plan_args;  // extra arguments for `asymov plan` (ablations)
+  // Runs every problem once per variant: the full planner, then each ablation of kAblations (rows
+  // named "b1 --no-backprop" ...), on the same seeds.
+  bool ablations = false;
   bool quiet = false;
 };
 
@@ -55,6 +58,10 @@ struct BenchRow {
          back_propagations = 0, learning_actions = 0;
   long peak_rss_kb = 0;
 };
+
+// The ablations of `asymov bench --ablations` (flags of `asymov plan`), after the full planner.
+inline const std::vector<std::string> kAblations = {"--no-backprop", "--no-learning", "--no-lazy",
+                                                    "--no-distance-tiebreak"};
 
 // Median over solved runs (figures) / over all (counts). Pure: used by the tests.
 BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs);

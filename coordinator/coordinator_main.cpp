@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 3600.0));
   app.add_flag("--embedded-roadmaps", options.embedded_roadmaps, "grow the roadmaps in this process (no workers)");
   app.add_option("--work-dir", options.work_dir, "folder for the per-request temporary files");
+  app.add_option("--task-worker", options.task_worker,
+                 "compute the search heuristic on a task worker: 'any' or a worker id (default: in process)");
   bool ros2 = false;
   app.add_flag("--ros2", ros2,
                "also serve ROS 2 nodes: publish the scene and each plan (nav_msgs/Path, MarkerArray) and take "

@@ -1,6 +1,7 @@
 // CoordinatorService: request -> temporary input files -> runPlanningPipeline (distributed roadmaps)
 // -> PlanResult; progress samples while planning; shutdown semantics.
 #include "coordinator_service.h"
+#include "remote_heuristic.h"
 
 #include <signal.h>
 #include <spdlog/spdlog.h>
@@ -209,6 +210,28 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
     planning.roadmaps = backend;
     planning.extra_validation = [backend](const plan::PlanFile& plan, nlohmann::json& statistics) {
       return backend->validatePlan(plan, statistics);
+    };
+  }
+  if (!options_.task_worker.empty()) {
+    RemoteHeuristicSpec spec;
+    spec.worker_id = options_.task_worker == "any" ? std::string() : options_.task_worker;
+    spec.problem_id = options_.id + "-" + id;
+    spec.domain_name = request.domain().name();
+    spec.domain_text = request.domain().text();
+    spec.problem_name = request.problem().name();
+    spec.problem_text = request.problem().text();
+    auto participant = participant_;
+    auto wait = options_.worker_wait;
+    planning.heuristic = [participant, spec, wait, cancel, this](const symbolic::GroundTask& task)
+        -> std::shared_ptr<hybrid::HeuristicService> {
+      auto remote = RemoteHeuristic::create(participant, task, spec, Deadline::in(wait, cancel));
+      if (!remote.isOk()) {
+        spdlog::warn("coordinator {}: no task worker for the heuristic ({}); computing it in process", options_.id,
+                     remote.status().toString());
+        return nullptr;
+      }
+      spdlog::info("coordinator {}: heuristic from task worker {}", options_.id, (*remote)->workerId());
+      return std::shared_ptr<hybrid::HeuristicService>(std::move(*remote));
     };
   }
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {

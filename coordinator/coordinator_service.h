@@ -36,6 +36,10 @@ struct CoordinatorOptions {
   std::chrono::milliseconds worker_timeout{20000};  // one grow on one worker; past it: hung
   bool embedded_roadmaps = false;                // grow roadmaps in this process (no workers)
   std::string work_dir;                          // temporary folders go here (default: system temp)
+  // FF values from a task worker (asymov-task-worker) instead of this process: "" = in process,
+  // "any" = any live task worker, else that worker's id. Without one within worker_wait the
+  // request goes on in process (logged, and said in the plan statistics).
+  std::string task_worker;
 };
 
 class CoordinatorService {

@@ -97,6 +97,17 @@ void Ros2Frontend::run() {
       cancel = cancel_;
     }
     spdlog::info("ros2: plan request {}", msg.correlation_id);
+    // The scene first, at once: its small samples bring the readers' reliable state in sync with
+    // our writers before the (large) plan follows — Cyclone drops a large first sample otherwise.
+    {
+      Diagnostics diagnostics;
+      auto scene = geometry::loadSceneFromString(msg.scene_yaml, msg.scene_file_name, diagnostics);
+      if (scene.isOk()) {
+        if (Status st = bridge_->publishScene(*scene); !st.isOk()) {
+          spdlog::warn("ros2: scene not published: {}", st.toString());
+        }
+      }
+    }
     // The result topic is VOLATILE: give the requester's reader a moment to match first.
     if (!bridge_->waitForResultSubscribers(1, Deadline::in(std::chrono::seconds(5), cancel))) {
       spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway", msg.correlation_id);

@@ -120,6 +120,7 @@ for i in $(seq 1 "$task_workers"); do
 done
 coordinator_flags=(--min-workers "$workers")
 [[ $ros2 == 0 ]] || coordinator_flags+=(--ros2)
+[[ $task_workers == 0 ]] || coordinator_flags+=(--task-worker any)
 [[ $workers != 0 ]] || coordinator_flags=(--embedded-roadmaps)
 start coordinator "$bin/asymov-coordinator" "${common[@]}" "${coordinator_flags[@]}"
 

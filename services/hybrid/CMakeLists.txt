@@ -12,6 +12,7 @@ add_library(asymov_hybrid
   src/basic_problem.cpp
   src/team_schedule.cpp
   src/planning_pipeline.cpp
+  src/heuristic_service.cpp
 )
 add_library(asymov::hybrid ALIAS asymov_hybrid)
 target_include_directories(asymov_hybrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

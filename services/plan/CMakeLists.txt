@@ -3,6 +3,7 @@ add_library(asymov_plan
   src/plan_file.cpp
   src/plan_json.cpp
   src/plan_svg.cpp
+  src/gantt_strip.cpp
   src/trajectory.cpp
   src/fcl_body.cpp
   src/fact_timeline.cpp
@@ -34,7 +35,7 @@ if(ASYMOV_BUILD_TESTS)
     test/plan_validator_test.cpp
     test/plan_file_shapes_test.cpp
   )
-  target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main octomap)
   target_compile_definitions(plan_test PRIVATE
     ASYMOV_PLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")

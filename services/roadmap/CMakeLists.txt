@@ -9,6 +9,7 @@ endif()
 add_library(asymov_roadmap
   src/steering_space.cpp
   src/check_cache.cpp
+  src/incremental_dijkstra.cpp
   src/roadmap.cpp
   src/roadmap_query.cpp
   src/roadmap_persistence.cpp
@@ -30,6 +31,7 @@ if(ASYMOV_BUILD_TESTS)
     test/persistence_test.cpp
     test/path_processing_test.cpp
     test/b1_roadmap_test.cpp
+    test/static_edge_test.cpp
   )
   target_link_libraries(roadmap_test PRIVATE asymov::roadmap asymov::warnings GTest::gtest_main)
   target_compile_definitions(roadmap_test PRIVATE

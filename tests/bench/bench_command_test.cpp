@@ -76,6 +76,19 @@ TEST(BenchCli, B5OverTwoSeedsIsSolvedTwice) {
   EXPECT_NE(row.find(" 2/2 "), std::string::npos) << out;
 }
 
+TEST(BenchCli, AblationsGiveOneRowPerVariantOnTheSameSeeds) {
+  const auto [rc, out] = capture(std::string(ASYMOV_BIN) + " bench --problems b5 --seeds 1 --time-limit 40 --ablations --problems-dir " +
+                                 ASYMOV_SOURCE_DIR + "/problems --quiet 2>&1");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("\nb5 "), std::string::npos) << out;
+  for (const auto& flag : kAblations) {
+    const auto line = out.find("\nb5 " + flag + " ");
+    ASSERT_NE(line, std::string::npos) << flag << "\n" << out;
+    const std::string row = out.substr(line + 1, out.find('\n', line + 1) - line - 1);
+    EXPECT_NE(row.find(" 1/1 "), std::string::npos) << row;  // B5 needs none of them
+  }
+}
+
 TEST(BenchCli, UnknownProblemIsAnInputError) {
   const auto [rc, out] = capture(std::string(ASYMOV_BIN) + " bench --problems nosuch --seeds 1 --problems-dir " +
                                  ASYMOV_SOURCE_DIR + "/problems 2>&1");

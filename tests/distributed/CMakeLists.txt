@@ -7,12 +7,15 @@ target_link_libraries(distributed_test PRIVATE asymov::roadmap_rpc asymov::trans
 target_compile_definitions(distributed_test PRIVATE
   ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>"
   COORDINATOR_BIN="$<TARGET_FILE:asymov-coordinator>"
+  TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>"
   ASYMOV_BIN="$<TARGET_FILE:asymov>"
   # Built by tests/ros2_interop when Cyclone DDS is there; the ROS 2 test skips itself otherwise.
   CYCLONE_ROS2_NODE="${CMAKE_BINARY_DIR}/bin/cyclone_ros2_node"
   PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
-add_dependencies(distributed_test asymov-roadmap-worker asymov-coordinator asymov)
-gtest_discover_tests(distributed_test PROPERTIES TIMEOUT 180 LABELS "distributed;multiprocess")
+add_dependencies(distributed_test asymov-roadmap-worker asymov-task-worker asymov-coordinator asymov)
+# RUN_SERIAL: these start 3-5 DDS processes each and SIGKILL/SIGSTOP some; run next to each other
+# they were seen to hang at start-up (children printing nothing within 30 s) on the 2-core machine.
+gtest_discover_tests(distributed_test PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE LABELS "distributed;multiprocess")
 
 # The coordinator service's input checks, without DDS.
 add_executable(coordinator_service_test coordinator_service_test.cpp)

@@ -176,6 +176,38 @@ TEST_F(DistributedTest, TwoWorkersPlanB1LikeEmbedded) {
   }
 }
 
+// 1b. The symbolic half in its own process: the coordinator takes the FF values from a task worker
+// (asymov-task-worker); the numbers are the same, so is the plan. With the task worker gone, the next
+// request computes the heuristic in process, says so in its statistics, and plans the same.
+TEST_F(DistributedTest, HeuristicFromTaskWorkerGivesTheSamePlan) {
+  const auto reference = embeddedActions("b1");
+  ASSERT_FALSE(reference.empty());
+  std::vector<std::string> args{"--id", id("task")};
+  for (auto& a : domainFlags()) args.push_back(a);
+  auto& task = spawn(TASK_WORKER_BIN, args, "task");
+  ASSERT_TRUE(task.waitForLog("READY " + id("task"), kStart)) << task.log();
+  startWorker("w1");
+  startCoordinator("c", {"--min-workers", "1", "--task-worker", "any"});
+  auto& plan = startPlan("distributed", "b1", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(validate("distributed"), 0);
+  const auto doc = readPlan("distributed");
+  EXPECT_EQ(actions(doc), reference);
+  const std::string heuristic = doc["statistics"].value("heuristic", "");
+  EXPECT_EQ(heuristic.rfind("task worker " + id("task"), 0), 0u) << heuristic;
+  EXPECT_EQ(heuristic.find("fell back"), std::string::npos) << heuristic;
+  // The worker answered the evaluations (its count is in the description).
+  EXPECT_EQ(heuristic.find("(0 evaluations"), std::string::npos) << heuristic;
+
+  // Without the task worker: a second request falls back to in process and says so.
+  task.signal(SIGKILL);
+  auto& again = startPlan("again", "b1", true);
+  ASSERT_EQ(finish(again), 0) << again.log();
+  const auto doc2 = readPlan("again");
+  EXPECT_EQ(actions(doc2), reference);
+  EXPECT_EQ(doc2["statistics"].value("heuristic", ""), "in process");
+}
+
 // 2. A worker SIGKILLed once it has roadmaps: its requests are re-sent, the plan stays the same.
 TEST_F(DistributedTest, WorkerKilledMidPlan) {
   const auto reference = embeddedActions("b1");

@@ -13,3 +13,11 @@ target_compile_definitions(asymov_cli_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SO
                                                    ASYMOV_BIN="$<TARGET_FILE:asymov>")
 add_dependencies(asymov_cli_test asymov)
 gtest_discover_tests(asymov_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The benchmark suite for one fixed seed each (B4, B7, a generated B6 (2, 4, 2)); B6 needs the
+# generator of asymov::bench.
+add_executable(benchmark_problems_test benchmark_problems_test.cpp)
+target_link_libraries(benchmark_problems_test PRIVATE asymov::hybrid asymov::plan asymov::bench asymov::warnings
+                                                      GTest::gtest_main)
+target_compile_definitions(benchmark_problems_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(benchmark_problems_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

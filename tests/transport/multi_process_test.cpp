@@ -249,7 +249,7 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
 
 TEST_F(MultiProcessTest, ProtocolVersionMismatchIsRefused) {
   const std::string server_id = id("future");
-  auto server = startServer(server_id, {"--role", "echo", "--protocol-version", "2"});
+  auto server = startServer(server_id, {"--role", "echo", "--protocol-version", std::to_string(protocolVersion() + 1)});
   auto p = participant();
   auto monitor = PresenceMonitor::create(p);
   ASSERT_TRUE(monitor.isOk());

@@ -3,9 +3,13 @@
 #include "fcl_collision_world.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
+
+#include <fcl/geometry/octree/octree.h>
 
 #include "asymov/geometry/fcl_shapes.h"
 
@@ -48,12 +52,80 @@ struct DistanceData {
 bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata, double& dist) {
   auto* data = static_cast<DistanceData*>(cdata);
   fcl::DistanceRequestd request;
+  // FCL's own GJK: ~3x faster than libccd's on box pairs (the roadmap's clearance march calls this
+  // on its hot path); both are approximate, and the callers keep a margin.
+  request.gjk_solver_type = fcl::GST_INDEP;
   fcl::DistanceResultd result;
   ++data->checks;
   fcl::distance(o1, o2, request, result);
   data->min_distance = std::min(data->min_distance, std::max(0.0, result.min_distance));
   dist = data->min_distance;
   return data->min_distance <= 0.0;
+}
+
+// The occupied leaves of an OcTree (FCL's occupancy test, as its collision queries use) as boxes
+// {cx, cy, cz, sx, sy, sz}: leaves are split into voxels of the finest leaf size, then merged greedily
+// along x, then y, then z (the union is exactly the occupied space).
+std::vector<std::array<double, 6>> mergedOccupiedBoxes(const fcl::OcTreed& tree) {
+  const auto leaves = tree.toBoxes();  // {x, y, z, size, occupancy, threshold}
+  std::vector<std::array<double, 6>> out;
+  if (leaves.empty()) return out;
+  double res = leaves.front()[3];
+  double ox = leaves.front()[0], oy = leaves.front()[1], oz = leaves.front()[2];
+  for (const auto& l : leaves) {
+    res = std::min(res, l[3]);
+    ox = std::min(ox, l[0] - l[3] / 2);
+    oy = std::min(oy, l[1] - l[3] / 2);
+    oz = std::min(oz, l[2] - l[3] / 2);
+  }
+  using Key = std::uint64_t;
+  constexpr int kBits = 21;
+  auto key = [](long x, long y, long z) {
+    return (static_cast<Key>(z) << (2 * kBits)) | (static_cast<Key>(y) << kBits) | static_cast<Key>(x);
+  };
+  std::unordered_set<Key> voxels;
+  for (const auto& l : leaves) {
+    const long n = std::max(1L, std::lround(l[3] / res));
+    const long x0 = std::lround((l[0] - l[3] / 2 - ox) / res), y0 = std::lround((l[1] - l[3] / 2 - oy) / res),
+               z0 = std::lround((l[2] - l[3] / 2 - oz) / res);
+    for (long i = 0; i < n; ++i)
+      for (long j = 0; j < n; ++j)
+        for (long k = 0; k < n; ++k) voxels.insert(key(x0 + i, y0 + j, z0 + k));
+  }
+  std::vector<Key> order(voxels.begin(), voxels.end());
+  std::sort(order.begin(), order.end());  // by z, then y, then x
+  std::unordered_set<Key> used;
+  auto free = [&](long x, long y, long z) {
+    const Key k = key(x, y, z);
+    return voxels.count(k) != 0 && used.count(k) == 0;
+  };
+  const Key mask = (Key{1} << kBits) - 1;
+  for (Key k : order) {
+    if (used.count(k)) continue;
+    const long x = static_cast<long>(k & mask), y = static_cast<long>((k >> kBits) & mask),
+               z = static_cast<long>(k >> (2 * kBits));
+    long x1 = x, y1 = y, z1 = z;
+    while (free(x1 + 1, y, z)) ++x1;
+    auto rowFree = [&](long yy, long zz) {
+      for (long xx = x; xx <= x1; ++xx)
+        if (!free(xx, yy, zz)) return false;
+      return true;
+    };
+    while (rowFree(y1 + 1, z)) ++y1;
+    auto layerFree = [&](long zz) {
+      for (long yy = y; yy <= y1; ++yy)
+        if (!rowFree(yy, zz)) return false;
+      return true;
+    };
+    while (layerFree(z1 + 1)) ++z1;
+    for (long zz = z; zz <= z1; ++zz)
+      for (long yy = y; yy <= y1; ++yy)
+        for (long xx = x; xx <= x1; ++xx) used.insert(key(xx, yy, zz));
+    out.push_back({ox + res * (x + x1 + 1) / 2.0, oy + res * (y + y1 + 1) / 2.0, oz + res * (z + z1 + 1) / 2.0,
+                   res * static_cast<double>(x1 - x + 1), res * static_cast<double>(y1 - y + 1),
+                   res * static_cast<double>(z1 - z + 1)});
+  }
+  return out;
 }
 
 }  // namespace
@@ -78,12 +150,26 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
     for (const auto& shape : o.shapes) {
       auto geometry = makeFclGeometry(shape);
       if (!geometry.isOk()) return invalidArgument("obstacle '" + o.name + "': " + geometry.status().message());
-      auto object = std::make_unique<fcl::CollisionObjectd>(*geometry, offsetTransform(shape.offset));
-      object->computeAABB();
-      object->setUserData(reinterpret_cast<void*>(owner + 1));
-      registered.push_back(object.get());
-      world->static_objects_.push_back(std::move(object));
-      world->static_owner_.push_back(owner);
+      auto add = [&](std::shared_ptr<fcl::CollisionGeometryd> g, const fcl::Transform3d& tf) {
+        auto object = std::make_unique<fcl::CollisionObjectd>(std::move(g), tf);
+        object->computeAABB();
+        object->setUserData(reinterpret_cast<void*>(owner + 1));
+        registered.push_back(object.get());
+        world->static_objects_.push_back(std::move(object));
+        world->static_owner_.push_back(owner);
+      };
+      if (const auto* tree = dynamic_cast<const fcl::OcTreed*>(geometry->get())) {
+        // A static OctoMap as the exact union of its occupied voxels, merged into few boxes: FCL's
+        // octree traversal per query is the hot path otherwise (~20x slower on B7), and boxes also
+        // give cheap clearance queries.
+        for (const auto& b : mergedOccupiedBoxes(*tree)) {
+          fcl::Transform3d local = fcl::Transform3d::Identity();
+          local.translation() = fcl::Vector3d(b[0], b[1], b[2]);
+          add(std::make_shared<fcl::Boxd>(b[3], b[4], b[5]), offsetTransform(shape.offset) * local);
+        }
+        continue;
+      }
+      add(*geometry, offsetTransform(shape.offset));
     }
     ++owner;
   }

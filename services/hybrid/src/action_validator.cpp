@@ -2,6 +2,7 @@
 #include "asymov/hybrid/action_validator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace asymov::hybrid {
@@ -60,6 +61,7 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
       }
       GeometricState next = gs;
       next.motion = nullptr;
+      next.pending_grasp.erase(m.robot);  // the grasp that justified the forks under the object
       next.poses.erase(m.robot);
       next.poses.erase(m.object);
       next.poses[m.body] = r->second;
@@ -110,11 +112,26 @@ std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, s
 
 std::vector<GeometricState> ActionValidator::applyTo(const symbolic::State& sym, symbolic::ActionId action,
                                                      const GeometricState& gs, const Pose2& target,
-                                                     const Deadline& deadline) {
+                                                     const Deadline& deadline, bool allow_target_overlap) {
   const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
   if (m.kind != ActionMeaning::Kind::kMotion) return apply(sym, action, gs, {}, 1, deadline, nullptr);
   ValidationFailure failure;
-  return applyMotion(sym, m, gs, {}, 1, deadline, &failure, nullptr, &target);
+  return applyMotion(sym, m, gs, {}, 1, deadline, &failure, nullptr, &target, allow_target_overlap);
+}
+
+std::optional<Pose2> ActionValidator::standOff(const std::string& robot, const Pose2& pose, const std::string& object,
+                                               const Pose2& object_pose) const {
+  const SymbolicBody* r = model_.binding().body(robot);
+  const SymbolicBody* o = model_.binding().body(object);
+  if (r == nullptr || o == nullptr) return std::nullopt;
+  const auto& world = model_.world();
+  constexpr double kStep = 0.05, kMaxBackOff = 1.5;  // m
+  for (double back = kStep; back <= kMaxBackOff + 1e-9; back += kStep) {
+    const Pose2 q{pose.x - back * std::cos(pose.yaw), pose.y - back * std::sin(pose.yaw), pose.yaw};
+    if (!world.collide(r->body, q, o->body, object_pose, /*allow_grasp_overlap=*/false) && world.isStaticValid(r->body, q))
+      return q;
+  }
+  return std::nullopt;
 }
 
 bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
@@ -248,7 +265,8 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
                                                          const GeometricState& gs,
                                                          const std::vector<Pose2>& excluded, int max_results,
                                                          const Deadline& deadline, ValidationFailure* failure,
-                                                         const Corridor* keep_clear, const Pose2* forced_target) {
+                                                         const Corridor* keep_clear, const Pose2* forced_target,
+                                                         bool allow_target_overlap) {
   std::vector<GeometricState> out;
   const auto& binding = model_.binding();
   const SymbolicBody* sb = binding.body(m.body);
@@ -276,8 +294,13 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   }
   // The forks may slide under the object about to be grasped, or just put down.
   std::vector<geometry::BodyId> allow;
-  if (target->kind == PositionKind::kGraspApproach) {
-    if (const SymbolicBody* o = binding.body(target->object)) allow.push_back(o->body);
+  if (target->kind == PositionKind::kGraspApproach && allow_target_overlap) {
+    const SymbolicBody* o = binding.body(target->object);
+    auto at = gs.poses.find(target->object);
+    // A replayed motion to a stand-off pose (forks out) may not slide under the object on its way.
+    const bool overlaps = forced_target == nullptr || o == nullptr || at == gs.poses.end() ||
+                          model_.world().collide(sb->body, *forced_target, o->body, at->second, false);
+    if (o != nullptr && overlaps) allow.push_back(o->body);
   }
   if (source != nullptr && source->kind == PositionKind::kAfterRelease) {
     if (const SymbolicBody* o = binding.body(source->object)) allow.push_back(o->body);
@@ -305,6 +328,17 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     GeometricState next = gs;
     const roadmap::NodeId reached = path->nodes.back();
     next.poses[m.body] = map.node(reached);
+    // Driving off from under an object without grasping it leaves an approach that the plan must
+    // repair (repairApproaches: it ends at a stand-off pose instead).
+    next.pending_grasp.erase(m.body);
+    if (target->kind == PositionKind::kGraspApproach) {
+      const SymbolicBody* o = binding.body(target->object);
+      auto at = gs.poses.find(target->object);
+      if (o != nullptr && at != gs.poses.end() &&
+          model_.world().collide(sb->body, map.node(reached), o->body, at->second, /*allow_grasp_overlap=*/false)) {
+        next.pending_grasp[m.body] = target->object;
+      }
+    }
     auto record = std::make_shared<MotionRecord>();
     record->body = m.body;
     record->path = std::move(*path);
@@ -317,13 +351,16 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   if (!out.empty()) return out;
   // Diagnose for the search: learning helps when the roadmap lacks nodes or connectivity;
   // clearing blockers helps when other bodies are in the way.
-  if (!had_candidates) {
+  std::vector<roadmap::NodeId> all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+  if (!had_candidates && (all.empty() || forced_target != nullptr)) {
     failure->reason = ValidationFailure::Reason::kNoCandidates;
     failure->message = "no reachable element in the accessibility list of " + m.to;
     if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = m.body;
     return out;
   }
-  std::vector<roadmap::NodeId> all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+  // Elements exist but other bodies occupy them (a box parked in front of the one to grasp, in a
+  // dead-end bay): diagnosed like a blocked path, so that back-propagation moves the occupants out
+  // of the corridor (which ends at the element).
   ++stats_.motion_queries;
   if (!map.shortestPathToAny(*start, all, {}, deadline, nullptr, allow)) {
     failure->reason = ValidationFailure::Reason::kNoStaticPath;

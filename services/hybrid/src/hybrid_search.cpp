@@ -1,6 +1,8 @@
 // HybridSearch: forward search over hybrid states with back-propagation and learning actions.
 #include "asymov/hybrid/hybrid_search.h"
 
+#include "asymov/hybrid/plan_shortening.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,8 +51,7 @@ class Search {
         progress_(progress),
         meanings_(classifyActions(model.task(), model.binding())),
         validator_(model, meanings_),
-        heuristic_(std::shared_ptr<const symbolic::GroundTask>(&model.task(), [](const symbolic::GroundTask*) {}),
-                   symbolic::RelaxedHeuristic::Kind::kFF),
+        heuristic_(settings.heuristic ? settings.heuristic : makeLocalHeuristic(model.task())),
         penalties_(model.task().numActions(), 0.0),
         costs_(model.task().numActions(), 0.0) {
     validator_.setLeastCommitment(settings.least_commitment);
@@ -72,6 +73,18 @@ class Search {
     for (std::size_t i = 0; i < usable_.size(); ++i) {
       if (!usable_[i]) penalties_[i] = symbolic::kInfinity;
     }
+    // Objects the goal is about (their motions make blockers subgoals).
+    for (auto f : model.task().goalFacts()) {
+      for (const auto& a : model.task().facts()[static_cast<std::size_t>(f)].args) goal_objects_.insert(a);
+    }
+    // `on` facts of every object (blocker subgoals).
+    const auto& facts = model.task().facts();
+    for (std::size_t f = 0; f < facts.size(); ++f) {
+      if (facts[f].predicate != "on" || facts[f].args.empty()) continue;
+      const SymbolicBody* b = model.binding().body(facts[f].args[0]);
+      if (b != nullptr && b->kind == SymbolicBody::Kind::kObject)
+        on_facts_[facts[f].args[0]].push_back(static_cast<symbolic::FactId>(f));
+    }
   }
 
   SearchOutcome run();
@@ -91,8 +104,13 @@ class Search {
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
+  bool goalRelevant(ActionId action) const;
+  // The frontier is empty: learning on the most failing body and retrying the failed candidates.
+  bool restartAfterExhaustion();
   double motionDistance(int node_id, ActionId action) const;
   void reportProgress(bool force);
+  // The chain of steps from the root to (goal_node, goal_geo); `initial` = its root geometric state.
+  std::vector<SolutionStep> extractSteps(int goal_node, int goal_geo, GeometricState& initial) const;
 
   WorldModel& model_;
   const symbolic::GroundTask& task_;
@@ -101,7 +119,10 @@ class Search {
   ProgressFn progress_;
   std::vector<ActionMeaning> meanings_;
   ActionValidator validator_;
-  symbolic::RelaxedHeuristic heuristic_;
+  std::shared_ptr<HeuristicService> heuristic_;  // FF values: in process or a task worker
+  std::vector<symbolic::FactId> query_facts_;       // scratch: subgoal facts asked with each evaluation
+  std::vector<double> fact_costs_;                  // scratch: their relaxed costs
+  std::vector<std::pair<std::size_t, std::size_t>> subgoal_groups_;  // scratch: [begin, end) per blocker
   std::vector<bool> usable_;       // actions with a geometric meaning
   std::vector<double> penalties_;  // dynamic heuristic: extra cost of geometrically failed actions
   std::vector<double> costs_;      // scratch: cost override
@@ -110,9 +131,13 @@ class Search {
   std::unordered_map<symbolic::State, int, symbolic::StateHash> closed_;
   std::set<std::uint64_t> nogoods_;
   std::vector<Failure> failures_;
+  std::vector<Candidate> failed_;  // every candidate that failed geometrically (retried after learning)
   std::map<std::string, int> learned_;        // learning actions per roadmap
   std::map<std::string, int> blockers_;       // bodies that blocked motions
   std::set<symbolic::FactId> blocking_facts_; // facts whose truth removes a blocking obstacle
+  std::map<std::string, std::vector<symbolic::FactId>> on_facts_;       // object -> its `on` facts
+  std::set<std::string> goal_objects_;                                  // objects named in the goal
+  std::map<std::string, std::set<symbolic::FactId>> blocking_objects_;  // object -> where it blocked
   std::uint64_t order_ = 0;
   SearchStats stats_;
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
@@ -121,12 +146,37 @@ class Search {
 double Search::evaluate(const symbolic::State& s) {
   ++stats_.evaluations;
   for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
-  double h = heuristic_.value(s, costs_);
-  if (h == symbolic::kInfinity) return h;
-  // Dynamic heuristic: a fact whose truth removes an obstacle that blocked a motion (the door) becomes
-  // a subgoal, priced by its relaxed cost.
+  // The facts whose relaxed cost the dynamic heuristic adds as subgoals (asked in the same call, so
+  // a task worker answers them from the same exploration):
+  // - a fact whose truth removes an obstacle that blocked a motion (the door);
+  // - for a movable object that blocked a motion from where it still stands, its other `on` facts
+  //   (moving it, reached through a grasp; beyond the paper: FF alone cannot see that a wall of
+  //   crates must be opened).
+  query_facts_.clear();
   for (auto f : blocking_facts_) {
-    if (!s.test(f) && heuristic_.factCost(f) != symbolic::kInfinity) h += heuristic_.factCost(f);
+    if (!s.test(f)) query_facts_.push_back(f);
+  }
+  const std::size_t door_facts = query_facts_.size();
+  subgoal_groups_.clear();
+  if (settings_.blocker_subgoals) {
+    for (const auto& [object, blocked_at] : blocking_objects_) {
+      if (std::none_of(blocked_at.begin(), blocked_at.end(), [&](symbolic::FactId f) { return s.test(f); })) continue;
+      const std::size_t begin = query_facts_.size();
+      for (auto g : on_facts_.at(object)) {
+        if (!blocked_at.count(g)) query_facts_.push_back(g);
+      }
+      subgoal_groups_.emplace_back(begin, query_facts_.size());
+    }
+  }
+  double h = heuristic_->evaluate(s, costs_, query_facts_, fact_costs_);
+  if (h == symbolic::kInfinity) return h;
+  for (std::size_t k = 0; k < door_facts; ++k) {
+    if (fact_costs_[k] != symbolic::kInfinity) h += fact_costs_[k];
+  }
+  for (const auto& [begin, end] : subgoal_groups_) {
+    double cheapest = symbolic::kInfinity;
+    for (std::size_t k = begin; k < end; ++k) cheapest = std::min(cheapest, fact_costs_[k]);
+    if (cheapest != symbolic::kInfinity) h += cheapest;
   }
   return h;
 }
@@ -136,6 +186,16 @@ void Search::refreshFrontier() {
     c.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
   }
   std::erase_if(frontier_, [](const Candidate& c) { return c.h == symbolic::kInfinity; });
+}
+
+bool Search::goalRelevant(ActionId action) const {
+  // A motion that carries a goal object, or goes to grasp one.
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion) return false;
+  const SymbolicBody* b = model_.binding().body(m.body);
+  if (b != nullptr && b->kind == SymbolicBody::Kind::kComposed && goal_objects_.count(b->object)) return true;
+  const PositionMeaning* to = model_.binding().position(m.to);
+  return to != nullptr && to->kind == PositionKind::kGraspApproach && goal_objects_.count(to->object) != 0;
 }
 
 bool Search::movesBlocker(ActionId action) const {
@@ -304,6 +364,17 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
   penalties_[static_cast<std::size_t>(c.action)] += settings_.failure_penalty;
   for (const auto& b : failure.blockers) ++blockers_[b];
   bool refresh = false;
+  if (settings_.blocker_subgoals && goalRelevant(c.action)) {
+    const symbolic::State& where = nodes_[static_cast<std::size_t>(c.node)].sym;
+    for (const auto& b : failure.blockers) {
+      auto facts = on_facts_.find(b);  // objects only
+      if (facts == on_facts_.end()) continue;
+      for (auto f : facts->second) {
+        // No frontier refresh: on a large frontier that costs more than the stale priorities do.
+        if (where.test(f)) blocking_objects_[b].insert(f);
+      }
+    }
+  }
   for (auto obstacle : failure.blocking_obstacles) {
     const std::string& cond = model_.world().obstacleCondition(obstacle);
     std::string text = cond;
@@ -366,6 +437,42 @@ void Search::learn() {
   refreshFrontier();
 }
 
+bool Search::restartAfterExhaustion() {
+  // Every candidate failed geometrically with the roadmaps as they are. Rather than give up, grow the
+  // roadmap of the body whose motions failed most (per investment so far) and retry every failed
+  // candidate: the lazy choices and the nogoods (keyed by roadmap version) change with the roadmap.
+  if (!settings_.learning || failed_.empty() ||
+      stats_.learning_actions >= static_cast<std::uint64_t>(settings_.max_learning_actions)) {
+    return false;
+  }
+  std::map<std::string, int> failures;
+  for (const auto& c : failed_) {
+    const ActionMeaning& m = meanings_[static_cast<std::size_t>(c.action)];
+    if (m.kind == ActionMeaning::Kind::kMotion) ++failures[m.body];
+  }
+  std::string body;
+  double best = 0;
+  for (const auto& [b, n] : failures) {
+    const double score = n / (1.0 + learned_[b]);
+    if (score > best) {
+      best = score;
+      body = b;
+    }
+  }
+  if (body.empty()) return false;
+  ++stats_.learning_actions;
+  ++learned_[body];
+  model_.grow(body, settings_.learning_nodes, deadline_);
+  for (auto& p : penalties_) p *= 0.5;
+  for (const auto& c : failed_) {
+    if (!closed_.count(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action))) frontier_.push_back(c);
+  }
+  failed_.clear();
+  failures_.clear();
+  refreshFrontier();
+  return !frontier_.empty();
+}
+
 void Search::reportProgress(bool force) {
   if (!progress_) return;
   auto now = Clock::now();
@@ -374,6 +481,20 @@ void Search::reportProgress(bool force) {
   stats_.seconds = std::chrono::duration<double>(now - start_).count();
   stats_.roadmap_nodes = model_.totalNodes();
   progress_(stats_, frontier_.size());
+}
+
+std::vector<SolutionStep> Search::extractSteps(int goal_node, int goal_geo, GeometricState& initial) const {
+  std::vector<SolutionStep> steps;
+  int n = goal_node, g = goal_geo;
+  while (n > 0) {
+    const Node& node = nodes_[static_cast<std::size_t>(n)];
+    steps.push_back({node.action, node.geo[static_cast<std::size_t>(g)]});
+    g = node.geo[static_cast<std::size_t>(g)].parent;
+    n = node.parent;
+  }
+  std::reverse(steps.begin(), steps.end());
+  initial = nodes_[0].geo[static_cast<std::size_t>(g)];  // the root geometric state the chain starts from
+  return steps;
 }
 
 SearchOutcome Search::run() {
@@ -403,6 +524,8 @@ SearchOutcome Search::run() {
     generate(0);
   }
   bool any_geometric_failure = false;
+  std::optional<std::vector<SolutionStep>> repaired;  // a goal plan without dangling approaches
+  GeometricState repaired_initial;
   while (goal_node < 0) {
     if (deadline_.expired()) {
       outcome.status = deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
@@ -429,6 +552,7 @@ SearchOutcome Search::run() {
       learn();
       continue;
     }
+    if (best == frontier_.size() && restartAfterExhaustion()) continue;
     if (best == frontier_.size()) {
       outcome.status = any_geometric_failure
                            ? failedPrecondition("geometric validation failed in every explored state")
@@ -451,6 +575,7 @@ SearchOutcome Search::run() {
     if (geo.empty()) {
       any_geometric_failure = true;
       noteFailure(c, failure);
+      failed_.push_back(c);
       continue;
     }
     Node child;
@@ -465,9 +590,19 @@ SearchOutcome Search::run() {
     stats_.best_h = std::min(stats_.best_h, child.h);
     nodes_.push_back(std::move(child));
     if (task_.isGoal(nodes_.back().sym)) {
-      goal_node = id;
-      goal_geo = 0;
-      break;
+      // Accepted once every approach that slid forks under an object is followed by its grasp
+      // (the plan validator's rule): repaired to a stand-off pose where not; else search on.
+      GeometricState initial_geo;
+      auto steps = extractSteps(id, 0, initial_geo);
+      if (auto fixed = repairApproaches(model_, validator_, meanings_, initial_geo, steps, deadline_)) {
+        if (fixed->size() != steps.size() || !unjustifiedApproaches(steps, meanings_).empty()) ++stats_.repaired_approaches;
+        repaired = std::move(*fixed);
+        repaired_initial = std::move(initial_geo);
+        goal_node = id;
+        break;
+      }
+      ++stats_.dangling_goals;
+      if (settings_.trace) std::fprintf(stderr, "  goal state %d: an approach with forks under an object cannot be repaired\n", id);
     }
     generate(id);
   }
@@ -476,18 +611,12 @@ SearchOutcome Search::run() {
   reportProgress(true);
   if (goal_node >= 0) {
     outcome.status = Status::ok();
-    std::vector<SolutionStep> steps;
-    int n = goal_node, g = goal_geo;
-    while (n > 0) {
-      const Node& node = nodes_[static_cast<std::size_t>(n)];
-      steps.push_back({node.action, node.geo[static_cast<std::size_t>(g)]});
-      g = node.geo[static_cast<std::size_t>(g)].parent;
-      n = node.parent;
+    if (repaired) {
+      outcome.initial = std::move(repaired_initial);
+      outcome.steps = std::move(*repaired);
+    } else {
+      outcome.steps = extractSteps(goal_node, goal_geo, outcome.initial);
     }
-    std::reverse(steps.begin(), steps.end());
-    // The root geometric state the chain starts from.
-    outcome.initial = nodes_[0].geo[static_cast<std::size_t>(g)];
-    outcome.steps = std::move(steps);
   }
   outcome.stats = stats_;
   return outcome;

@@ -5,13 +5,28 @@ namespace asymov::hybrid {
 
 namespace {
 
-// Replays `actions` (keeping the motions' end configurations from `targets`) from the initial state;
-// the new steps on success.
-std::optional<std::vector<SolutionStep>> replay(WorldModel& model, ActionValidator& validator,
-                                                const GeometricState& initial,
-                                                const std::vector<symbolic::ActionId>& actions,
-                                                const std::vector<std::optional<geometry::Pose2>>& targets,
-                                                const Deadline& deadline) {
+// End configurations of the motions of `steps` (nullopt for other actions).
+std::vector<std::optional<geometry::Pose2>> motionTargets(const std::vector<SolutionStep>& steps,
+                                                          const std::vector<ActionMeaning>& meanings) {
+  std::vector<std::optional<geometry::Pose2>> targets;
+  for (const auto& step : steps) {
+    const ActionMeaning& m = meanings[static_cast<std::size_t>(step.action)];
+    if (m.kind == ActionMeaning::Kind::kMotion) {
+      targets.push_back(step.after.poses.at(m.body));
+    } else {
+      targets.push_back(std::nullopt);
+    }
+  }
+  return targets;
+}
+
+}  // namespace
+
+std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionValidator& validator,
+                                                    const GeometricState& initial,
+                                                    const std::vector<symbolic::ActionId>& actions,
+                                                    const std::vector<std::optional<geometry::Pose2>>& targets,
+                                                    const Deadline& deadline, const std::vector<bool>* stand_off) {
   const auto& task = model.task();
   // Symbolic check first: cheap, and prunes most candidates.
   symbolic::State s = task.initialState();
@@ -24,17 +39,84 @@ std::optional<std::vector<SolutionStep>> replay(WorldModel& model, ActionValidat
   s = task.initialState();
   GeometricState gs = initial;
   for (std::size_t i = 0; i < actions.size(); ++i) {
-    auto next = targets[i] ? validator.applyTo(s, actions[i], gs, *targets[i], deadline)
+    const bool overlap = stand_off == nullptr || !(*stand_off)[i];
+    auto next = targets[i] ? validator.applyTo(s, actions[i], gs, *targets[i], deadline, overlap)
                            : validator.apply(s, actions[i], gs, {}, 1, deadline, nullptr);
     if (next.empty()) return std::nullopt;
     s = task.successor(s, actions[i]);
     gs = std::move(next.front());
     steps.push_back({actions[i], gs});
   }
+  if (!unjustifiedApproaches(steps, validator.meanings()).empty()) return std::nullopt;
   return steps;
 }
 
-}  // namespace
+std::vector<std::size_t> unjustifiedApproaches(const std::vector<SolutionStep>& steps,
+                                               const std::vector<ActionMeaning>& meanings) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const ActionMeaning& m = meanings[static_cast<std::size_t>(steps[i].action)];
+    if (m.kind != ActionMeaning::Kind::kMotion) continue;
+    auto pending = steps[i].after.pending_grasp.find(m.body);
+    if (pending == steps[i].after.pending_grasp.end()) continue;
+    bool grasped = false;
+    for (std::size_t j = i + 1; j < steps.size(); ++j) {  // the robot's next geometric action
+      const ActionMeaning& n = meanings[static_cast<std::size_t>(steps[j].action)];
+      if (n.kind == ActionMeaning::Kind::kMotion && n.body == m.body) break;
+      if (n.kind == ActionMeaning::Kind::kCompose && n.robot == m.body) {
+        grasped = n.object == pending->second;
+        break;
+      }
+    }
+    if (!grasped) out.push_back(i);
+  }
+  return out;
+}
+
+
+std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, ActionValidator& validator,
+                                                          const std::vector<ActionMeaning>& meanings,
+                                                          const GeometricState& initial,
+                                                          const std::vector<SolutionStep>& steps,
+                                                          const Deadline& deadline) {
+  const std::vector<std::size_t> bad = unjustifiedApproaches(steps, meanings);
+  if (bad.empty()) return steps;
+  std::vector<symbolic::ActionId> actions;
+  for (const auto& step : steps) actions.push_back(step.action);
+  auto targets = motionTargets(steps, meanings);
+  std::vector<bool> stand_off(steps.size(), false);
+  std::vector<bool> last(steps.size(), false);  // the robot's last geometric action
+  for (std::size_t i : bad) {
+    const ActionMeaning& m = meanings[static_cast<std::size_t>(steps[i].action)];
+    const auto& after = steps[i].after;
+    const std::string& object = after.pending_grasp.at(m.body);
+    auto object_pose = after.poses.find(object);
+    if (object_pose == after.poses.end()) return std::nullopt;
+    auto q = validator.standOff(m.body, after.poses.at(m.body), object, object_pose->second);
+    if (!q) return std::nullopt;
+    targets[i] = *q;
+    stand_off[i] = true;
+    last[i] = true;
+    for (std::size_t j = i + 1; j < steps.size() && last[i]; ++j) {
+      const ActionMeaning& n = meanings[static_cast<std::size_t>(steps[j].action)];
+      if ((n.kind == ActionMeaning::Kind::kMotion && n.body == m.body) || (n.kind == ActionMeaning::Kind::kCompose && n.robot == m.body))
+        last[i] = false;
+    }
+  }
+  if (auto repaired = replayPlan(model, validator, initial, actions, targets, deadline, &stand_off)) return repaired;
+  // Stand-off poses got in the way: drop the approaches nothing follows, stand the others off.
+  std::vector<symbolic::ActionId> kept_actions;
+  std::vector<std::optional<geometry::Pose2>> kept_targets;
+  std::vector<bool> kept_stand_off;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (last[i]) continue;
+    kept_actions.push_back(actions[i]);
+    kept_targets.push_back(targets[i]);
+    kept_stand_off.push_back(stand_off[i]);
+  }
+  if (kept_actions.size() == actions.size()) return std::nullopt;
+  return replayPlan(model, validator, initial, kept_actions, kept_targets, deadline, &kept_stand_off);
+}
 
 int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window) {
   const auto meanings = classifyActions(model.task(), model.binding());
@@ -46,20 +128,13 @@ int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadl
     const std::size_t n = outcome.steps.size();
     for (int w = max_window; w >= 1 && !changed; --w) {
       for (std::size_t i = 0; i + static_cast<std::size_t>(w) <= n && !changed && !deadline.expired(); ++i) {
-        std::vector<symbolic::ActionId> actions;
-        std::vector<std::optional<geometry::Pose2>> targets;
+        std::vector<SolutionStep> kept;
         for (std::size_t k = 0; k < n; ++k) {
-          if (k >= i && k < i + static_cast<std::size_t>(w)) continue;
-          const auto& step = outcome.steps[k];
-          actions.push_back(step.action);
-          const ActionMeaning& m = meanings[static_cast<std::size_t>(step.action)];
-          if (m.kind == ActionMeaning::Kind::kMotion) {
-            targets.push_back(step.after.poses.at(m.body));
-          } else {
-            targets.push_back(std::nullopt);
-          }
+          if (k < i || k >= i + static_cast<std::size_t>(w)) kept.push_back(outcome.steps[k]);
         }
-        if (auto steps = replay(model, validator, outcome.initial, actions, targets, deadline)) {
+        std::vector<symbolic::ActionId> actions;
+        for (const auto& step : kept) actions.push_back(step.action);
+        if (auto steps = replayPlan(model, validator, outcome.initial, actions, motionTargets(kept, meanings), deadline)) {
           outcome.steps = std::move(*steps);
           removed += w;
           changed = true;

@@ -54,7 +54,11 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   WorldModel model(*scene, *world, *task, *binding, request.world, request.roadmaps);
   model.prefetchRoadmaps();
   PlanningResult result;
-  auto outcome = hybridSearch(model, request.search,
+  SearchSettings search = request.search;
+  if (request.heuristic) {
+    if (auto service = request.heuristic(**task)) search.heuristic = std::move(service);
+  }
+  auto outcome = hybridSearch(model, search,
                               Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel),
                               progress);
   result.stats = outcome.stats;
@@ -82,6 +86,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     // Every plan handed out has passed the independent checker first.
     report = plan::validatePlan(plan);
   }
+  plan.statistics["heuristic"] = search.heuristic ? search.heuristic->describe() : std::string("in process");
   plan.statistics["sequential_duration"] = sequential;
   plan.statistics["makespan"] = plan.makespan();
   plan.statistics["validated"] = report.valid;

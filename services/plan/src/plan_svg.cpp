@@ -12,6 +12,7 @@
 
 #include "asymov/plan/trajectory.h"
 #include "fcl_body.h"
+#include "gantt_strip.h"
 #include "world_timeline.h"
 
 namespace asymov::plan {
@@ -113,6 +114,11 @@ class SvgWriter {
            << escape(std::to_string(i + 1) + ". " + plan_.actions[i].pddl) << "</text>\n";
     }
     y += 14.0 * rows + 24.0;
+    if (options_.gantt_strip && !plan_.actions.empty()) {
+      double strip_height = 0;
+      body << internal::renderGanttStrip(plan_, robot_colour_, margin, y, width, strip_height);
+      y += strip_height + 10.0;
+    }
     if (options_.action_panels && !plan_.actions.empty()) {
       const int per_row = std::max(1, options_.panels_per_row);
       const double gap = 12.0;

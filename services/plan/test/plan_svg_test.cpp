@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gantt_strip.h"
 #include "plan_fixture.h"
 
 namespace asymov::plan {
@@ -29,8 +30,8 @@ bool wellFormed(const std::string& xml, std::map<std::string, int>& counts, std:
     const bool self_closing = tag.ends_with("/");
     if (self_closing) tag.pop_back();
     const std::string name = tag.substr(0, tag.find_first_of(" \t\n"));
-    // Attributes: name="value" pairs only.
-    static const std::regex attrs(R"(^[A-Za-z:_-]+(\s+[A-Za-z:_-]+="[^"<]*")*\s*$)");
+    // Attributes: name="value" pairs only (names may hold digits after the first letter: x1, y2).
+    static const std::regex attrs(R"(^[A-Za-z:_-]+(\s+[A-Za-z:_-][A-Za-z0-9:_-]*="[^"<]*")*\s*$)");
     if (!std::regex_match(tag, attrs)) return why = "bad attributes in <" + tag + ">", false;
     ++counts[name];
     if (!self_closing) stack.push_back(name);
@@ -74,6 +75,45 @@ TEST(PlanSvgTest, EscapesTextAndWritesAFile) {
   EXPECT_NE(svg.find("a&lt;b &amp; c"), std::string::npos);
   EXPECT_EQ(countOf(svg, "<g class=\"panel\">"), 0);
   EXPECT_FALSE(writePlanSvg(plan, "/nonexistent-dir/x.svg").isOk());
+}
+
+// The x attribute of every element of class `cls`, in document order.
+std::vector<double> xsOf(const std::string& svg, const std::string& cls) {
+  std::vector<double> xs;
+  const std::regex re("class=\"" + cls + "\" x=\"([-0-9.]+)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+    xs.push_back(std::stod((*it)[1].str()));
+  return xs;
+}
+
+TEST(PlanSvgTest, GanttStripHasOneRowPerRobotAndOneBarPerTimedAction) {
+  const PlanFile plan = testing::makeRoomPlan(true);  // r1: open-door, goto, grasp, goto, ungrasp, goto; r2 idle
+  const auto bars = internal::ganttBars(plan);
+  ASSERT_EQ(bars.size(), plan.actions.size());
+  for (const auto& b : bars) EXPECT_EQ(b.robot, "r1");  // the symbolic open-door belongs to r1 too
+  const std::string svg = renderPlanSvg(plan);
+  std::map<std::string, int> counts;
+  std::string why;
+  ASSERT_TRUE(wellFormed(svg, counts, why)) << why;
+  EXPECT_EQ(countOf(svg, "class=\"gantt-row\""), 2);
+  EXPECT_EQ(countOf(svg, "class=\"gantt-bar\""), static_cast<int>(plan.actions.size()));
+  // Bars of one robot in time order do not overlap and move right.
+  const auto xs = xsOf(svg, "gantt-bar");
+  ASSERT_EQ(xs.size(), plan.actions.size());
+  for (std::size_t i = 1; i < xs.size(); ++i) EXPECT_GE(xs[i], xs[i - 1]) << "bar " << i;
+  SvgOptions off;
+  off.gantt_strip = false;
+  EXPECT_EQ(countOf(renderPlanSvg(plan, off), "class=\"gantt-bar\""), 0);
+}
+
+TEST(PlanSvgTest, GanttStripShowsConcurrentRobotsSideBySide) {
+  const auto concurrent = renderPlanSvg(testing::makeCrossingPlan(true));
+  const auto sequential = renderPlanSvg(testing::makeCrossingPlan(false));
+  const auto xc = xsOf(concurrent, "gantt-bar"), xs = xsOf(sequential, "gantt-bar");
+  ASSERT_EQ(xc.size(), 2u);
+  ASSERT_EQ(xs.size(), 2u);
+  EXPECT_NEAR(xc[0], xc[1], 1e-6);  // both start at t = 0
+  EXPECT_GT(xs[1], xs[0] + 100);    // r2 after r1
 }
 
 }  // namespace

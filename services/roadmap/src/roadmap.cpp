@@ -2,11 +2,11 @@
 #include "asymov/roadmap/roadmap.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <queue>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <iostream>  // NearestNeighborsGNATNoThreadSafety.h uses std::cout without including it
 
@@ -18,6 +18,16 @@ namespace {
 
 constexpr double kSamePoseEpsilon = 1e-9;
 constexpr NodeId kQueryId = -1;
+// Static edge checks by clearance: only this fraction of a measured clearance, minus a margin, is
+// trusted (FCL's GJK distances are approximate); below kMinClearanceReach the next kDiscreteRun
+// poses are checked one by one before the clearance is measured again.
+constexpr double kClearanceTrust = 0.9;
+constexpr double kClearanceMargin = 0.005;  // m
+constexpr double kMinClearanceReach = 0.06;  // m (3 poses at 2 cm)
+constexpr int kDiscreteRun = 6;
+// The march pays when a clearance query costs at most this many collision checks (primitives: 2-4;
+// an OctoMap environment: hundreds, then every pose is checked instead).
+constexpr double kMaxClearanceCost = 12.0;
 
 // Radius of a circle around the body origin containing the body's footprint (inf if unknown).
 double boundingRadius(const std::vector<geometry::Shape>& shapes) {
@@ -60,6 +70,7 @@ Roadmap::Roadmap(std::shared_ptr<const geometry::CollisionWorld> world, BodyId b
   body_radius_ = boundingRadius(world_->bodyShapes(body_));
   body_radii_.reserve(static_cast<std::size_t>(world_->bodyCount()));
   for (BodyId b = 0; b < world_->bodyCount(); ++b) body_radii_.push_back(boundingRadius(world_->bodyShapes(b)));
+  clearance_march_ = clearanceIsCheap();
   nn_->setDistanceFunction([this](const NodeId& a, const NodeId& b) {
     const Pose2& pa = a == kQueryId ? query_pose_ : nodes_[static_cast<std::size_t>(a)];
     const Pose2& pb = b == kQueryId ? query_pose_ : nodes_[static_cast<std::size_t>(b)];
@@ -68,6 +79,26 @@ Roadmap::Roadmap(std::shared_ptr<const geometry::CollisionWorld> world, BodyId b
 }
 
 Roadmap::~Roadmap() = default;
+
+bool Roadmap::clearanceIsCheap() const {
+  // Times both queries on a fixed grid of poses (the roadmap's random stream is not touched). The
+  // choice changes only the speed of staticEdgeValid, never its verdict: roadmaps stay reproducible.
+  using Clock = std::chrono::steady_clock;
+  const auto& b = world_->bounds();
+  std::vector<Pose2> poses;
+  for (int i = 1; i <= 3; ++i) {
+    for (int j = 1; j <= 3; ++j) poses.push_back({b.xmin + (b.xmax - b.xmin) * i / 4.0, b.ymin + (b.ymax - b.ymin) * j / 4.0, 0.3 * (i + j)});
+  }
+  volatile bool sink = false;
+  const auto t0 = Clock::now();
+  for (const auto& p : poses) sink = sink ^ world_->isStaticValid(body_, p);
+  const auto t1 = Clock::now();
+  for (const auto& p : poses) sink = sink ^ (world_->staticClearance(body_, p) > 0.0);
+  const auto t2 = Clock::now();
+  const double valid_ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  const double clearance_ns = std::chrono::duration<double, std::nano>(t2 - t1).count();
+  return clearance_ns <= kMaxClearanceCost * std::max(valid_ns, 1.0);
+}
 
 Pose2 Roadmap::sample() {
   const auto& b = world_->bounds();
@@ -93,6 +124,7 @@ NodeId Roadmap::insertNode(const Pose2& q) {
 EdgeId Roadmap::insertEdge(NodeId a, NodeId b, double length) {
   const auto id = static_cast<EdgeId>(edges_.size());
   edges_.push_back({a, b, length});
+  edge_length_.push_back(length);
   adjacency_[static_cast<std::size_t>(a)].emplace_back(b, id);
   adjacency_[static_cast<std::size_t>(b)].emplace_back(a, id);
   unite(a, b);
@@ -153,65 +185,71 @@ std::vector<NodeId> Roadmap::nearestK(const Pose2& q, std::size_t k) const {
 double Roadmap::distanceEstimate(NodeId a, NodeId b) const { return steering_.distance(node(a), node(b)); }
 
 bool Roadmap::staticEdgeValid(const Pose2& a, const Pose2& b) const {
-  const std::vector<Pose2> poses = steering_.interpolate(a, b);
-  // Endpoints are known valid; check the interior coarse-to-fine (bisection order) so that a
-  // collision is usually found after few checks (as OMPL's DiscreteMotionValidator does).
+  thread_local std::vector<Pose2> poses;
+  poses.clear();
+  steering_.interpolate(a, b, poses);
+  // Endpoints are known valid. The same verdict as checking every interior pose, found faster:
   const int n = static_cast<int>(poses.size()) - 1;
   if (n <= 1) return true;
-  std::vector<std::pair<int, int>> queue{{0, n}};
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const auto [lo, hi] = queue[head];
-    if (hi - lo <= 1) continue;
-    const int mid = (lo + hi) / 2;
-    if (!world_->isStaticValid(body_, poses[static_cast<std::size_t>(mid)])) return false;
-    queue.emplace_back(lo, mid);
-    queue.emplace_back(mid, hi);
+  const auto at = [](int i) { return static_cast<std::size_t>(i); };
+  // 1. The first levels of the bisection order (as OMPL's DiscreteMotionValidator): most blocked
+  //    edges are found after a few checks.
+  for (const int i : {n / 2, n / 4, (3 * n) / 4}) {
+    if (i > 0 && i < n && !world_->isStaticValid(body_, poses[at(i)])) return false;
+  }
+  if (!std::isfinite(body_radius_) || !clearance_march_) {  // every pose
+    for (int i = 1; i < n; ++i) {
+      if (!world_->isStaticValid(body_, poses[at(i)])) return false;
+    }
+    return true;
+  }
+  // 2. Clearance march: a pose at clearance c from the static obstacles certifies every later pose
+  //    whose every body point moved less than c (|dxy| + body_radius * |dyaw| bounds the motion of
+  //    any point of the body; z does not change). Near obstacles (little clearance) poses are checked
+  //    one by one, kDiscreteRun at a time, as before.
+  int i = 1;
+  while (i < n) {
+    const Pose2& p = poses[at(i)];
+    const double reach = world_->staticClearance(body_, p) * kClearanceTrust - kClearanceMargin;
+    if (reach < kMinClearanceReach) {
+      for (const int end = std::min(n, i + kDiscreteRun); i < end; ++i) {
+        if (!world_->isStaticValid(body_, poses[at(i)])) return false;
+      }
+      continue;
+    }
+    if (!world_->insideBounds(body_, p)) return false;
+    int j = i + 1;
+    for (; j < n; ++j) {
+      const Pose2& r = poses[at(j)];
+      const double moved = std::hypot(r.x - p.x, r.y - p.y) + body_radius_ * std::fabs(geometry::normalizeAngle(r.yaw - p.yaw));
+      if (moved >= reach) break;
+      if (!world_->insideBounds(body_, r)) return false;
+    }
+    i = j;
   }
   return true;
 }
 
-std::unordered_map<NodeId, double> Roadmap::boundedDistancesFrom(NodeId source, double bound,
-                                                                 const std::vector<NodeId>& stop_when_settled) const {
-  using Item = std::pair<double, NodeId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  std::unordered_map<NodeId, double> dist{{source, 0.0}};
-  open.emplace(0.0, source);
-  std::size_t pending = stop_when_settled.size();
-  while (!open.empty()) {
-    const auto [d, n] = open.top();
-    open.pop();
-    if (d > dist[n]) continue;
-    // Settled: stop once every node we care about is settled (their distances are final).
-    if (std::find(stop_when_settled.begin(), stop_when_settled.end(), n) != stop_when_settled.end() && --pending == 0)
-      break;
-    for (const auto& [m, e] : adjacency_[static_cast<std::size_t>(n)]) {
-      const double nd = d + edges_[static_cast<std::size_t>(e)].length;
-      if (nd > bound) continue;
-      auto it = dist.find(m);
-      if (it == dist.end() || nd < it->second) {
-        dist[m] = nd;
-        open.emplace(nd, m);
-      }
-    }
+IncrementalDijkstra& Roadmap::cycleSearchFrom(NodeId source) {
+  for (std::size_t i = 0; i < cycle_searches_used_; ++i) {
+    if (cycle_searches_[i].source() == source) return cycle_searches_[i];
   }
-  return dist;
+  if (cycle_searches_used_ == cycle_searches_.size()) cycle_searches_.emplace_back();
+  IncrementalDijkstra& search = cycle_searches_[cycle_searches_used_++];
+  search.reset(source, nodes_.size());
+  return search;
 }
 
-bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb) const {
+bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb) {
   // Through q, b and an accepted neighbour a would be joined by a path of length d(a, q) + d(q, b);
   // that cycle is useful when the graph joins a and b only by a path cycle_factor times longer (or
-  // not at all). Nieuwenhuisen & Overmars 2004.
-  double longest = 0.0;
-  std::vector<NodeId> ends;
-  for (const auto& [a, d_qa] : accepted) {
-    longest = std::max(longest, d_qa);
-    ends.push_back(a);
-  }
-  const auto dist = boundedDistancesFrom(b, settings_.cycle_factor * (longest + d_qb), ends);
+  // not at all). Nieuwenhuisen & Overmars 2004. One resumable Dijkstra per accepted neighbour a
+  // serves every candidate b of the same sample (the graph does not change during a sample).
   for (const auto& [a, d_qa] : accepted) {
     if (d_qa + d_qb < settings_.min_cycle_length) continue;  // too small a loop to matter
-    auto it = dist.find(a);
-    if (it == dist.end() || it->second > settings_.cycle_factor * (d_qa + d_qb)) return true;
+    const double threshold = settings_.cycle_factor * (d_qa + d_qb);
+    if (cycleSearchFrom(a).distanceWithin(b, threshold, adjacency_, edge_length_) == IncrementalDijkstra::kUnreached)
+      return true;
   }
   return false;
 }
@@ -228,6 +266,7 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
     const Pose2 q = sample();
     if (!world_->isStaticValid(body_, q)) continue;
     std::vector<NodeId> candidates = nearestK(q, k);
+    cycle_searches_used_ = 0;  // a new sample: the graph may have grown since the last searches
     std::vector<std::pair<NodeId, double>> accepted;  // (neighbour, edge length)
     std::vector<NodeId> roots;                         // components seen through accepted edges
     bool useful = false;

@@ -81,9 +81,12 @@ bool Roadmap::edgeFreeOf(EdgeId edge, std::span<const geometry::PlacedBody> othe
 
 bool Roadmap::curveValid(const Pose2& a, const Pose2& b, std::span<const geometry::PlacedBody> others,
                          std::span<const BodyId> allow_overlap_with, QueryStats* stats) const {
+  // Static part: the endpoints, then the interior by clearance (staticEdgeValid, same verdict as
+  // checking every pose); then every pose against the other bodies.
+  if (!world_->isStaticValid(body_, a) || !world_->isStaticValid(body_, b) || !staticEdgeValid(a, b)) return false;
+  if (others.empty()) return true;
   const std::vector<Pose2> poses = steering_.interpolate(a, b);
   for (const Pose2& p : poses) {
-    if (!world_->isStaticValid(body_, p)) return false;
     for (const auto& other : others) {
       if (other.body < 0 || other.body >= world_->bodyCount()) continue;
       if (!poseFreeOf(p, other, allowOverlap(other.body, allow_overlap_with), stats)) return false;

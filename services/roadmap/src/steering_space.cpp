@@ -49,6 +49,14 @@ geometry::Pose2 getPose(const ob::SE2StateSpace::StateType* s) {
   return {s->getX(), s->getY(), geometry::normalizeAngle(s->getYaw())};
 }
 
+// Per-thread scratch states (SE2 layout, shared by SE2StateSpace and ReedsSheppStateSpace, which
+// does not override allocState): distance and interpolate stay thread safe without allocating.
+StatePair& scratchStates() {
+  static const ob::SE2StateSpace kLayout;
+  thread_local StatePair states(kLayout);
+  return states;
+}
+
 }  // namespace
 
 SteeringSpace::SteeringSpace(geometry::Steering steering, double turning_radius, double resolution,
@@ -67,7 +75,22 @@ SteeringSpace::SteeringSpace(geometry::Steering steering, double turning_radius,
 SteeringSpace::~SteeringSpace() = default;
 
 double SteeringSpace::distance(const geometry::Pose2& a, const geometry::Pose2& b) const {
-  StatePair states(*space_);
+  if (steering_ == geometry::Steering::kHolonomic) {
+    // OMPL's SE2StateSpace metric evaluated in place, in the same floating-point order as OMPL
+    // (CompoundStateSpace: 1.0 * RealVector(2) distance + 0.5 * SO2 distance): the hot path of every
+    // nearest-neighbour query, which would otherwise allocate and free compound states per call.
+    const double dx = a.x - b.x, dy = a.y - b.y;
+    double translation = 0.0;
+    translation += dx * dx;
+    translation += dy * dy;
+    const double d = std::fabs(geometry::normalizeAngle(a.yaw) - geometry::normalizeAngle(b.yaw));
+    const double rotation = d > M_PI ? 2.0 * M_PI - d : d;
+    double dist = 0.0;
+    dist += 1.0 * std::sqrt(translation);
+    dist += 0.5 * rotation;
+    return dist;
+  }
+  StatePair& states = scratchStates();
   setPose(states.a(), a);
   setPose(states.b(), b);
   return space_->distance(states.a(), states.b());
@@ -77,7 +100,7 @@ void SteeringSpace::interpolate(const geometry::Pose2& a, const geometry::Pose2&
                                 std::vector<geometry::Pose2>& out) const {
   if (steering_ == geometry::Steering::kReedsShepp) {
     const auto& rs = static_cast<const ob::ReedsSheppStateSpace&>(*space_);
-    StatePair states(*space_);
+    StatePair& states = scratchStates();
     setPose(states.a(), a);
     setPose(states.b(), b);
     ob::ReedsSheppStateSpace::ReedsSheppPath path = rs.reedsShepp(states.a(), states.b());

@@ -7,6 +7,7 @@
 // collision tests.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,10 +54,19 @@ class ActionValidator {
                                     const Corridor* keep_clear = nullptr);
 
   // Replays a motion to a given end configuration (plan shortening keeps the choices it found).
+  // With allow_target_overlap false, a motion to a grasp approach may not slide the forks under the
+  // object (used for stand-off poses, which no grasp follows).
   std::vector<GeometricState> applyTo(const symbolic::State& sym, symbolic::ActionId action, const GeometricState& gs,
-                                      const geometry::Pose2& target, const Deadline& deadline);
+                                      const geometry::Pose2& target, const Deadline& deadline,
+                                      bool allow_target_overlap = true);
+  // A stand-off pose for a robot at a grasp configuration `pose` of `object` (at object_pose): backed
+  // off along the robot's heading until its forks no longer touch the object, statically valid;
+  // nullopt if there is none within 1.5 m.
+  std::optional<geometry::Pose2> standOff(const std::string& robot, const geometry::Pose2& pose,
+                                          const std::string& object, const geometry::Pose2& object_pose) const;
 
   const ValidatorStats& stats() const { return stats_; }
+  const std::vector<ActionMeaning>& meanings() const { return meanings_; }
   // Are all motion validations lazy (least commitment)? Off: the target is picked at random.
   void setLeastCommitment(bool on) { least_commitment_ = on; }
 
@@ -64,7 +74,8 @@ class ActionValidator {
   std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
                                           const std::vector<geometry::Pose2>& excluded, int max_results,
                                           const Deadline& deadline, ValidationFailure* failure,
-                                          const Corridor* keep_clear, const geometry::Pose2* forced_target = nullptr);
+                                          const Corridor* keep_clear, const geometry::Pose2* forced_target = nullptr,
+                                          bool allow_target_overlap = true);
   // Accessibility list of the motion target: roadmap nodes (inserted if needed).
   std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
                                              roadmap::Roadmap& map, const GeometricState& gs,

@@ -27,6 +27,11 @@ struct GeometricState {
   std::map<std::string, geometry::Pose2> poses;
   // Composed robots holding their object from the other end (grasp yaw + pi).
   std::map<std::string, bool> reversed;
+  // Robots whose overlap parts (forks) are under an object they went to grasp (robot -> object).
+  // The forks may slide under it only right before the grasp (the plan validator's rule,
+  // docs/plan-format.md "Fork overlaps"): an approach that no grasp follows is repaired before the
+  // plan is accepted (plan_shortening.h, repairApproaches).
+  std::map<std::string, std::string> pending_grasp;
   // Where a composed robot's object is, given the composed robot's configuration.
   geometry::Pose2 heldObjectPose(const std::string& composed, const geometry::Pose2& robot_pose,
                                  const geometry::Pose2& grasp) const;

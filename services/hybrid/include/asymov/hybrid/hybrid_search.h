@@ -17,6 +17,7 @@
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
 #include "asymov/hybrid/action_validator.h"
+#include "asymov/hybrid/heuristic_service.h"
 #include "asymov/hybrid/world_model.h"
 #include "asymov/symbolic/heuristic.h"
 
@@ -28,6 +29,7 @@ struct SearchSettings {
   bool least_commitment = true;
   bool blocker_hint = true;          // beyond the paper: prefer moving what blocked a failed motion
   bool distance_tiebreak = true;     // beyond the paper: break ties by the motion's distance estimate
+  bool blocker_subgoals = true;      // beyond the paper: moving an object that blocked a motion is a subgoal
   int max_geometric_states = 12;     // per hybrid state
   int backprop_depth = 12;           // how many earlier actions may be re-instantiated
   int backprop_budget = 60;          // validations per back-propagation
@@ -36,6 +38,8 @@ struct SearchSettings {
   double learning_cost = 2.0;        // estimated cost (in heuristic units) of one learning action
   double failure_penalty = 2.0;      // dynamic heuristic: extra cost per geometric failure
   bool trace = false;                // print every validation on stderr
+  // Where the FF values come from (null: in this process; a task worker: coordinator/remote_heuristic.h).
+  std::shared_ptr<HeuristicService> heuristic;
 };
 
 // One step of the solution: the ground action and the geometric state after it.
@@ -48,6 +52,8 @@ struct SearchStats {
   std::uint64_t expansions = 0, generated = 0, evaluations = 0, validations = 0;
   std::uint64_t geometric_failures = 0, back_propagations = 0, backprop_successes = 0;
   std::uint64_t learning_actions = 0, nogoods = 0;
+  std::uint64_t dangling_goals = 0;       // goal plans rejected: an approach with no grasp after it, unrepairable
+  std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired (stand-off)
   std::size_t roadmap_nodes = 0;
   double seconds = 0;
   double best_h = 0;

@@ -13,6 +13,7 @@
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
+#include "asymov/hybrid/heuristic_service.h"
 #include "asymov/hybrid/hybrid_search.h"
 #include "asymov/hybrid/world_model.h"
 #include "asymov/plan/plan_file.h"
@@ -32,6 +33,10 @@ struct PlanningRequest {
   // validate_path in distributed mode); adds its figures to `statistics`, a non-OK status rejects
   // the plan (internal error).
   std::function<Status(const plan::PlanFile&, nlohmann::json& statistics)> extra_validation;
+  // Where the FF values come from: null = in this process; the coordinator service passes a task
+  // worker (coordinator/remote_heuristic.h). Called once the PDDL is grounded; a null result means
+  // "in process". Its describe() goes into the plan statistics ("heuristic").
+  std::function<std::shared_ptr<HeuristicService>(const symbolic::GroundTask&)> heuristic;
 };
 
 struct PlanningResult {

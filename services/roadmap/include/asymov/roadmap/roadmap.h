@@ -22,6 +22,7 @@
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/pose2.h"
 #include "asymov/roadmap/check_cache.h"
+#include "asymov/roadmap/incremental_dijkstra.h"
 #include "asymov/roadmap/steering_space.h"
 
 namespace ompl {
@@ -157,14 +158,15 @@ class Roadmap {
   NodeId insertNode(const Pose2& q);
   EdgeId insertEdge(NodeId a, NodeId b, double length);
   bool staticEdgeValid(const Pose2& a, const Pose2& b) const;
+  // Is a static clearance query cheap enough (vs a collision check) for staticEdgeValid's march?
+  bool clearanceIsCheap() const;
   NodeId findRoot(NodeId id) const;
   void unite(NodeId a, NodeId b);
-  // Graph distances from source (Dijkstra) to the nodes within `bound`; stops early once all of
-  // `stop_when_settled` are settled. Only the distances of settled nodes and of those nodes are final.
-  std::unordered_map<NodeId, double> boundedDistancesFrom(NodeId source, double bound,
-                                                          const std::vector<NodeId>& stop_when_settled) const;
   // Would an edge (q, b) close a useful cycle with one of q's accepted edges (neighbour, length)?
-  bool closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb) const;
+  // Uses the per-sample searches below (extend is single-writer, like every mutation of the graph).
+  bool closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb);
+  // The search from `source` of the current sample (started on first use).
+  IncrementalDijkstra& cycleSearchFrom(NodeId source);
   Pose2 sample();
   bool poseFreeOf(const Pose2& p, const geometry::PlacedBody& other, bool allow_overlap, QueryStats* stats) const;
   bool allowOverlap(BodyId other, std::span<const BodyId> allow_overlap_with) const;
@@ -188,6 +190,11 @@ class Roadmap {
   std::unique_ptr<ompl::RNG> rng_;
   std::uint64_t samples_drawn_ = 0;
   mutable CheckCache cache_;
+  bool clearance_march_ = true;       // staticEdgeValid certifies runs of poses by clearance
+  std::vector<double> edge_length_;  // edges_[e].length, flat for the graph searches
+  // closesUsefulCycle's searches of the current sample, one per accepted neighbour (pool reused).
+  std::vector<IncrementalDijkstra> cycle_searches_;
+  std::size_t cycle_searches_used_ = 0;
 };
 
 }  // namespace asymov::roadmap

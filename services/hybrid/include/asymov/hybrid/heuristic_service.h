@@ -1,0 +1,30 @@
+// HeuristicService: where the hybrid search gets its FF relaxed-plan values. In process (the
+// embedded default) or from a task worker over DDS (coordinator/remote_heuristic.h) — the same
+// numbers either way, since both ground the same PDDL with the same code.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "asymov/symbolic/heuristic.h"
+#include "asymov/symbolic/task.h"
+
+namespace asymov::hybrid {
+
+class HeuristicService {
+ public:
+  virtual ~HeuristicService() = default;
+  // h_FF(s) with one cost per action (`costs`, the dynamic heuristic's penalised costs); fills
+  // `fact_costs` with the relaxed cost of each of `facts` in s (kInfinity: unreachable).
+  virtual double evaluate(const symbolic::State& s, std::span<const double> costs,
+                          std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs) = 0;
+  // "in process", "task worker task-12 (2 fallbacks)" — for statistics and logs.
+  virtual std::string describe() const = 0;
+};
+
+// h_FF in this process, on `task` (which must outlive the service).
+std::unique_ptr<HeuristicService> makeLocalHeuristic(const symbolic::GroundTask& task);
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,67 @@
+// The TAMP benchmark suite solved end to end for one fixed seed (issue 6): B4 (non-monotonic bays),
+// B7 (B1 with the environment as an OctoMap, the plan also valid against the exact primitives) and a
+// generated B6 warehouse of size (2 robots, 4 boxes, 2 rooms). Each plan must pass the independent
+// validator (symbolic validity, sampled collisions, goals) and have a plausible number of actions.
+// Regression: B4 failed with exit 11 (elements of a grasp approach occupied by another box were
+// reported as "no candidates", so back-propagation never moved the box out of the bay); B6 seed 1 of
+// (4, 12, 4) gave a plan whose approach slid forks under a box no grasp followed (exit 50).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "asymov/plan/plan_builder.h"
+#include "bench_gen.h"
+#include "test_support.h"
+
+namespace asymov::hybrid {
+namespace {
+
+using testing::solve;
+using testing::source;
+
+void expectSolved(const testing::Solved& s, std::size_t min_actions, std::size_t max_actions) {
+  ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
+  EXPECT_TRUE(s.report.valid) << s.report.toString();
+  EXPECT_GE(s.plan.actions.size(), min_actions);
+  EXPECT_LE(s.plan.actions.size(), max_actions);
+}
+
+TEST(BenchmarkProblems, B4NonMonotonicBaysSolvedAndValid) {
+  // Four boxes must leave two dead-end bays and come back swapped: at least 4 x (goto, grasp, goto,
+  // ungrasp) for the greens plus moving red and blue out and back.
+  const auto s = solve(source("problems/b4/scene.yaml"), source("problems/b4/domain.pddl"),
+                       source("problems/b4/problem.pddl"), {}, 1, 60);
+  expectSolved(s, 24, 80);
+  EXPECT_GT(s.outcome.stats.back_propagations, 0u);
+}
+
+TEST(BenchmarkProblems, B7OctoMapSolvedAndValidAgainstThePrimitives) {
+  const auto s = solve(source("problems/b7/scene.yaml"), source("problems/b7/domain.pddl"),
+                       source("problems/b7/problem.pddl"), {}, 1, 60);
+  expectSolved(s, 10, 20);  // the relay: 12 actions in the paper
+  // The same plan against B1's exact walls, beam and alcove.
+  Diagnostics d;
+  auto exact = geometry::loadScene(source("problems/b1/scene.yaml"), d);
+  ASSERT_TRUE(exact.isOk()) << d.toString();
+  plan::PlanFile against = s.plan;
+  against.obstacles = plan::planSkeleton(*exact).obstacles;
+  const auto report = plan::validatePlan(against);
+  EXPECT_TRUE(report.valid) << report.toString();
+}
+
+TEST(BenchmarkProblems, B6WarehouseTwoRobotsFourBoxesTwoRooms) {
+  const auto dir = std::filesystem::temp_directory_path() / "asymov-b6-2-4-2-test";
+  coordinator::WarehouseSpec spec;
+  spec.robots = 2;
+  spec.boxes = 4;
+  spec.rooms = 2;
+  spec.seed = 1;
+  ASSERT_TRUE(coordinator::writeWarehouse(spec, dir.string()).isOk());
+  const auto s = solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(), (dir / "problem.pddl").string(),
+                       {}, 1, 60);
+  expectSolved(s, 4 * 3, 60);  // each box: at least goto, grasp, (goto carrying,) ungrasp
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace asymov::hybrid
