@@ -90,6 +90,23 @@ class MultiProcessTest : public ::testing::Test {
 
   std::string id(const std::string& base) const { return base + "-" + std::to_string(::getpid()); }
 
+  // A Fast DDS discovery server on a pid-derived port (+ port_offset); a server and this test are
+  // its clients in `mode`; 10 echoes go through.
+  void expectEchoesThroughDiscoveryServer(TransportMode mode, int port_offset, const std::string& name) {
+    const int port = 20000 + (::getpid() + port_offset) % 20000;
+    const std::string address = "127.0.0.1:" + std::to_string(port);
+    ChildProcess discovery(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+                           (log_dir_ / "discovery.log").string());
+    ASSERT_GT(discovery.pid(), 0);
+    options_.mode = mode;
+    options_.discovery_server = address;
+    auto server = startServer(id(name), {"--discovery-server", address});
+    auto p = participant();
+    auto client = connect(p, id(name));
+    ASSERT_TRUE(client);
+    expectEchoes(*client, 10);
+  }
+
   std::string tag_;
   TransportOptions options_;
   std::filesystem::path log_dir_;
@@ -298,35 +315,12 @@ TEST_F(MultiProcessTest, HandlerErrorsBecomeStatuses) {
 }
 
 TEST_F(MultiProcessTest, RequestReplyThroughDiscoveryServer) {
-  // A Fast DDS discovery server on a pid-derived port; both peers are its clients.
-  const int port = 20000 + ::getpid() % 20000;
-  const std::string address = "127.0.0.1:" + std::to_string(port);
-  ChildProcess discovery(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
-                         (log_dir_ / "discovery.log").string());
-  ASSERT_GT(discovery.pid(), 0);
-  options_.mode = TransportMode::kDiscoveryClient;
-  options_.discovery_server = address;
-  auto server = startServer(id("ds"), {"--discovery-server", address});
-  auto p = participant();
-  auto client = connect(p, id("ds"));
-  ASSERT_TRUE(client);
-  expectEchoes(*client, 10);
+  expectEchoesThroughDiscoveryServer(TransportMode::kDiscoveryClient, 0, "ds");
 }
 
 TEST_F(MultiProcessTest, RequestReplyThroughDiscoveryServerOverUdpOnly) {
   // What hosts that must not share memory use (the network-namespace test): discovery server, UDP data.
-  const int port = 20000 + (::getpid() + 7) % 20000;
-  const std::string address = "127.0.0.1:" + std::to_string(port);
-  ChildProcess discovery(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
-                         (log_dir_ / "discovery.log").string());
-  ASSERT_GT(discovery.pid(), 0);
-  options_.mode = TransportMode::kDiscoveryClientUdp;
-  options_.discovery_server = address;
-  auto server = startServer(id("dsudp"), {"--discovery-server", address});
-  auto p = participant();
-  auto client = connect(p, id("dsudp"));
-  ASSERT_TRUE(client);
-  expectEchoes(*client, 10);
+  expectEchoesThroughDiscoveryServer(TransportMode::kDiscoveryClientUdp, 7, "dsudp");
 }
 
 TEST_F(MultiProcessTest, RequestReplyWithStaticUnicastPeers) {
