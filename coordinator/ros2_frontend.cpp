@@ -71,13 +71,23 @@ Ros2Frontend::~Ros2Frontend() {
   bridge_->waitForAcknowledgments(Deadline::in(std::chrono::seconds(2)));
 }
 
-void Ros2Frontend::publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
+void Ros2Frontend::publishScene(const std::string& yaml, const std::string& name) {
   Diagnostics diagnostics;
-  auto scene = geometry::loadSceneFromString(request.scene().text(), request.scene().name(), diagnostics);
-  if (scene.isOk()) {
-    if (Status st = bridge_->publishScene(*scene); !st.isOk()) spdlog::warn("ros2: scene not published: {}", st.toString());
+  auto scene = geometry::loadSceneFromString(yaml, name, diagnostics);
+  if (!scene.isOk()) return;
+  if (Status st = bridge_->publishScene(*scene); !st.isOk()) spdlog::warn("ros2: scene not published: {}", st.toString());
+}
+
+void Ros2Frontend::publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
+  bool scene_done = false;
+  {
+    std::lock_guard<std::mutex> lock(scene_mutex_);
+    scene_done = !scene_published_for_.empty() && scene_published_for_ == request.request_id();
+    if (scene_done) scene_published_for_.clear();
   }
+  if (!scene_done) publishScene(request.scene().text(), request.scene().name());
   if (result.plan_json().empty()) return;
+  Diagnostics diagnostics;
   auto doc = nlohmann::json::parse(result.plan_json(), nullptr, false);
   auto plan = plan::planFromJson(doc, "plan", diagnostics);
   if (!plan.isOk()) return;
@@ -99,14 +109,10 @@ void Ros2Frontend::run() {
     spdlog::info("ros2: plan request {}", msg.correlation_id);
     // The scene first, at once: its small samples bring the readers' reliable state in sync with
     // our writers before the (large) plan follows — Cyclone drops a large first sample otherwise.
+    publishScene(msg.scene_yaml, msg.scene_file_name);
     {
-      Diagnostics diagnostics;
-      auto scene = geometry::loadSceneFromString(msg.scene_yaml, msg.scene_file_name, diagnostics);
-      if (scene.isOk()) {
-        if (Status st = bridge_->publishScene(*scene); !st.isOk()) {
-          spdlog::warn("ros2: scene not published: {}", st.toString());
-        }
-      }
+      std::lock_guard<std::mutex> lock(scene_mutex_);
+      scene_published_for_ = msg.correlation_id;
     }
     // The result topic is VOLATILE: give the requester's reader a moment to match first.
     if (!bridge_->waitForResultSubscribers(1, Deadline::in(std::chrono::seconds(5), cancel))) {

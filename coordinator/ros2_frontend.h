@@ -28,6 +28,8 @@ class Ros2Frontend {
   Ros2Frontend(std::unique_ptr<ros2::Ros2Bridge> bridge, CoordinatorService& service);
   void run();
   void publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result);
+  // Parses and publishes a request's scene (file name for diagnostics).
+  void publishScene(const std::string& yaml, const std::string& name);
 
   std::unique_ptr<ros2::Ros2Bridge> bridge_;
   CoordinatorService& service_;
@@ -37,6 +39,9 @@ class Ros2Frontend {
   bool stopping_ = false;
   CancelToken cancel_;
   std::thread thread_;
+  // The ROS 2 request whose scene run() already published on arrival (publish() skips it then).
+  std::mutex scene_mutex_;
+  std::string scene_published_for_;
 };
 
 // The asymov request of a ROS 2 one (seed 0 -> 1, time limit <= 0 -> 60 s, default search settings).
