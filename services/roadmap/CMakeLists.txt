@@ -12,6 +12,8 @@ add_library(asymov_roadmap
   src/incremental_dijkstra.cpp
   src/roadmap.cpp
   src/roadmap_query.cpp
+  src/blocker_query.cpp
+  src/constraint_removal.cpp
   src/roadmap_persistence.cpp
   src/path_processing.cpp
   src/svg.cpp
@@ -28,6 +30,7 @@ if(ASYMOV_BUILD_TESTS)
     test/steering_space_test.cpp
     test/roadmap_test.cpp
     test/query_test.cpp
+    test/blocker_query_test.cpp
     test/persistence_test.cpp
     test/path_processing_test.cpp
     test/b1_roadmap_test.cpp

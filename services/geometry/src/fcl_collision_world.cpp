@@ -308,7 +308,7 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
   if (!finite(pa) || !finite(pb)) return true;  // never call a non-finite pose free
   const auto& ga = geometries_[static_cast<std::size_t>(a)];
   const auto& gb = geometries_[static_cast<std::size_t>(b)];
-  if (std::hypot(pa.x - pb.x, pa.y - pb.y) > ga.radius + gb.radius) return false;
+  if (geometry::distance(pa, pb) > ga.radius + gb.radius) return false;
   if (ga.zmax < gb.zmin || gb.zmax < ga.zmin) return false;
   const double ca = std::cos(pa.yaw), sa = std::sin(pa.yaw), cb = std::cos(pb.yaw), sb = std::sin(pb.yaw);
   const fcl::Transform3d ta = poseTransform(pa), tb = poseTransform(pb);

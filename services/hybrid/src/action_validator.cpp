@@ -155,12 +155,20 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
   const auto& world = model_.world();
   const SymbolicBody* sb = model_.binding().body(m.body);
   // Does body at pose stay out of the corridor a later motion needs?
-  auto clearOfCorridor = [&](geometry::BodyId body, const Pose2& pose) {
-    if (keep_clear == nullptr || keep_clear->body == sb->body) return true;
-    for (const auto& q : keep_clear->poses) {
-      if (world.collide(body, pose, keep_clear->body, q)) return false;
+  auto clearOf = [&](const Corridor& c, geometry::BodyId body, const Pose2& pose) {
+    if (c.body == sb->body) return true;
+    for (const auto& q : c.poses) {
+      if (world.collide(body, pose, c.body, q)) return false;
     }
     return true;
+  };
+  auto clearOfCorridor = [&](geometry::BodyId body, const Pose2& pose) {
+    return keep_clear == nullptr || clearOf(*keep_clear, body, pose);
+  };
+  auto clearOfSoftCorridors = [&](geometry::BodyId body, const Pose2& pose) {
+    if (soft_corridors_ == nullptr) return true;
+    return std::all_of(soft_corridors_->begin(), soft_corridors_->end(),
+                       [&](const Corridor& c) { return clearOf(c, body, pose); });
   };
   auto addIfFree = [&](const Pose2& q) {
     auto node = map.addNode(q);
@@ -220,11 +228,13 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const geometry::Region* region = target.region.empty() ? nullptr : scene.region(target.region);
       const Pose2 grasp = sb->grasp->object_in_robot;
       const geometry::BodyId object_body = world.objectBody(target.object);
+      bool soft = soft_corridors_ != nullptr && !soft_corridors_->empty();
       auto placementOk = [&](const Pose2& q) {
         const Pose2 placed = gs.heldObjectPose(m.body, q, grasp);
         if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
         if (!model_.validPlacement(target.object, placed)) return false;
         if (!clearOfCorridor(object_body, placed)) return false;
+        if (soft && !clearOfSoftCorridors(object_body, placed)) return false;
         for (const auto& other : others) {
           if (world.collide(object_body, placed, other.body, other.pose)) return false;
         }
@@ -241,6 +251,10 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
       };
       collect();
+      if (out.empty() && soft) {
+        soft = false;  // no place clear of every corridor: anywhere will do
+        collect();
+      }
       if (region != nullptr && out.size() < 3) {
         const Pose2 inv = grasp.inverse();
         for (int k = 0; k < model_.settings().region_samples; ++k) {
@@ -351,7 +365,12 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   if (!out.empty()) return out;
   // Diagnose for the search: learning helps when the roadmap lacks nodes or connectivity;
   // clearing blockers helps when other bodies are in the way.
-  std::vector<roadmap::NodeId> all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+  std::vector<roadmap::NodeId> all;
+  if (forced_target != nullptr) {
+    if (auto node = map.addNode(*forced_target)) all.push_back(*node);
+  } else {
+    all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+  }
   if (!had_candidates && (all.empty() || forced_target != nullptr)) {
     failure->reason = ValidationFailure::Reason::kNoCandidates;
     failure->message = "no reachable element in the accessibility list of " + m.to;
@@ -370,12 +389,45 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   }
   failure->reason = ValidationFailure::Reason::kBlocked;
   failure->message = m.body + " is blocked on its way to " + m.to;
-  for (std::size_t i = 0; i < others.size() && i < 6; ++i) {
-    std::vector<geometry::PlacedBody> without = others;
-    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
-    ++stats_.motion_queries;
-    auto freed = map.shortestPathToAny(*start, all, without, deadline, nullptr, allow);
-    if (!freed) continue;
+  // Which bodies must go: the path that crosses the fewest of them (NAMO-style; a closed door counts
+  // like a body), and the corridor it needs. Every other body is a candidate blocker at the same
+  // price, so the count dominates and the length breaks ties.
+  constexpr double kBlockerPenalty = 20.0;  // m of detour one blocker is worth
+  const std::vector<double> penalty(others.size(), kBlockerPenalty);
+  ++stats_.motion_queries;
+  auto blocked = map.fewestBlockersPath(*start, all, {}, others, penalty, deadline, allow);
+  if (!blocked) return out;
+  if (!blocked->blockers.empty()) {
+    // A sparse roadmap of open space may cross bodies where a free way exists, or cross more of them
+    // than need to go: give it the minimum-removal corridor of a lattice search (once per situation:
+    // mover, target, blockers where they stand) and ask again.
+    std::uint64_t key = static_cast<std::uint64_t>(sb->body) * 0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(m.to);
+    for (auto i : blocked->blockers) {
+      const auto& o = others[i];
+      key = key * 1099511628211ULL ^ (static_cast<std::uint64_t>(o.body) << 40) ^
+            static_cast<std::uint64_t>(std::llround(o.pose.x * 100)) * 31 ^ static_cast<std::uint64_t>(std::llround(o.pose.y * 100));
+    }
+    if (corridor_searches_.insert(key).second) {
+      ++stats_.corridor_searches;
+      const auto corridor = map.addRemovalCorridor(*start, all, {}, others, penalty, deadline, allow);
+      if (corridor.inserted > 0 && corridor.blockers == 0) {
+        // The way was free, the roadmap lacked it: validate again with the new nodes.
+        return applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
+                           allow_target_overlap);
+      }
+      if (corridor.inserted > 0) {
+        if (auto again = map.fewestBlockersPath(*start, all, {}, others, penalty, deadline, allow);
+            again && again->blockers.size() < blocked->blockers.size()) {
+          blocked = std::move(again);
+        }
+      }
+    }
+  }
+  failure->corridor.body = sb->body;
+  const auto& w = blocked->path.waypoints;
+  for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
+  if (!w.empty()) failure->corridor.poses.push_back(w.back());
+  for (auto i : blocked->blockers) {
     bool named = false;
     for (const auto& [name, body] : binding.bodies()) {
       if (body.body == others[i].body) {
@@ -384,43 +436,6 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
       }
     }
     if (!named) failure->blocking_obstacles.push_back(others[i].body);
-    if (failure->corridor.poses.empty()) {
-      failure->corridor.body = sb->body;
-      const auto& w = freed->waypoints;
-      for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
-      if (!w.empty()) failure->corridor.poses.push_back(w.back());
-    }
-  }
-  if (failure->blockers.empty() && failure->blocking_obstacles.empty()) {
-    // No single body frees the way: find the path without any movable body, and name every body
-    // standing in it.
-    std::vector<geometry::PlacedBody> fixed;
-    for (auto body : model_.presentObstacles(sym)) fixed.push_back({body, Pose2{}});
-    ++stats_.motion_queries;
-    auto freed = map.shortestPathToAny(*start, all, fixed, deadline, nullptr, allow);
-    if (freed) {
-      failure->corridor.body = sb->body;
-      const auto& w = freed->waypoints;
-      for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
-      if (!w.empty()) failure->corridor.poses.push_back(w.back());
-      const auto& world = model_.world();
-      for (const auto& other : others) {
-        if (std::find(allow.begin(), allow.end(), other.body) != allow.end()) continue;
-        bool in_way = false;
-        for (const auto& q : failure->corridor.poses) {
-          if (world.collide(sb->body, q, other.body, other.pose)) {
-            in_way = true;
-            break;
-          }
-        }
-        if (!in_way) continue;
-        for (const auto& [name, body] : binding.bodies()) {
-          if (body.body == other.body) failure->blockers.push_back(name);
-        }
-      }
-    } else if (!fixed.empty()) {
-      for (const auto& f : fixed) failure->blocking_obstacles.push_back(f.body);
-    }
   }
   return out;
 }

@@ -36,6 +36,12 @@ struct Candidate {
   double distance = 0;  // roadmap-distance estimate of a motion (tie-break, beyond the paper)
 };
 
+std::string blockerList(const ValidationFailure& f) {
+  std::string out;
+  for (const auto& b : f.blockers) out += (out.empty() ? " blockers: " : ", ") + b;
+  return out;
+}
+
 struct Failure {
   Candidate candidate;
   std::string roadmap_body;  // learning on this roadmap may help
@@ -55,6 +61,7 @@ class Search {
         penalties_(model.task().numActions(), 0.0),
         costs_(model.task().numActions(), 0.0) {
     validator_.setLeastCommitment(settings.least_commitment);
+    if (settings.blocker_subgoals) validator_.setCorridorsToKeepClear(&corridors_);
     // Motions to positions that only a grasp or an ungrasp reaches, or of bodies that cannot move
     // by themselves, have no geometric meaning: neither searched nor used by the heuristic.
     usable_.assign(meanings_.size(), true);
@@ -77,6 +84,7 @@ class Search {
     for (auto f : model.task().goalFacts()) {
       for (const auto& a : model.task().facts()[static_cast<std::size_t>(f)].args) goal_objects_.insert(a);
     }
+    relevant_ = goal_objects_;
     // `on` facts of every object (blocker subgoals).
     const auto& facts = model.task().facts();
     for (std::size_t f = 0; f < facts.size(); ++f) {
@@ -104,6 +112,9 @@ class Search {
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
+  bool approachesIrrelevantObject(ActionId action) const;
+  bool servesRelevantObject(ActionId action) const;
+  static constexpr double kIrrelevantObjectDelay = 4.0;  // priority units
   bool goalRelevant(ActionId action) const;
   // The frontier is empty: learning on the most failing body and retrying the failed candidates.
   bool restartAfterExhaustion();
@@ -137,7 +148,11 @@ class Search {
   std::set<symbolic::FactId> blocking_facts_; // facts whose truth removes a blocking obstacle
   std::map<std::string, std::vector<symbolic::FactId>> on_facts_;       // object -> its `on` facts
   std::set<std::string> goal_objects_;                                  // objects named in the goal
+  // Objects that must move for the goal: the goal's, and (transitively) those in the way of moving them.
+  std::set<std::string> relevant_;
   std::map<std::string, std::set<symbolic::FactId>> blocking_objects_;  // object -> where it blocked
+  std::vector<Corridor> corridors_;  // what blocked goal motions needed (objects are put down clear of them)
+  std::set<std::pair<geometry::BodyId, std::vector<std::string>>> corridor_keys_;  // (mover, blockers) seen
   std::uint64_t order_ = 0;
   SearchStats stats_;
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
@@ -218,7 +233,28 @@ bool Search::movesBlocker(ActionId action) const {
 double Search::priority(const Candidate& c) const {
   double p = c.h + penalties_[static_cast<std::size_t>(c.action)];
   if (settings_.blocker_hint && movesBlocker(c.action)) p -= 1.5;
+  if (settings_.blocker_hint && approachesIrrelevantObject(c.action)) p += kIrrelevantObjectDelay;
   return p;
+}
+
+bool Search::approachesIrrelevantObject(ActionId action) const {
+  // Going to grasp an object that neither the goal names nor any motion found in its way: nothing
+  // says it must move (a crate of the wall that no corridor crosses). Deferred, not pruned.
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion) return false;
+  const PositionMeaning* to = model_.binding().position(m.to);
+  if (to == nullptr || to->kind != PositionKind::kGraspApproach) return false;
+  return !relevant_.count(to->object);
+}
+
+bool Search::servesRelevantObject(ActionId action) const {
+  // A motion that carries a relevant object or goes to grasp one.
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion) return false;
+  const SymbolicBody* b = model_.binding().body(m.body);
+  if (b != nullptr && b->kind == SymbolicBody::Kind::kComposed && relevant_.count(b->object)) return true;
+  const PositionMeaning* to = model_.binding().position(m.to);
+  return to != nullptr && to->kind == PositionKind::kGraspApproach && relevant_.count(to->object) != 0;
 }
 
 void Search::generate(int node_id) {
@@ -363,9 +399,17 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
   ++stats_.geometric_failures;
   penalties_[static_cast<std::size_t>(c.action)] += settings_.failure_penalty;
   for (const auto& b : failure.blockers) ++blockers_[b];
+  if (servesRelevantObject(c.action)) relevant_.insert(failure.blockers.begin(), failure.blockers.end());
   bool refresh = false;
   if (settings_.blocker_subgoals && goalRelevant(c.action)) {
     const symbolic::State& where = nodes_[static_cast<std::size_t>(c.node)].sym;
+    // Remember the corridor (once per mover and blocker set; the newest few).
+    constexpr std::size_t kMaxCorridors = 8;
+    if (!failure.blockers.empty() && !failure.corridor.poses.empty() &&
+        corridor_keys_.emplace(failure.corridor.body, failure.blockers).second) {
+      corridors_.push_back(failure.corridor);
+      if (corridors_.size() > kMaxCorridors) corridors_.erase(corridors_.begin());
+    }
     for (const auto& b : failure.blockers) {
       auto facts = on_facts_.find(b);  // objects only
       if (facts == on_facts_.end()) continue;
@@ -570,7 +614,7 @@ SearchOutcome Search::run() {
     if (settings_.trace) {
       std::fprintf(stderr, "  node %d depth %d h %.1f p %.1f %s -> %s%s%s\n", c.node, c.depth, c.h, best_p,
                    task_.actions()[static_cast<std::size_t>(c.action)].toString().c_str(), geo.empty() ? "FAIL " : "ok",
-                   failure.message.c_str(), failure.blockers.empty() ? "" : (" blockers: " + failure.blockers.front()).c_str());
+                   failure.message.c_str(), blockerList(failure).c_str());
     }
     if (geo.empty()) {
       any_geometric_failure = true;

@@ -25,6 +25,12 @@ std::size_t CheckKeyHash::operator()(const CheckKey& k) const noexcept {
   h = mix(h, static_cast<std::uint64_t>(k.qy));
   h = mix(h, static_cast<std::uint64_t>(k.qyaw));
   h = mix(h, k.allow_overlap ? 1u : 0u);
+  // Final avalanche (splitmix64): the combine alone leaves nearby poses in nearby buckets.
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebULL;
+  h ^= h >> 31;
   return static_cast<std::size_t>(h);
 }
 

@@ -32,6 +32,9 @@ bool Roadmap::nodeFreeOf(NodeId id, std::span<const geometry::PlacedBody> others
   const Pose2& p = node(id);
   for (const auto& other : others) {
     if (other.body == body_ || other.body < 0 || other.body >= world_->bodyCount()) continue;
+    // Out of reach: cheaper to see than a cache lookup.
+    if (geometry::distance(p, other.pose) > body_radius_ + body_radii_[static_cast<std::size_t>(other.body)] + kRadiusMargin)
+      continue;
     const bool allow = allowOverlap(other.body, allow_overlap_with);
     const CheckKey key = makeCheckKey(-1 - static_cast<std::int64_t>(id), other.body, other.pose, allow);
     bool free;
@@ -216,16 +219,21 @@ std::optional<Path> Roadmap::shortestPathToAny(NodeId start, std::span<const Nod
     }
     if (!valid) continue;
 
-    Path path;
-    path.nodes = path_nodes;
-    path.waypoints.push_back(node(start));
-    for (std::size_t i = 0; i < path_edges.size(); ++i) {
-      const std::vector<Pose2> poses = edgePoses(path_edges[i], path_nodes[i]);
-      path.waypoints.insert(path.waypoints.end(), poses.begin() + 1, poses.end());
-      path.length += edges_[static_cast<std::size_t>(path_edges[i])].length;
-    }
-    return path;
+    return assemblePath(path_nodes, path_edges);
   }
+}
+
+Path Roadmap::assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const {
+  Path path;
+  path.nodes = path_nodes;
+  if (path_nodes.empty()) return path;
+  path.waypoints.push_back(node(path_nodes.front()));
+  for (std::size_t i = 0; i < path_edges.size(); ++i) {
+    const std::vector<Pose2> poses = edgePoses(path_edges[i], path_nodes[i]);
+    path.waypoints.insert(path.waypoints.end(), poses.begin() + 1, poses.end());
+    path.length += edges_[static_cast<std::size_t>(path_edges[i])].length;
+  }
+  return path;
 }
 
 }  // namespace asymov::roadmap

@@ -29,7 +29,12 @@ struct Pose2 {
 };
 
 // Euclidean distance of the positions.
-inline double distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// sqrt, not std::hypot: glibc's hypot guards against overflow at several times the cost (metres
+// never overflow), and this is on the hot path of every lazy check.
+inline double distance(const Pose2& a, const Pose2& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 // Absolute yaw difference in [0, pi].
 inline double angleDistance(const Pose2& a, const Pose2& b) { return std::fabs(normalizeAngle(a.yaw - b.yaw)); }
 

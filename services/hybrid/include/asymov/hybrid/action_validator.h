@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <unordered_set>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct ValidationFailure {
 struct ValidatorStats {
   std::uint64_t motion_queries = 0;
   std::uint64_t collision_checks = 0;
+  std::uint64_t corridor_searches = 0;  // minimum-removal lattice searches (Roadmap::addRemovalCorridor)
 };
 
 class ActionValidator {
@@ -67,6 +69,9 @@ class ActionValidator {
 
   const ValidatorStats& stats() const { return stats_; }
   const std::vector<ActionMeaning>& meanings() const { return meanings_; }
+  // Corridors that blocked goal motions needed (the search's memory): objects are put down clear of
+  // them when there is such a place (soft: anywhere, when there is none). Not owned.
+  void setCorridorsToKeepClear(const std::vector<Corridor>* corridors) { soft_corridors_ = corridors; }
   // Are all motion validations lazy (least commitment)? Off: the target is picked at random.
   void setLeastCommitment(bool on) { least_commitment_ = on; }
 
@@ -86,7 +91,9 @@ class ActionValidator {
   WorldModel& model_;
   const std::vector<ActionMeaning>& meanings_;
   ValidatorStats stats_;
+  std::unordered_set<std::uint64_t> corridor_searches_;  // situations whose corridor was searched
   bool least_commitment_ = true;
+  const std::vector<Corridor>* soft_corridors_ = nullptr;
 };
 
 }  // namespace asymov::hybrid

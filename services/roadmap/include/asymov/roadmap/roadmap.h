@@ -114,6 +114,36 @@ class Roadmap {
                                         std::span<const geometry::PlacedBody> others, const Deadline& deadline,
                                         QueryStats* stats = nullptr,
                                         std::span<const BodyId> allow_overlap_with = {}) const;
+  // Where is the way blocked, and by what? The path from `start` to any of `targets` that is valid
+  // against `fixed` (hard) and crosses the fewest of `movable`: edge cost = steering length +
+  // penalty[i] for every movable body i the edge (or its end node) collides with. `blockers` are the
+  // indices (into movable) of the bodies the path crosses — a NAMO-style minimal set of bodies to
+  // move (the wall of crates: one row, not every crate touching the shortest path). Dijkstra, every
+  // edge checked on relaxation (cached like edgeFreeOf). nullopt: no path even through the movables.
+  struct BlockedPath {
+    Path path;
+    std::vector<std::size_t> blockers;
+  };
+  std::optional<BlockedPath> fewestBlockersPath(NodeId start, std::span<const NodeId> targets,
+                                                std::span<const geometry::PlacedBody> fixed,
+                                                std::span<const geometry::PlacedBody> movable,
+                                                std::span<const double> penalty, const Deadline& deadline,
+                                                std::span<const BodyId> allow_overlap_with = {}) const;
+  // Minimum constraint removal on a lattice (after Hauser 2013): a sparse roadmap of an open room
+  // crosses a wall of movable crates only diagonally, through more crates than need to go. This
+  // searches a lattice (x, y at ~0.25 m, 8 headings; holonomic moves) from `start` to any of
+  // `targets` for the path that enters the fewest movable bodies (penalty[i] each; `fixed` are
+  // hard), and inserts its poses (every ~1 m, and at turns) as roadmap nodes, so that fewestBlockersPath — and,
+  // once the blockers are gone, shortestPathToAny — can take the straight corridor. Returns the
+  // nodes inserted (0: no lattice path, more than 64 movables, or the deadline) and how many movables
+  // the lattice path enters (0: the way is free, the roadmap only lacked the nodes).
+  struct RemovalCorridor {
+    int inserted = 0;
+    int blockers = 0;
+  };
+  RemovalCorridor addRemovalCorridor(NodeId start, std::span<const NodeId> targets, std::span<const geometry::PlacedBody> fixed,
+                         std::span<const geometry::PlacedBody> movable, std::span<const double> penalty,
+                         const Deadline& deadline, std::span<const BodyId> allow_overlap_with = {});
   // Steering distance between two nodes (admissible A* heuristic).
   double distanceEstimate(NodeId a, NodeId b) const;
   // Is the pose free against `others` (static validity is NOT re-checked)? Cached per node.
@@ -155,6 +185,8 @@ class Roadmap {
   std::uint64_t persistenceKey() const;
 
  private:
+  // The path through path_nodes (start first) along path_edges, with dense waypoints and length.
+  Path assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const;
   NodeId insertNode(const Pose2& q);
   EdgeId insertEdge(NodeId a, NodeId b, double length);
   bool staticEdgeValid(const Pose2& a, const Pose2& b) const;
