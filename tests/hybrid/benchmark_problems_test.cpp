@@ -1,4 +1,5 @@
-// The TAMP benchmark suite solved end to end for one fixed seed (issue 6): B4 (non-monotonic bays),
+// The TAMP benchmark suite solved end to end for one fixed seed (issue 6): B2 (wall of movable
+// crates), B3 (sorting with distractors, two robots), B4 (non-monotonic bays),
 // B7 (B1 with the environment as an OctoMap, the plan also valid against the exact primitives) and a
 // generated B6 warehouse of size (2 robots, 4 boxes, 2 rooms). Each plan must pass the independent
 // validator (symbolic validity, sampled collisions, goals) and have a plausible number of actions.
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "asymov/plan/plan_builder.h"
 #include "bench_gen.h"
@@ -24,6 +26,33 @@ void expectSolved(const testing::Solved& s, std::size_t min_actions, std::size_t
   EXPECT_TRUE(s.report.valid) << s.report.toString();
   EXPECT_GE(s.plan.actions.size(), min_actions);
   EXPECT_LE(s.plan.actions.size(), max_actions);
+}
+
+TEST(BenchmarkProblems, B2WallOfCratesOpenedAndPayloadsThrough) {
+  // Every gap of the wall is narrower than F1: at least one crate of each of the three columns must
+  // be taken out (crate cCR: column C, row R), then both payloads carried through, then F1 home.
+  const auto s = solve(source("problems/b2/scene.yaml"), source("problems/b2/domain.pddl"),
+                       source("problems/b2/problem.pddl"), {}, 1, 60);
+  expectSolved(s, 3 * 4 + 2 * 4 + 1, 80);
+  std::set<char> columns;
+  for (const auto& a : s.plan.actions) {
+    if (a.kind == "grasp" && a.object.size() == 3 && a.object[0] == 'c') columns.insert(a.object[1]);
+  }
+  EXPECT_EQ(columns, (std::set<char>{'1', '2', '3'}));
+}
+
+TEST(BenchmarkProblems, B3SortingWithDistractorsSolvedAndValid) {
+  // Three blue boxes into zone E, three green into zone W (packed: three boxes fill a zone only side
+  // by side), red distractors anywhere; the validator checks every footprint against its zone.
+  const auto s = solve(source("problems/b3/scene.yaml"), source("problems/b3/domain.pddl"),
+                       source("problems/b3/problem.pddl"), {}, 1, 90);
+  expectSolved(s, 6 * 3, 160);
+  int delivered = 0;
+  for (const auto& a : s.plan.actions) {
+    if (a.kind == "ungrasp" && (a.pddl.find("p_zone-e_") != std::string::npos || a.pddl.find("p_zone-w_") != std::string::npos))
+      ++delivered;
+  }
+  EXPECT_GE(delivered, 6);
 }
 
 TEST(BenchmarkProblems, B4NonMonotonicBaysSolvedAndValid) {
