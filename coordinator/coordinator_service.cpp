@@ -195,6 +195,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.search.least_commitment = request.least_commitment();
   planning.search.blocker_hint = request.blocker_hint();
   planning.search.distance_tiebreak = request.distance_tiebreak();
+  planning.search.blocker_subgoals = request.blocker_subgoals();
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;
   if (pool_) {

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-lazy", po.no_lazy, "ablation: least-commitment choice off (random element)");
   plan->add_flag("--no-blocker-hint", po.no_blocker_hint, "ablation: blocker-aware priorities off");
   plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak, "ablation: roadmap-distance tie-break off");
+  plan->add_flag("--no-blocker-subgoals", po.no_blocker_subgoals,
+                 "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
   plan->add_flag("--distributed", po.distributed, "send the request to a running asymov-coordinator over DDS");
   plan->add_option("--wait-coordinator", po.wait_coordinator, "--distributed: seconds to find a coordinator (default 10)")
       ->check(CLI::Range(0.0, 3600.0));

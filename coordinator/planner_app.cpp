@@ -43,6 +43,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.search.blocker_hint = !o.no_blocker_hint;
   request.search.trace = o.trace;
   request.search.distance_tiebreak = !o.no_distance_tiebreak;
+  request.search.blocker_subgoals = !o.no_blocker_subgoals;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(stderr,

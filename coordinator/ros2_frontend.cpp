@@ -32,6 +32,7 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   r.least_commitment(true);
   r.blocker_hint(true);
   r.distance_tiebreak(true);
+  r.blocker_subgoals(true);
   return r;
 }
 

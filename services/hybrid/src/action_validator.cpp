@@ -2,6 +2,7 @@
 #include "asymov/hybrid/action_validator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -228,7 +229,8 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const geometry::Region* region = target.region.empty() ? nullptr : scene.region(target.region);
       const Pose2 grasp = sb->grasp->object_in_robot;
       const geometry::BodyId object_body = world.objectBody(target.object);
-      bool soft = soft_corridors_ != nullptr && !soft_corridors_->empty();
+      // Soft preference, dropped when no element meets it: clear of the corridors goal motions need.
+      bool soft = !relaxed_placement_ && soft_corridors_ != nullptr && !soft_corridors_->empty();
       auto placementOk = [&](const Pose2& q) {
         const Pose2 placed = gs.heldObjectPose(m.body, q, grasp);
         if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
@@ -257,6 +259,24 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       }
       if (region != nullptr && out.size() < 3) {
         const Pose2 inv = grasp.inverse();
+        // Packing first (B3: three boxes fill a zone only side by side, and the first one put down
+        // in the middle blocks the others): the placements nearest each corner of the region, for
+        // the four axis-aligned yaws — what leaves the most room to the objects still to come.
+        constexpr double kStep = 0.05;  // m, inward from the corner
+        for (const auto& [cx, cy, dx, dy] : {std::array{region->xmin, region->ymin, 1.0, 1.0},
+                                             std::array{region->xmax, region->ymin, -1.0, 1.0},
+                                             std::array{region->xmin, region->ymax, 1.0, -1.0},
+                                             std::array{region->xmax, region->ymax, -1.0, -1.0}}) {
+          for (int quarter = 0; quarter < 4; ++quarter) {
+            const double yaw = geometry::normalizeAngle(std::numbers::pi / 2 * quarter);
+            for (int k = 1; k <= 40; ++k) {
+              const Pose2 placed{cx + dx * k * kStep, cy + dy * k * kStep, yaw};
+              if (!model_.footprintInside(target.object, placed, *region)) continue;
+              map.addNode(placed.compose(inv));
+              break;
+            }
+          }
+        }
         for (int k = 0; k < model_.settings().region_samples; ++k) {
           const double yaw = std::numbers::pi / 2 * std::floor(unit(model_.rng()) * 4);
           Pose2 placed{region->xmin + unit(model_.rng()) * (region->xmax - region->xmin),
@@ -333,6 +353,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     candidates.erase(candidates.begin() + 1, candidates.end());
   }
   const bool had_candidates = !candidates.empty();
+  const std::vector<roadmap::NodeId> valid_candidates = candidates;
   while (!candidates.empty() && static_cast<int>(out.size()) < max_results && !deadline.expired()) {
     roadmap::QueryStats qs;
     ++stats_.motion_queries;
@@ -363,11 +384,24 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     std::erase(candidates, reached);
   }
   if (!out.empty()) return out;
+  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && soft_corridors_ != nullptr &&
+      !soft_corridors_->empty()) {
+    // The preferred places (clear of the corridors) were not reached: any place.
+    relaxed_placement_ = true;
+    out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
+                      allow_target_overlap);
+    relaxed_placement_ = false;
+    return out;
+  }
   // Diagnose for the search: learning helps when the roadmap lacks nodes or connectivity;
   // clearing blockers helps when other bodies are in the way.
   std::vector<roadmap::NodeId> all;
   if (forced_target != nullptr) {
     if (auto node = map.addNode(*forced_target)) all.push_back(*node);
+  } else if (target->kind == PositionKind::kRelease && had_candidates) {
+    // Places to put the object down exist but none was reached: the way to those places is what
+    // is blocked (the static list would include places where the object itself collides).
+    all = valid_candidates;
   } else {
     all = accessibility(m, *target, map, gs, {}, allow, nullptr);
   }

@@ -34,6 +34,7 @@ struct Candidate {
   int node;             // parent hybrid state
   ActionId action;
   double distance = 0;  // roadmap-distance estimate of a motion (tie-break, beyond the paper)
+  std::uint32_t epoch = 0;  // heuristic epoch h was computed in (stale ones are re-evaluated when picked)
 };
 
 std::string blockerList(const ValidationFailure& f) {
@@ -80,6 +81,7 @@ class Search {
     for (std::size_t i = 0; i < usable_.size(); ++i) {
       if (!usable_[i]) penalties_[i] = symbolic::kInfinity;
     }
+    syncCosts();
     // Objects the goal is about (their motions make blockers subgoals).
     for (auto f : model.task().goalFacts()) {
       for (const auto& a : model.task().facts()[static_cast<std::size_t>(f)].args) goal_objects_.insert(a);
@@ -101,6 +103,9 @@ class Search {
   double evaluate(const symbolic::State& s);
   // Re-evaluates every frontier candidate (after the heuristic changed: roadmaps grew, new subgoals).
   void refreshFrontier();
+  static constexpr std::size_t kEagerRefreshLimit = 4000;  // candidates
+  // costs_ = action cost + penalty, for every action (kept in step with penalties_).
+  void syncCosts();
   void generate(int node_id);
   double priority(const Candidate& c) const;
   // Validates `action` from node over its geometric states; the first success wins (lazy).
@@ -154,13 +159,13 @@ class Search {
   std::vector<Corridor> corridors_;  // what blocked goal motions needed (objects are put down clear of them)
   std::set<std::pair<geometry::BodyId, std::vector<std::string>>> corridor_keys_;  // (mover, blockers) seen
   std::uint64_t order_ = 0;
+  std::uint32_t h_epoch_ = 0;  // bumped when the heuristic changes (roadmaps grew, new subgoals)
   SearchStats stats_;
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
 };
 
 double Search::evaluate(const symbolic::State& s) {
   ++stats_.evaluations;
-  for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
   // The facts whose relaxed cost the dynamic heuristic adds as subgoals (asked in the same call, so
   // a task worker answers them from the same exploration):
   // - a fact whose truth removes an obstacle that blocked a motion (the door);
@@ -197,10 +202,20 @@ double Search::evaluate(const symbolic::State& s) {
 }
 
 void Search::refreshFrontier() {
+  // A large frontier is refreshed lazily: a candidate is re-evaluated when it is picked (on B6 with 8
+  // robots the frontier holds 20,000 candidates, and eager refreshes after learning actions took most
+  // of the search's time). A small one eagerly: every priority is current (B1 solves more often so).
+  ++h_epoch_;
+  if (frontier_.size() > kEagerRefreshLimit) return;
   for (auto& c : frontier_) {
     c.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
+    c.epoch = h_epoch_;
   }
   std::erase_if(frontier_, [](const Candidate& c) { return c.h == symbolic::kInfinity; });
+}
+
+void Search::syncCosts() {
+  for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
 }
 
 bool Search::goalRelevant(ActionId action) const {
@@ -265,11 +280,11 @@ void Search::generate(int node_id) {
     if (!usable_[static_cast<std::size_t>(a)]) continue;
     symbolic::State succ = task_.successor(nodes_[static_cast<std::size_t>(node_id)].sym, a);
     if (closed_.count(succ)) continue;
-    double h = evaluate(succ);
+    const double h = evaluate(succ);
     if (h == symbolic::kInfinity) continue;
     ++stats_.generated;
     frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
-                         settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0});
+                         settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0, h_epoch_});
   }
 }
 
@@ -398,6 +413,8 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
 void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
   ++stats_.geometric_failures;
   penalties_[static_cast<std::size_t>(c.action)] += settings_.failure_penalty;
+  costs_[static_cast<std::size_t>(c.action)] = task_.actions()[static_cast<std::size_t>(c.action)].cost +
+                                               penalties_[static_cast<std::size_t>(c.action)];
   for (const auto& b : failure.blockers) ++blockers_[b];
   if (servesRelevantObject(c.action)) relevant_.insert(failure.blockers.begin(), failure.blockers.end());
   bool refresh = false;
@@ -469,6 +486,7 @@ void Search::learn() {
   model_.grow(body, settings_.learning_nodes, deadline_);
   // Dynamic heuristic: what failed may succeed with the bigger roadmap.
   for (auto& p : penalties_) p *= 0.5;
+  syncCosts();
   std::vector<Failure> keep;
   for (auto& f : failures_) {
     if (f.roadmap_body == body) {
@@ -508,6 +526,7 @@ bool Search::restartAfterExhaustion() {
   ++learned_[body];
   model_.grow(body, settings_.learning_nodes, deadline_);
   for (auto& p : penalties_) p *= 0.5;
+  syncCosts();
   for (const auto& c : failed_) {
     if (!closed_.count(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action))) frontier_.push_back(c);
   }
@@ -592,6 +611,17 @@ SearchOutcome Search::run() {
         best_p = p;
       }
     }
+    if (best != frontier_.size() && frontier_[best].epoch != h_epoch_) {
+      // Picked with a stale value: re-evaluate it and pick again.
+      Candidate& stale = frontier_[best];
+      stale.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(stale.node)].sym, stale.action));
+      stale.epoch = h_epoch_;
+      if (stale.h == symbolic::kInfinity) {
+        frontier_[best] = frontier_.back();
+        frontier_.pop_back();
+      }
+      continue;
+    }
     if (learningWorthIt(best == frontier_.size() ? symbolic::kInfinity : best_p)) {
       learn();
       continue;
@@ -652,6 +682,7 @@ SearchOutcome Search::run() {
   }
   stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.roadmap_nodes = model_.totalNodes();
+  stats_.corridor_searches = validator_.stats().corridor_searches;
   reportProgress(true);
   if (goal_node >= 0) {
     outcome.status = Status::ok();

@@ -94,6 +94,7 @@ class ActionValidator {
   std::unordered_set<std::uint64_t> corridor_searches_;  // situations whose corridor was searched
   bool least_commitment_ = true;
   const std::vector<Corridor>* soft_corridors_ = nullptr;
+  bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
 };
 
 }  // namespace asymov::hybrid

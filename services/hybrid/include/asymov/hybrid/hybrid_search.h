@@ -54,6 +54,7 @@ struct SearchStats {
   std::uint64_t learning_actions = 0, nogoods = 0;
   std::uint64_t dangling_goals = 0;       // goal plans rejected: an approach with no grasp after it, unrepairable
   std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired (stand-off)
+  std::uint64_t corridor_searches = 0;    // minimum-removal lattice searches of blocked motions
   std::size_t roadmap_nodes = 0;
   double seconds = 0;
   double best_h = 0;
