@@ -101,7 +101,7 @@ class Search {
 
  private:
   double evaluate(const symbolic::State& s);
-  // Re-evaluates every frontier candidate (after the heuristic changed: roadmaps grew, new subgoals).
+  // The heuristic changed (roadmaps grew, new subgoals): re-evaluates the frontier (lazily when large).
   void refreshFrontier();
   static constexpr std::size_t kEagerRefreshLimit = 4000;  // candidates
   // costs_ = action cost + penalty, for every action (kept in step with penalties_).
