@@ -118,9 +118,9 @@ class Search {
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
   bool approachesIrrelevantObject(ActionId action) const;
-  bool servesRelevantObject(ActionId action) const;
   static constexpr double kIrrelevantObjectDelay = 4.0;  // priority units
-  bool goalRelevant(ActionId action) const;
+  // A motion carrying one of `objects`, or going to grasp one (goal objects: goal-relevant).
+  bool servesObjectOf(ActionId action, const std::set<std::string>& objects) const;
   // The frontier is empty: learning on the most failing body and retrying the failed candidates.
   bool restartAfterExhaustion();
   double motionDistance(int node_id, ActionId action) const;
@@ -218,14 +218,14 @@ void Search::syncCosts() {
   for (std::size_t i = 0; i < costs_.size(); ++i) costs_[i] = task_.actions()[i].cost + penalties_[i];
 }
 
-bool Search::goalRelevant(ActionId action) const {
-  // A motion that carries a goal object, or goes to grasp one.
+bool Search::servesObjectOf(ActionId action, const std::set<std::string>& objects) const {
+  // A motion that carries one of the objects, or goes to grasp one.
   const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
   if (m.kind != ActionMeaning::Kind::kMotion) return false;
   const SymbolicBody* b = model_.binding().body(m.body);
-  if (b != nullptr && b->kind == SymbolicBody::Kind::kComposed && goal_objects_.count(b->object)) return true;
+  if (b != nullptr && b->kind == SymbolicBody::Kind::kComposed && objects.count(b->object)) return true;
   const PositionMeaning* to = model_.binding().position(m.to);
-  return to != nullptr && to->kind == PositionKind::kGraspApproach && goal_objects_.count(to->object) != 0;
+  return to != nullptr && to->kind == PositionKind::kGraspApproach && objects.count(to->object) != 0;
 }
 
 bool Search::movesBlocker(ActionId action) const {
@@ -262,15 +262,6 @@ bool Search::approachesIrrelevantObject(ActionId action) const {
   return !relevant_.count(to->object);
 }
 
-bool Search::servesRelevantObject(ActionId action) const {
-  // A motion that carries a relevant object or goes to grasp one.
-  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
-  if (m.kind != ActionMeaning::Kind::kMotion) return false;
-  const SymbolicBody* b = model_.binding().body(m.body);
-  if (b != nullptr && b->kind == SymbolicBody::Kind::kComposed && relevant_.count(b->object)) return true;
-  const PositionMeaning* to = model_.binding().position(m.to);
-  return to != nullptr && to->kind == PositionKind::kGraspApproach && relevant_.count(to->object) != 0;
-}
 
 void Search::generate(int node_id) {
   ++stats_.expansions;
@@ -416,9 +407,9 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
   costs_[static_cast<std::size_t>(c.action)] = task_.actions()[static_cast<std::size_t>(c.action)].cost +
                                                penalties_[static_cast<std::size_t>(c.action)];
   for (const auto& b : failure.blockers) ++blockers_[b];
-  if (servesRelevantObject(c.action)) relevant_.insert(failure.blockers.begin(), failure.blockers.end());
+  if (servesObjectOf(c.action, relevant_)) relevant_.insert(failure.blockers.begin(), failure.blockers.end());
   bool refresh = false;
-  if (settings_.blocker_subgoals && goalRelevant(c.action)) {
+  if (settings_.blocker_subgoals && servesObjectOf(c.action, goal_objects_)) {
     const symbolic::State& where = nodes_[static_cast<std::size_t>(c.node)].sym;
     // Remember the corridor (once per mover and blocker set; the newest few).
     constexpr std::size_t kMaxCorridors = 8;

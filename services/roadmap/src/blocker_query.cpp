@@ -95,12 +95,7 @@ std::optional<Roadmap::BlockedPath> Roadmap::fewestBlockersPath(NodeId start, st
 
   std::vector<NodeId> path_nodes;
   std::vector<EdgeId> path_edges;
-  for (NodeId v = goal; v != -1; v = parent[static_cast<std::size_t>(v)]) {
-    path_nodes.push_back(v);
-    if (parent_edge[static_cast<std::size_t>(v)] >= 0) path_edges.push_back(parent_edge[static_cast<std::size_t>(v)]);
-  }
-  std::reverse(path_nodes.begin(), path_nodes.end());
-  std::reverse(path_edges.begin(), path_edges.end());
+  traceBack(goal, parent, parent_edge, path_nodes, path_edges);
   BlockedPath out;
   scratch.clear();
   nodeBlockers(start, scratch);

@@ -188,12 +188,7 @@ std::optional<Path> Roadmap::shortestPathToAny(NodeId start, std::span<const Nod
     // Extract the path and validate it lazily against the other bodies, from the start on.
     std::vector<NodeId> path_nodes;
     std::vector<EdgeId> path_edges;
-    for (NodeId v = goal; v != -1; v = parent[static_cast<std::size_t>(v)]) {
-      path_nodes.push_back(v);
-      if (parent_edge[static_cast<std::size_t>(v)] >= 0) path_edges.push_back(parent_edge[static_cast<std::size_t>(v)]);
-    }
-    std::reverse(path_nodes.begin(), path_nodes.end());
-    std::reverse(path_edges.begin(), path_edges.end());
+    traceBack(goal, parent, parent_edge, path_nodes, path_edges);
     bool valid = true;
     for (std::size_t i = 0; i < path_edges.size() && valid; ++i) {
       const NodeId v = path_nodes[i + 1];
@@ -221,6 +216,18 @@ std::optional<Path> Roadmap::shortestPathToAny(NodeId start, std::span<const Nod
 
     return assemblePath(path_nodes, path_edges);
   }
+}
+
+void Roadmap::traceBack(NodeId goal, const std::vector<NodeId>& parent, const std::vector<EdgeId>& parent_edge,
+                        std::vector<NodeId>& path_nodes, std::vector<EdgeId>& path_edges) {
+  path_nodes.clear();
+  path_edges.clear();
+  for (NodeId v = goal; v != -1; v = parent[static_cast<std::size_t>(v)]) {
+    path_nodes.push_back(v);
+    if (parent_edge[static_cast<std::size_t>(v)] >= 0) path_edges.push_back(parent_edge[static_cast<std::size_t>(v)]);
+  }
+  std::reverse(path_nodes.begin(), path_nodes.end());
+  std::reverse(path_edges.begin(), path_edges.end());
 }
 
 Path Roadmap::assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const {

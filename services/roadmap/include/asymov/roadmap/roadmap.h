@@ -185,6 +185,9 @@ class Roadmap {
   std::uint64_t persistenceKey() const;
 
  private:
+  // The nodes and edges from a search's root to `goal`, following parent links (root first).
+  static void traceBack(NodeId goal, const std::vector<NodeId>& parent, const std::vector<EdgeId>& parent_edge,
+                        std::vector<NodeId>& path_nodes, std::vector<EdgeId>& path_edges);
   // The path through path_nodes (start first) along path_edges, with dense waypoints and length.
   Path assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const;
   NodeId insertNode(const Pose2& q);
