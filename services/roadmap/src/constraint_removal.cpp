@@ -96,8 +96,7 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
   std::vector<std::size_t> parent(states, states);
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  check(s0);
-  valid[s0] = 1;  // the start may touch what it is about to leave (forks under a pallet)
+  valid[s0] = 1;  // not checked: the start may touch what it is about to leave (forks under a pallet)
   mask[s0] = 0;
   g[s0] = 0;
   open.emplace(heuristic(poseOf(s0)), s0);
