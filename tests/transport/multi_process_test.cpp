@@ -258,9 +258,8 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
   EXPECT_TRUE((*monitor)->waitForLoss(server_id, Deadline::in(kDiscovery)));
   // New calls fail fast too.
   EXPECT_EQ(client->call("echo", {}, Deadline::in(kLong)).get().status.code(), StatusCode::kUnavailable);
-  // The killed process left its shared-memory segment behind; clean it (it last wrote before the
-  // loss was detected, more than a second ago).
-  ShmCleanReport report = cleanStaleSharedMemory("/dev/shm", std::chrono::seconds(1));
+  // The killed process left its shared-memory segment behind; clean it.
+  ShmCleanReport report = cleanStaleSharedMemory();
   EXPECT_GE(report.zombie_segments + report.zombie_ports, 1u);
   EXPECT_GE(report.in_use, 1u);  // ours, still open, was left alone
 }

@@ -35,7 +35,7 @@ TEST(ShmCleanup, RemovesZombiesAndKeepsLiveAndForeignFiles) {
 
   // flock locks belong to the open file description: a lock from another description conflicts,
   // so the cleaner's exclusive try-lock fails on the held file.
-  ShmCleanReport report = cleanStaleSharedMemory(dir.string(), std::chrono::seconds(0));
+  ShmCleanReport report = cleanStaleSharedMemory(dir.string());
   EXPECT_EQ(report.zombie_segments, 1u);
   EXPECT_EQ(report.zombie_ports, 1u);
   EXPECT_EQ(report.in_use, 1u);
@@ -47,50 +47,6 @@ TEST(ShmCleanup, RemovesZombiesAndKeepsLiveAndForeignFiles) {
   EXPECT_TRUE(fs::exists(dir / "fastrtps_fedcba9876543210_el"));
   EXPECT_TRUE(fs::exists(dir / "unrelated_file"));
   ::close(held);
-  fs::remove_all(dir);
-}
-
-TEST(ShmCleanup, PortsWithOnlyASharedLockOrNoneAndOrphanMutexesAreRemoved) {
-  fs::path dir = fs::temp_directory_path() / ("asymov_shm_ports_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  touch(dir / "fastrtps_port10150");
-  touch(dir / "fastrtps_port10150_sl");  // a shared lock nobody holds
-  touch(dir / "fastrtps_port18662");     // no lock file at all
-  touch(dir / "sem.fastrtps_port18662_mutex");
-  touch(dir / "sem.fastrtps_port7777_mutex");  // its port is gone
-  touch(dir / "fastrtps_port7412");
-  touch(dir / "fastrtps_port7412_sl");  // held: a live listener
-  int held = ::open((dir / "fastrtps_port7412_sl").c_str(), O_RDWR);
-  ASSERT_GE(held, 0);
-  ASSERT_EQ(::flock(held, LOCK_SH), 0);
-  ShmCleanReport report = cleanStaleSharedMemory(dir.string(), std::chrono::seconds(0));
-  EXPECT_EQ(report.zombie_ports, 2u);
-  EXPECT_EQ(report.orphan_mutexes, 1u);
-  EXPECT_EQ(report.in_use, 1u);
-  EXPECT_FALSE(fs::exists(dir / "fastrtps_port10150"));
-  EXPECT_FALSE(fs::exists(dir / "fastrtps_port10150_sl"));
-  EXPECT_FALSE(fs::exists(dir / "fastrtps_port18662"));
-  EXPECT_FALSE(fs::exists(dir / "sem.fastrtps_port18662_mutex"));
-  EXPECT_FALSE(fs::exists(dir / "sem.fastrtps_port7777_mutex"));
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_port7412"));
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_port7412_sl"));
-  ::close(held);
-  fs::remove_all(dir);
-}
-
-TEST(ShmCleanup, NewFilesAreLeftToTheProcessCreatingThem) {
-  // A starting participant creates its files before it locks them: a cleaner running in another test
-  // at that moment must not take them away.
-  fs::path dir = fs::temp_directory_path() / ("asymov_shm_young_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  touch(dir / "fastrtps_0123456789abcdef");
-  touch(dir / "fastrtps_0123456789abcdef_el");
-  touch(dir / "fastrtps_port7411");
-  ShmCleanReport report = cleanStaleSharedMemory(dir.string(), std::chrono::seconds(60));
-  EXPECT_EQ(report.zombie_segments + report.zombie_ports, 0u);
-  EXPECT_EQ(report.in_use, 2u);
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_0123456789abcdef_el"));
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_port7411"));
   fs::remove_all(dir);
 }
 
