@@ -196,6 +196,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.search.blocker_hint = request.blocker_hint();
   planning.search.distance_tiebreak = request.distance_tiebreak();
   planning.search.blocker_subgoals = request.blocker_subgoals();
+  planning.search.helpful_actions = request.helpful_actions();
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;
   if (pool_) {

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak, "ablation: roadmap-distance tie-break off");
   plan->add_flag("--no-blocker-subgoals", po.no_blocker_subgoals,
                  "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
+  plan->add_flag("--no-helpful-actions", po.no_helpful_actions,
+                 "ablation: every successor is evaluated when generated (no deferral of those not through FF's helpful actions)");
   plan->add_flag("--distributed", po.distributed, "send the request to a running asymov-coordinator over DDS");
   plan->add_option("--wait-coordinator", po.wait_coordinator, "--distributed: seconds to find a coordinator (default 10)")
       ->check(CLI::Range(0.0, 3600.0));

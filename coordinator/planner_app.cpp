@@ -44,6 +44,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.search.trace = o.trace;
   request.search.distance_tiebreak = !o.no_distance_tiebreak;
   request.search.blocker_subgoals = !o.no_blocker_subgoals;
+  request.search.helpful_actions = !o.no_helpful_actions;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(stderr,

@@ -73,7 +73,8 @@ RemoteHeuristic::~RemoteHeuristic() {
 }
 
 double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const double> costs,
-                                 std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs) {
+                                 std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs,
+                                 std::vector<symbolic::ActionId>* helpful) {
   if (!fell_back_) {
     const symbolic::State states[1] = {s};
     auto reply = client_
@@ -83,6 +84,7 @@ double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const doubl
     if (reply.isOk() && reply->size() == 1) {
       ++remote_evaluations_;
       fact_costs = std::move((*reply)[0].fact_costs);
+      if (helpful != nullptr) *helpful = std::move((*reply)[0].result.helpful_actions);
       return (*reply)[0].result.h;
     }
     fell_back_ = true;
@@ -90,7 +92,7 @@ double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const doubl
     spdlog::warn("task worker {} failed ({}); the search goes on with the in-process heuristic", worker_id_,
                  fallback_reason_);
   }
-  return local_->evaluate(s, costs, facts, fact_costs);
+  return local_->evaluate(s, costs, facts, fact_costs, helpful);
 }
 
 std::string RemoteHeuristic::describe() const {

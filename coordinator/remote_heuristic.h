@@ -34,7 +34,7 @@ class RemoteHeuristic final : public hybrid::HeuristicService {
   ~RemoteHeuristic() override;
 
   double evaluate(const symbolic::State& s, std::span<const double> costs, std::span<const symbolic::FactId> facts,
-                  std::vector<double>& fact_costs) override;
+                  std::vector<double>& fact_costs, std::vector<symbolic::ActionId>* helpful = nullptr) override;
   std::string describe() const override;
 
   const std::string& workerId() const { return worker_id_; }

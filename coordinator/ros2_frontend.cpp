@@ -33,6 +33,7 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   r.blocker_hint(true);
   r.distance_tiebreak(true);
   r.blocker_subgoals(true);
+  r.helpful_actions(true);
   return r;
 }
 

@@ -93,5 +93,30 @@ TEST(BenchmarkProblems, B6WarehouseTwoRobotsFourBoxesTwoRooms) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) {
+  // Four rooms, eight boxes: states have more successors than kHelpfulBranching, so those not
+  // through FF's helpful actions wait in the frontier; the plan is the same kind either way, the
+  // ablation evaluates every successor at once.
+  const auto dir = std::filesystem::temp_directory_path() / "asymov-b6-2-8-4-test";
+  coordinator::WarehouseSpec spec;
+  spec.robots = 2;
+  spec.boxes = 8;
+  spec.rooms = 4;
+  spec.seed = 1;
+  ASSERT_TRUE(coordinator::writeWarehouse(spec, dir.string()).isOk());
+  const auto scene = (dir / "scene.yaml").string(), domain = (dir / "domain.pddl").string(),
+             problem = (dir / "problem.pddl").string();
+  const auto with = solve(scene, domain, problem, {}, 1, 60);
+  expectSolved(with, 8 * 3, 120);
+  EXPECT_GT(with.outcome.stats.deferred, 0u);
+  SearchSettings off;
+  off.helpful_actions = false;
+  const auto without = solve(scene, domain, problem, off, 1, 60);
+  expectSolved(without, 8 * 3, 120);
+  EXPECT_EQ(without.outcome.stats.deferred, 0u);
+  EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace asymov::hybrid

@@ -155,10 +155,14 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
   const auto& scene = model_.scene();
   const auto& world = model_.world();
   const SymbolicBody* sb = model_.binding().body(m.body);
-  // Does body at pose stay out of the corridor a later motion needs?
+  // Does body at pose stay out of the corridor a later motion needs? The mover's own corridor (a
+  // payload put down before the wall is open) counts beyond its first stretch: put down on its own
+  // way, the payload would block the robots that open it.
   auto clearOf = [&](const Corridor& c, geometry::BodyId body, const Pose2& pose) {
-    if (c.body == sb->body) return true;
+    constexpr double kOwnStart = 2.0;  // m of its own corridor the mover may stand on
+    const bool own = c.body == sb->body;
     for (const auto& q : c.poses) {
+      if (own && geometry::distance(q, c.poses.front()) < kOwnStart) continue;
       if (world.collide(body, pose, c.body, q)) return false;
     }
     return true;
@@ -295,6 +299,25 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
   return out;
 }
 
+bool ActionValidator::densifyAround(roadmap::Roadmap& map, const Pose2& q) {
+  // Up to kWanted nodes within kRadius of q (counting those already there).
+  constexpr double kRadius = 3.0;  // m
+  constexpr std::size_t kWanted = 40;
+  const std::size_t have = map.nodesNear(q, kRadius).size();
+  if (have >= kWanted) return false;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t added = 0;
+  for (std::size_t k = 0; k < 3 * (kWanted - have) && have + added < kWanted; ++k) {
+    const double r = kRadius * std::sqrt(unit(model_.rng())), a = 2 * std::numbers::pi * unit(model_.rng());
+    const Pose2 sample{q.x + r * std::cos(a), q.y + r * std::sin(a),
+                       geometry::normalizeAngle(2 * std::numbers::pi * unit(model_.rng()))};
+    const std::size_t before = map.numNodes();
+    if (map.addNode(sample) && map.numNodes() > before) ++added;
+  }
+  stats_.densified_nodes += added;
+  return added > 0;
+}
+
 std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& sym, const ActionMeaning& m,
                                                          const GeometricState& gs,
                                                          const std::vector<Pose2>& excluded, int max_results,
@@ -338,6 +361,9 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   }
   if (source != nullptr && source->kind == PositionKind::kAfterRelease) {
     if (const SymbolicBody* o = binding.body(source->object)) allow.push_back(o->body);
+    // The forks are under the object just put down: the way out is straight back, which a sparse
+    // roadmap rarely has (the pre-grasp nodes of an approach, mirrored).
+    for (double back : {1.0, 2.0}) map.addNode(current->second.compose(Pose2{-back, 0.0, 0.0}));
   }
   std::vector<roadmap::NodeId> candidates;
   if (forced_target != nullptr) {
@@ -386,7 +412,16 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   if (!out.empty()) return out;
   if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && soft_corridors_ != nullptr &&
       !soft_corridors_->empty()) {
-    // The preferred places (clear of the corridors) were not reached: any place.
+    // The preferred places (clear of the corridors) were not reached. The sparse roadmap may only
+    // lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
+    // there once and try again; then any place.
+    if (!densified_release_ && densifyAround(map, current->second)) {
+      densified_release_ = true;
+      out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
+                        allow_target_overlap);
+      densified_release_ = false;
+      if (!out.empty()) return out;
+    }
     relaxed_placement_ = true;
     out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
                       allow_target_overlap);

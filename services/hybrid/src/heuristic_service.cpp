@@ -12,8 +12,15 @@ class LocalHeuristic final : public HeuristicService {
                    symbolic::RelaxedHeuristic::Kind::kFF) {}
 
   double evaluate(const symbolic::State& s, std::span<const double> costs, std::span<const symbolic::FactId> facts,
-                  std::vector<double>& fact_costs) override {
-    const double h = heuristic_.value(s, costs);
+                  std::vector<double>& fact_costs, std::vector<symbolic::ActionId>* helpful) override {
+    double h;
+    if (helpful != nullptr) {
+      symbolic::HeuristicResult r = heuristic_.evaluate(s, costs);
+      h = r.h;
+      *helpful = std::move(r.helpful_actions);
+    } else {
+      h = heuristic_.value(s, costs);
+    }
     fact_costs.clear();
     for (auto f : facts) fact_costs.push_back(h == symbolic::kInfinity ? symbolic::kInfinity : heuristic_.factCost(f));
     return h;

@@ -37,6 +37,9 @@ struct Candidate {
   std::uint32_t epoch = 0;  // heuristic epoch h was computed in (stale ones are re-evaluated when picked)
 };
 
+// The epoch of a candidate not evaluated yet (h estimated from its parent's): never current.
+constexpr std::uint32_t kDeferred = 0xffffffffU;
+
 std::string blockerList(const ValidationFailure& f) {
   std::string out;
   for (const auto& b : f.blockers) out += (out.empty() ? " blockers: " : ", ") + b;
@@ -100,7 +103,7 @@ class Search {
   SearchOutcome run();
 
  private:
-  double evaluate(const symbolic::State& s);
+  double evaluate(const symbolic::State& s, std::vector<ActionId>* helpful = nullptr);
   // The heuristic changed (roadmaps grew, new subgoals): re-evaluates the frontier (lazily when large).
   void refreshFrontier();
   static constexpr std::size_t kEagerRefreshLimit = 4000;  // candidates
@@ -117,6 +120,8 @@ class Search {
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
+  bool approachesBlocker(ActionId action) const;  // goes to grasp an object that blocked a motion
+  static constexpr std::size_t kHelpfulBranching = 24;  // applicable actions beyond which some wait
   bool approachesIrrelevantObject(ActionId action) const;
   static constexpr double kIrrelevantObjectDelay = 4.0;  // priority units
   // A motion carrying one of `objects`, or going to grasp one (goal objects: goal-relevant).
@@ -164,7 +169,7 @@ class Search {
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
 };
 
-double Search::evaluate(const symbolic::State& s) {
+double Search::evaluate(const symbolic::State& s, std::vector<ActionId>* helpful) {
   ++stats_.evaluations;
   // The facts whose relaxed cost the dynamic heuristic adds as subgoals (asked in the same call, so
   // a task worker answers them from the same exploration):
@@ -188,7 +193,7 @@ double Search::evaluate(const symbolic::State& s) {
       subgoal_groups_.emplace_back(begin, query_facts_.size());
     }
   }
-  double h = heuristic_->evaluate(s, costs_, query_facts_, fact_costs_);
+  double h = heuristic_->evaluate(s, costs_, query_facts_, fact_costs_, helpful);
   if (h == symbolic::kInfinity) return h;
   for (std::size_t k = 0; k < door_facts; ++k) {
     if (fact_costs_[k] != symbolic::kInfinity) h += fact_costs_[k];
@@ -208,6 +213,7 @@ void Search::refreshFrontier() {
   ++h_epoch_;
   if (frontier_.size() > kEagerRefreshLimit) return;
   for (auto& c : frontier_) {
+    if (c.epoch == kDeferred) continue;  // still waits for its first evaluation
     c.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
     c.epoch = h_epoch_;
   }
@@ -245,6 +251,13 @@ bool Search::movesBlocker(ActionId action) const {
   return false;
 }
 
+bool Search::approachesBlocker(ActionId action) const {
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (blockers_.empty() || m.kind != ActionMeaning::Kind::kMotion) return false;
+  const PositionMeaning* to = model_.binding().position(m.to);
+  return to != nullptr && to->kind == PositionKind::kGraspApproach && blockers_.count(to->object) != 0;
+}
+
 double Search::priority(const Candidate& c) const {
   double p = c.h + penalties_[static_cast<std::size_t>(c.action)];
   if (settings_.blocker_hint && movesBlocker(c.action)) p -= 1.5;
@@ -266,11 +279,28 @@ bool Search::approachesIrrelevantObject(ActionId action) const {
 void Search::generate(int node_id) {
   ++stats_.expansions;
   std::vector<ActionId> applicable;
-  task_.applicable(nodes_[static_cast<std::size_t>(node_id)].sym, applicable);
+  const symbolic::State& sym = nodes_[static_cast<std::size_t>(node_id)].sym;
+  task_.applicable(sym, applicable);
+  // Many successors (B6: ~80 per state, their FF evaluations most of the search's time): evaluate
+  // those through helpful actions now, defer the others with their parent's value + 1.
+  std::vector<ActionId> helpful;
+  double parent_h = 0;
+  const bool defer = settings_.helpful_actions && applicable.size() > kHelpfulBranching;
+  if (defer) {
+    parent_h = evaluate(sym, &helpful);
+    std::sort(helpful.begin(), helpful.end());
+  }
   for (ActionId a : applicable) {
     if (!usable_[static_cast<std::size_t>(a)]) continue;
-    symbolic::State succ = task_.successor(nodes_[static_cast<std::size_t>(node_id)].sym, a);
+    symbolic::State succ = task_.successor(sym, a);
     if (closed_.count(succ)) continue;
+    if (defer && parent_h != symbolic::kInfinity && !std::binary_search(helpful.begin(), helpful.end(), a) &&
+        !movesBlocker(a) && !approachesBlocker(a)) {
+      ++stats_.deferred;
+      frontier_.push_back({parent_h + 1, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
+                           settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0, kDeferred});
+      continue;
+    }
     const double h = evaluate(succ);
     if (h == symbolic::kInfinity) continue;
     ++stats_.generated;
@@ -633,9 +663,18 @@ SearchOutcome Search::run() {
     std::vector<GeometricState> geo = tryAction(c.node, c.action, &failure);
     if (geo.empty() && settings_.back_propagation) backPropagate(c.node, c.action, failure, geo);
     if (settings_.trace) {
-      std::fprintf(stderr, "  node %d depth %d h %.1f p %.1f %s -> %s%s%s\n", c.node, c.depth, c.h, best_p,
+      std::string where;  // where an ungrasp put its object down
+      const ActionMeaning& m = meanings_[static_cast<std::size_t>(c.action)];
+      if (!geo.empty() && m.kind == ActionMeaning::Kind::kDecompose) {
+        if (auto o = geo.front().poses.find(m.object); o != geo.front().poses.end()) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, " at (%.2f, %.2f, %.2f)", o->second.x, o->second.y, o->second.yaw);
+          where = buf;
+        }
+      }
+      std::fprintf(stderr, "  node %d depth %d h %.1f p %.1f %s -> %s%s%s%s\n", c.node, c.depth, c.h, best_p,
                    task_.actions()[static_cast<std::size_t>(c.action)].toString().c_str(), geo.empty() ? "FAIL " : "ok",
-                   failure.message.c_str(), blockerList(failure).c_str());
+                   where.c_str(), geo.empty() ? failure.message.c_str() : "", blockerList(failure).c_str());
     }
     if (geo.empty()) {
       any_geometric_failure = true;

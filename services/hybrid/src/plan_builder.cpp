@@ -140,6 +140,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
                   {"dangling_goals", outcome.stats.dangling_goals},
                   {"repaired_approaches", outcome.stats.repaired_approaches},
                   {"corridor_searches", outcome.stats.corridor_searches},
+                  {"deferred_successors", outcome.stats.deferred},
                   {"roadmap_nodes", outcome.stats.roadmap_nodes},
                   {"planning_seconds", outcome.stats.seconds},
                   {"actions", outcome.steps.size()},

@@ -41,6 +41,7 @@ struct ValidatorStats {
   std::uint64_t motion_queries = 0;
   std::uint64_t collision_checks = 0;
   std::uint64_t corridor_searches = 0;  // minimum-removal lattice searches (Roadmap::addRemovalCorridor)
+  std::uint64_t densified_nodes = 0;    // roadmap nodes added around robots whose put-down places were out of reach
 };
 
 class ActionValidator {
@@ -95,6 +96,10 @@ class ActionValidator {
   bool least_commitment_ = true;
   const std::vector<Corridor>* soft_corridors_ = nullptr;
   bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
+  bool densified_release_ = false;  // the retry of a put-down after densifyAround
+  // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if
+  // the neighbourhood was dense already.
+  bool densifyAround(roadmap::Roadmap& map, const geometry::Pose2& q);
 };
 
 }  // namespace asymov::hybrid

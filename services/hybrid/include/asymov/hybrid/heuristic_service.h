@@ -17,9 +17,11 @@ class HeuristicService {
  public:
   virtual ~HeuristicService() = default;
   // h_FF(s) with one cost per action (`costs`, the dynamic heuristic's penalised costs); fills
-  // `fact_costs` with the relaxed cost of each of `facts` in s (kInfinity: unreachable).
+  // `fact_costs` with the relaxed cost of each of `facts` in s (kInfinity: unreachable) and, when
+  // asked, `helpful` with FF's helpful actions in s (applicable, adding a first-layer subgoal).
   virtual double evaluate(const symbolic::State& s, std::span<const double> costs,
-                          std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs) = 0;
+                          std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs,
+                          std::vector<symbolic::ActionId>* helpful = nullptr) = 0;
   // "in process", "task worker task-12 (2 fallbacks)" — for statistics and logs.
   virtual std::string describe() const = 0;
 };

@@ -30,6 +30,10 @@ struct SearchSettings {
   bool blocker_hint = true;          // beyond the paper: prefer moving what blocked a failed motion
   bool distance_tiebreak = true;     // beyond the paper: break ties by the motion's distance estimate
   bool blocker_subgoals = true;      // beyond the paper: moving an object that blocked a motion is a subgoal
+  // FF's helpful actions (beyond the paper): where a state has many successors, only those through
+  // helpful actions (and moves of blockers) are evaluated at once; the others wait in the frontier,
+  // evaluated when picked.
+  bool helpful_actions = true;
   int max_geometric_states = 12;     // per hybrid state
   int backprop_depth = 12;           // how many earlier actions may be re-instantiated
   int backprop_budget = 60;          // validations per back-propagation
@@ -55,6 +59,7 @@ struct SearchStats {
   std::uint64_t dangling_goals = 0;       // goal plans rejected: an approach with no grasp after it, unrepairable
   std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired (stand-off)
   std::uint64_t corridor_searches = 0;    // minimum-removal lattice searches of blocked motions
+  std::uint64_t deferred = 0;             // successors not evaluated when generated (not helpful)
   std::size_t roadmap_nodes = 0;
   double seconds = 0;
   double best_h = 0;
