@@ -449,6 +449,10 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
       if (corridors_.size() > kMaxCorridors) corridors_.erase(corridors_.begin());
     }
     for (const auto& b : failure.blockers) {
+      // Goal objects are left to the goal: one delivered next to another box's place would
+      // otherwise be taken away again (B6 4x12x4 seed 1: unsolved in 60 s with, 1 s without; only
+      // for those already at their goal: 15 s).
+      if (goal_objects_.count(b)) continue;
       auto facts = on_facts_.find(b);  // objects only
       if (facts == on_facts_.end()) continue;
       for (auto f : facts->second) {

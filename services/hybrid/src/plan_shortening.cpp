@@ -1,6 +1,8 @@
 // Plan shortening by removal of action windows, re-validated symbolically and geometrically.
 #include "asymov/hybrid/plan_shortening.h"
 
+#include <algorithm>
+
 namespace asymov::hybrid {
 
 namespace {
@@ -26,7 +28,8 @@ std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionVal
                                                     const GeometricState& initial,
                                                     const std::vector<symbolic::ActionId>& actions,
                                                     const std::vector<std::optional<geometry::Pose2>>& targets,
-                                                    const Deadline& deadline, const std::vector<bool>* stand_off) {
+                                                    const Deadline& deadline, const std::vector<bool>* stand_off,
+                                                    bool require_justified) {
   const auto& task = model.task();
   // Symbolic check first: cheap, and prunes most candidates.
   symbolic::State s = task.initialState();
@@ -47,7 +50,7 @@ std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionVal
     gs = std::move(next.front());
     steps.push_back({actions[i], gs});
   }
-  if (!unjustifiedApproaches(steps, validator.meanings()).empty()) return std::nullopt;
+  if (require_justified && !unjustifiedApproaches(steps, validator.meanings()).empty()) return std::nullopt;
   return steps;
 }
 
@@ -86,16 +89,14 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   auto targets = motionTargets(steps, meanings);
   std::vector<bool> stand_off(steps.size(), false);
   std::vector<bool> last(steps.size(), false);  // the robot's last geometric action
+  std::vector<std::optional<geometry::Pose2>> stand_off_pose(steps.size());
   for (std::size_t i : bad) {
     const ActionMeaning& m = meanings[static_cast<std::size_t>(steps[i].action)];
     const auto& after = steps[i].after;
     const std::string& object = after.pending_grasp.at(m.body);
     auto object_pose = after.poses.find(object);
-    if (object_pose == after.poses.end()) return std::nullopt;
-    auto q = validator.standOff(m.body, after.poses.at(m.body), object, object_pose->second);
-    if (!q) return std::nullopt;
-    targets[i] = *q;
-    stand_off[i] = true;
+    if (object_pose != after.poses.end())
+      stand_off_pose[i] = validator.standOff(m.body, after.poses.at(m.body), object, object_pose->second);
     last[i] = true;
     for (std::size_t j = i + 1; j < steps.size() && last[i]; ++j) {
       const ActionMeaning& n = meanings[static_cast<std::size_t>(steps[j].action)];
@@ -103,19 +104,51 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
         last[i] = false;
     }
   }
-  if (auto repaired = replayPlan(model, validator, initial, actions, targets, deadline, &stand_off)) return repaired;
-  // Stand-off poses got in the way: drop the approaches nothing follows, stand the others off.
-  std::vector<symbolic::ActionId> kept_actions;
-  std::vector<std::optional<geometry::Pose2>> kept_targets;
-  std::vector<bool> kept_stand_off;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    if (last[i]) continue;
-    kept_actions.push_back(actions[i]);
-    kept_targets.push_back(targets[i]);
-    kept_stand_off.push_back(stand_off[i]);
+  // One attempt: the approaches of `stand` end at their stand-off pose, those of `drop` are left out.
+  auto attempt = [&](const std::vector<bool>& stand, const std::vector<bool>& drop, bool require_justified) {
+    std::vector<symbolic::ActionId> kept_actions;
+    std::vector<std::optional<geometry::Pose2>> kept_targets;
+    std::vector<bool> kept_stand_off;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (drop[i]) continue;
+      kept_actions.push_back(actions[i]);
+      kept_targets.push_back(stand[i] ? stand_off_pose[i] : targets[i]);
+      kept_stand_off.push_back(stand[i]);
+    }
+    return replayPlan(model, validator, initial, kept_actions, kept_targets, deadline, &kept_stand_off,
+                      require_justified);
+  };
+  const std::vector<bool> none(steps.size(), false);
+  const bool every_stand_off = std::all_of(bad.begin(), bad.end(), [&](std::size_t i) { return stand_off_pose[i].has_value(); });
+  if (every_stand_off) {
+    for (std::size_t i : bad) stand_off[i] = true;
+    if (auto repaired = attempt(stand_off, none, true)) return repaired;
+    // Stand-off poses got in the way: drop the approaches nothing follows, stand the others off.
+    if (std::any_of(last.begin(), last.end(), [](bool b) { return b; })) {
+      std::vector<bool> others = stand_off;
+      for (std::size_t i = 0; i < steps.size(); ++i) others[i] = others[i] && !last[i];
+      if (auto repaired = attempt(others, last, true)) return repaired;
+    }
   }
-  if (kept_actions.size() == actions.size()) return std::nullopt;
-  return replayPlan(model, validator, initial, kept_actions, kept_targets, deadline, &kept_stand_off);
+  // One approach at a time, keeping each repair that still replays: a stand-off that blocks another
+  // robot's later motion spoils only its own repair (B6 with eight robots).
+  std::vector<bool> stand(steps.size(), false), drop(steps.size(), false);
+  for (std::size_t i : bad) {
+    if (deadline.expired()) return std::nullopt;
+    bool fixed = false;
+    if (stand_off_pose[i]) {
+      stand[i] = true;
+      fixed = attempt(stand, drop, false).has_value();
+      if (!fixed) stand[i] = false;
+    }
+    if (!fixed && last[i]) {
+      drop[i] = true;
+      fixed = attempt(stand, drop, false).has_value();
+      if (!fixed) drop[i] = false;
+    }
+    if (!fixed) return std::nullopt;
+  }
+  return attempt(stand, drop, true);
 }
 
 int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window) {

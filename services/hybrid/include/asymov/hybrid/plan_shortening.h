@@ -17,13 +17,15 @@ int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadl
 // Replays `actions` from `initial` (each motion to its end configuration in `targets` when set, else
 // the validator's lazy choice). The new steps when every action validates, the goal holds and every
 // approach that slides forks under an object is followed by the grasp of that object
-// (approachesJustified). `stand_off`: motions that may not slide under the object they approach.
+// (approachesJustified; skipped when !require_justified). `stand_off`: motions that may not slide
+// under the object they approach.
 std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionValidator& validator,
                                                     const GeometricState& initial,
                                                     const std::vector<symbolic::ActionId>& actions,
                                                     const std::vector<std::optional<geometry::Pose2>>& targets,
                                                     const Deadline& deadline,
-                                                    const std::vector<bool>* stand_off = nullptr);
+                                                    const std::vector<bool>* stand_off = nullptr,
+                                                    bool require_justified = true);
 
 // Indices of the motions that end with the robot's forks under an object (pending_grasp) and are not
 // followed by that robot's grasp — approaches the plan validator would reject.
@@ -32,8 +34,9 @@ std::vector<std::size_t> unjustifiedApproaches(const std::vector<SolutionStep>& 
 
 // Repairs the unjustified approaches of a goal plan: each ends at a stand-off pose instead (forks
 // out, ActionValidator::standOff), or, when that does not replay, the approaches that are their
-// robot's last geometric action are dropped. The other motions keep their end configurations and
-// everything is re-validated. Returns `steps` unchanged when nothing needs repair; nullopt when no
+// robot's last geometric action are dropped; when neither replays for all at once, they are repaired
+// one at a time (a stand-off that gets in the way of another robot's later motion spoils only its
+// own repair). The other motions keep their end configurations and everything is re-validated. Returns `steps` unchanged when nothing needs repair; nullopt when no
 // repair replays (the search then goes on).
 std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, ActionValidator& validator,
                                                           const std::vector<ActionMeaning>& meanings,
