@@ -82,43 +82,48 @@ TEST(BenchmarkProblems, B7OctoMapSolvedAndValidAgainstThePrimitives) {
   EXPECT_TRUE(report.valid) << report.toString();
 }
 
+// A generated B6 warehouse (seed 1) in a scratch folder, removed with the object.
+struct Warehouse {
+  Warehouse(int robots, int boxes, int rooms)
+      : dir(std::filesystem::temp_directory_path() /
+            ("asymov-b6-" + std::to_string(robots) + "-" + std::to_string(boxes) + "-" + std::to_string(rooms) + "-test")) {
+    coordinator::WarehouseSpec spec;
+    spec.robots = robots;
+    spec.boxes = boxes;
+    spec.rooms = rooms;
+    spec.seed = 1;
+    ok = coordinator::writeWarehouse(spec, dir.string()).isOk();
+  }
+  ~Warehouse() { std::filesystem::remove_all(dir); }
+  testing::Solved solve(SearchSettings settings = {}) const {
+    return testing::solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(),
+                          (dir / "problem.pddl").string(), settings, 1, 60);
+  }
+  std::filesystem::path dir;
+  bool ok = false;
+};
+
 TEST(BenchmarkProblems, B6WarehouseTwoRobotsFourBoxesTwoRooms) {
-  const auto dir = std::filesystem::temp_directory_path() / "asymov-b6-2-4-2-test";
-  coordinator::WarehouseSpec spec;
-  spec.robots = 2;
-  spec.boxes = 4;
-  spec.rooms = 2;
-  spec.seed = 1;
-  ASSERT_TRUE(coordinator::writeWarehouse(spec, dir.string()).isOk());
-  const auto s = solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(), (dir / "problem.pddl").string(),
-                       {}, 1, 60);
-  expectSolved(s, 4 * 3, 60);  // each box: at least goto, grasp, (goto carrying,) ungrasp
-  std::filesystem::remove_all(dir);
+  const Warehouse w(2, 4, 2);
+  ASSERT_TRUE(w.ok);
+  expectSolved(w.solve(), 4 * 3, 60);  // each box: at least goto, grasp, (goto carrying,) ungrasp
 }
 
 TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) {
   // Four rooms, eight boxes: states have more successors than kHelpfulBranching, so those not
   // through FF's helpful actions wait in the frontier; the plan is the same kind either way, the
   // ablation evaluates every successor at once.
-  const auto dir = std::filesystem::temp_directory_path() / "asymov-b6-2-8-4-test";
-  coordinator::WarehouseSpec spec;
-  spec.robots = 2;
-  spec.boxes = 8;
-  spec.rooms = 4;
-  spec.seed = 1;
-  ASSERT_TRUE(coordinator::writeWarehouse(spec, dir.string()).isOk());
-  const auto scene = (dir / "scene.yaml").string(), domain = (dir / "domain.pddl").string(),
-             problem = (dir / "problem.pddl").string();
-  const auto with = solve(scene, domain, problem, {}, 1, 60);
+  const Warehouse w(2, 8, 4);
+  ASSERT_TRUE(w.ok);
+  const auto with = w.solve();
   expectSolved(with, 8 * 3, 120);
   EXPECT_GT(with.outcome.stats.deferred, 0u);
   SearchSettings off;
   off.helpful_actions = false;
-  const auto without = solve(scene, domain, problem, off, 1, 60);
+  const auto without = w.solve(off);
   expectSolved(without, 8 * 3, 120);
   EXPECT_EQ(without.outcome.stats.deferred, 0u);
   EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
