@@ -87,7 +87,6 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   std::vector<symbolic::ActionId> actions;
   for (const auto& step : steps) actions.push_back(step.action);
   auto targets = motionTargets(steps, meanings);
-  std::vector<bool> stand_off(steps.size(), false);
   std::vector<bool> last(steps.size(), false);  // the robot's last geometric action
   std::vector<std::optional<geometry::Pose2>> stand_off_pose(steps.size());
   for (std::size_t i : bad) {
@@ -121,6 +120,7 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   const std::vector<bool> none(steps.size(), false);
   const bool every_stand_off = std::all_of(bad.begin(), bad.end(), [&](std::size_t i) { return stand_off_pose[i].has_value(); });
   if (every_stand_off) {
+    std::vector<bool> stand_off(steps.size(), false);
     for (std::size_t i : bad) stand_off[i] = true;
     if (auto repaired = attempt(stand_off, none, true)) return repaired;
     // Stand-off poses got in the way: drop the approaches nothing follows, stand the others off.
@@ -133,22 +133,26 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   // One approach at a time, keeping each repair that still replays: a stand-off that blocks another
   // robot's later motion spoils only its own repair (B6 with eight robots).
   std::vector<bool> stand(steps.size(), false), drop(steps.size(), false);
+  std::optional<std::vector<SolutionStep>> replayed;  // the replay with every repair kept so far
   for (std::size_t i : bad) {
     if (deadline.expired()) return std::nullopt;
-    bool fixed = false;
+    std::optional<std::vector<SolutionStep>> fixed;
     if (stand_off_pose[i]) {
       stand[i] = true;
-      fixed = attempt(stand, drop, false).has_value();
+      fixed = attempt(stand, drop, false);
       if (!fixed) stand[i] = false;
     }
     if (!fixed && last[i]) {
       drop[i] = true;
-      fixed = attempt(stand, drop, false).has_value();
+      fixed = attempt(stand, drop, false);
       if (!fixed) drop[i] = false;
     }
     if (!fixed) return std::nullopt;
+    replayed = std::move(fixed);
   }
-  return attempt(stand, drop, true);
+  // The last replay holds every repair: accepted when no approach is left unjustified.
+  if (!replayed || !unjustifiedApproaches(*replayed, meanings).empty()) return std::nullopt;
+  return replayed;
 }
 
 int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window) {
