@@ -1,4 +1,4 @@
-// The TAMP benchmark suite solved end to end for one fixed seed (issue 6; B2 seed 8 and B3 seed 1 are
+// The TAMP benchmark suite solved end to end for one fixed seed (issue 6; B2 seed 8 and B3 seed 2 are
 // solved in 1-5 s; about 7 in 10 B2 seeds and 9 in 10 B3 seeds are solved within 20 s): B2 (wall of movable
 // crates), B3 (sorting with distractors, two robots), B4 (non-monotonic bays),
 // B7 (B1 with the environment as an OctoMap, the plan also valid against the exact primitives) and a
@@ -45,11 +45,11 @@ TEST(BenchmarkProblems, B2WallOfCratesOpenedAndPayloadsThrough) {
 TEST(BenchmarkProblems, B3SortingWithDistractorsSolvedAndValid) {
   // Three blue boxes into zone E, three green into zone W (packed: three boxes fill a zone only side
   // by side), red distractors anywhere; the validator checks every footprint against its zone.
-  // Seed 1 (seeds 1 and 3-8 pass here). Known defect: with seed 2 the raw search outcome (before
-  // shortening) has f1 driving through f2 in its 33rd action, which the independent validator
-  // rejects; `asymov plan` (which shortens first) emits a valid plan for that seed.
+  // Seed 2, a regression: its raw search outcome had f1's body edge exactly on f2's (x = 2.45) in
+  // action 32 -- free for the planner's check, a contact for the independent validator; the
+  // planner's bodies now carry a 1 mm contact padding (CollisionWorld::kContactPadding).
   const auto s = solve(source("problems/b3/scene.yaml"), source("problems/b3/domain.pddl"),
-                       source("problems/b3/problem.pddl"), {}, 1, 90);
+                       source("problems/b3/problem.pddl"), {}, 2, 90);
   expectSolved(s, 6 * 3, 160);
   int delivered = 0;
   for (const auto& a : s.plan.actions) {

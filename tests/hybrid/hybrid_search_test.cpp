@@ -2,6 +2,7 @@
 // validator (symbolic validity, sampled trajectories, grasps, goals).
 #include <algorithm>
 
+#include "asymov/hybrid/action_validator.h"
 #include "test_support.h"
 
 namespace asymov::hybrid::testing {
@@ -91,6 +92,44 @@ TEST(HybridSearch, B1NeedsBackPropagation) {
                   {}, 1, 25);
   ASSERT_TRUE(on.outcome.status.isOk()) << on.outcome.status.toString();
   EXPECT_GT(on.outcome.stats.backprop_successes, 0u);
+}
+
+}  // namespace
+}  // namespace asymov::hybrid::testing
+
+namespace asymov::hybrid::testing {
+namespace {
+
+// The relay of B1: F2 takes FB from under the beam and puts it down where the lazy choice puts it --
+// where it stands, still under the beam, where F1 (too tall) has no grasp configuration. When F1's
+// approach then finds none, back-propagation re-instantiates F2's put-down only where F1 can grasp.
+TEST(HybridSearch, RelayPutDownIsReinstantiatedWhereTheNextRobotCanGrasp) {
+  Diagnostics d;
+  const std::string scene_file = source("problems/b1/scene.yaml"), problem = source("problems/b1/problem.pddl");
+  auto scene = geometry::loadScene(scene_file, d);
+  ASSERT_TRUE(scene.isOk()) << d.toString();
+  auto task = symbolic::loadTask(source("problems/b1/domain.pddl"), problem, d);
+  ASSERT_TRUE(task.isOk()) << d.toString();
+  auto world = geometry::CollisionWorld::create(*scene);
+  ASSERT_TRUE(world.isOk());
+  auto binding = DomainBinding::create(**task, *scene, **world, problem, d);
+  ASSERT_TRUE(binding.isOk()) << d.toString();
+  WorldModel model(*scene, *world, *task, *binding, {});
+  const auto meanings = classifyActions(**task, **binding);
+  ActionValidator validator(model, meanings);
+  const geometry::Pose2 under_beam{3.0, 8.5, 0.0}, open_floor{3.0, 5.0, 0.0};
+  EXPECT_FALSE(validator.graspableAt("f1", "fb", under_beam));  // F1's body (2.2 m) hits the beam (z 1.8)
+  EXPECT_TRUE(validator.graspableAt("f2", "fb", under_beam));
+  EXPECT_TRUE(validator.graspableAt("f1", "fb", open_floor));
+  EXPECT_FALSE(validator.graspableAt("f1", "bb", open_floor));  // no such grasp
+
+  // Seed 14 puts FB back under the beam first (with the contact padding it found no other way
+  // before: "geometric validation failed in every explored state").
+  auto s = solve(scene_file, source("problems/b1/domain.pddl"), problem, {}, 14, 30);
+  ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
+  EXPECT_TRUE(s.report.valid) << s.report.toString();
+  EXPECT_GT(s.outcome.stats.relay_backprops, 0u);
+  EXPECT_NE(s.plan.ipc_plan.find("(grasp f1 fb"), std::string::npos);
 }
 
 }  // namespace

@@ -18,6 +18,27 @@ namespace {
 
 std::atomic<std::uint64_t> next_world_uid{1};
 
+bool paddable(const Shape& shape) {
+  return shape.kind == Shape::Kind::kBox || shape.kind == Shape::Kind::kCylinder || shape.kind == Shape::Kind::kSphere;
+}
+
+// The shape grown by CollisionWorld::kContactPadding in x and y (see there).
+Shape padded(Shape shape) {
+  switch (shape.kind) {
+    case Shape::Kind::kBox:
+      shape.size_x += 2 * CollisionWorld::kContactPadding;
+      shape.size_y += 2 * CollisionWorld::kContactPadding;
+      break;
+    case Shape::Kind::kCylinder:
+    case Shape::Kind::kSphere:
+      shape.size_x += CollisionWorld::kContactPadding;
+      break;
+    default:
+      break;  // meshes and OctoMaps as they are
+  }
+  return shape;
+}
+
 bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
 struct CollideData {
@@ -193,7 +214,7 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
                                               : base_geometry[static_cast<std::size_t>(info.object)][k - robot_shapes.size()];
         sg.robot = k < robot_shapes.size() ? info.robot : kNoBody;
       } else {
-        auto geometry = makeFclGeometry(shape);
+        auto geometry = makeFclGeometry(info.kind == BodyKind::kObstacle ? shape : padded(shape));
         if (!geometry.isOk()) return invalidArgument("body '" + info.name + "': " + geometry.status().message());
         sg.geometry = *geometry;
         sg.robot = info.kind == BodyKind::kRobot ? static_cast<BodyId>(i) : kNoBody;
@@ -209,6 +230,9 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
       sg.cy = centre.y();
       sg.hx = c * lx + s * ly;
       sg.hy = s * lx + c * ly;
+      const double pad = info.kind != BodyKind::kObstacle && paddable(shape) ? kContactPadding : 0.0;
+      sg.bx = c * (lx - pad) + s * (ly - pad);
+      sg.by = s * (lx - pad) + c * (ly - pad);
       sg.zmin = centre.z() - aabb.depth() / 2;
       sg.zmax = centre.z() + aabb.depth() / 2;
       body.radius = std::max(body.radius, std::hypot(std::fabs(sg.cx) + sg.hx, std::fabs(sg.cy) + sg.hy));
@@ -251,10 +275,12 @@ FclCollisionWorld::Scratch& FclCollisionWorld::scratch() const {
   return *cache.back();
 }
 
-FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose) {
+FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose,
+                                                        bool padded) {
   const double x = pose.x + c * s.cx - sn * s.cy, y = pose.y + sn * s.cx + c * s.cy;
   const double ac = std::fabs(c), as = std::fabs(sn);
-  const double hx = ac * s.hx + as * s.hy, hy = as * s.hx + ac * s.hy;
+  const double sx = padded ? s.hx : s.bx, sy = padded ? s.hy : s.by;
+  const double hx = ac * sx + as * sy, hy = as * sx + ac * sy;
   return {x - hx, x + hx, y - hy, y + hy, s.zmin, s.zmax};
 }
 
@@ -262,7 +288,8 @@ bool FclCollisionWorld::insideBounds(BodyId body, const Pose2& pose) const {
   if (!validId(body) || !finite(pose)) return false;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   for (const auto& sg : geometries_[static_cast<std::size_t>(body)].shapes) {
-    const WorldBox b = worldBox(sg, c, s, pose);
+    // The shape itself must be inside (its contact padding may stick out: the bounds are no body).
+    const WorldBox b = worldBox(sg, c, s, pose, /*padded=*/false);
     if (b.xmin < bounds_.xmin || b.xmax > bounds_.xmax || b.ymin < bounds_.ymin || b.ymax > bounds_.ymax) return false;
   }
   return true;

@@ -29,6 +29,7 @@ class FclCollisionWorld final : public CollisionWorld {
     fcl::Transform3d local;     // shape frame in the body frame
     double cx = 0, cy = 0;      // body-frame xy AABB centre
     double hx = 0, hy = 0;      // body-frame xy AABB half extents
+    double bx = 0, by = 0;      // the same without the contact padding (the bounds test)
     double zmin = 0, zmax = 0;  // z range
     BodyId robot = kNoBody;     // the robot this shape belongs to (robots, robot part of composed)
     std::vector<BodyId> may_overlap;  // objects this shape may overlap under allow_grasp_overlap
@@ -45,7 +46,7 @@ class FclCollisionWorld final : public CollisionWorld {
 
   FclCollisionWorld() = default;
   Scratch& scratch() const;
-  static WorldBox worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose);
+  static WorldBox worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose, bool padded = true);
   bool staticQuery(BodyId body, const Pose2& pose, std::vector<std::string>* names) const;
 
   std::vector<BodyGeometry> geometries_;

@@ -53,7 +53,21 @@ TEST(CollisionWorld, BoxBoxTouchingCollidesSeparatedByOneCentimetreDoesNot) {
   const BodyId a = world->objectBody("a"), b = world->objectBody("b");
   EXPECT_TRUE(world->collide(a, {1, 1, 0}, b, {2.0, 1, 0}));
   EXPECT_FALSE(world->collide(a, {1, 1, 0}, b, {2.01, 1, 0}));
-  EXPECT_NEAR(world->bodyDistance(a, {1, 1, 0}, b, {2.01, 1, 0}), 0.01, 1e-6);
+  // Distances are those of the shapes grown by the contact padding (1 mm each).
+  EXPECT_NEAR(world->bodyDistance(a, {1, 1, 0}, b, {2.01, 1, 0}), 0.01 - 2 * CollisionWorld::kContactPadding, 1e-6);
+}
+
+TEST(CollisionWorld, GapsNarrowerThanTheContactPaddingCountAsContact) {
+  // Regression: an exact touch (f1's body edge at x = 2.45 where f2's began, B3 seed 2) was free for
+  // the planner's check and a collision for the independent validator; now no pose closer than the
+  // padding is accepted, so rounding cannot decide.
+  auto world = make(unitBoxes());
+  const BodyId a = world->objectBody("a"), b = world->objectBody("b"), cube = world->robotBody("cube");
+  EXPECT_TRUE(world->collide(a, {1, 1, 0}, b, {2.0 + 1e-12, 1, 0}));
+  EXPECT_TRUE(world->collide(a, {1, 1, 0}, b, {2.0015, 1, 0}));  // 1.5 mm < 2 x 1 mm
+  EXPECT_FALSE(world->collide(a, {1, 1, 0}, b, {2.0025, 1, 0}));
+  EXPECT_FALSE(world->isStaticValid(cube, {3.9995, 5.0, 0}));  // 0.5 mm from the block
+  EXPECT_TRUE(world->isStaticValid(cube, {3.998, 5.0, 0}));
 }
 
 TEST(CollisionWorld, RotatedBoxUsesItsDiagonal) {
@@ -207,7 +221,7 @@ TEST(CollisionWorld, StaticClearance) {
   auto world = make(corridor());
   const BodyId robot = world->robotBody("r");
   // Robot body half width 0.3 at y = 1.5: 0.6 to the south wall's face at y = 0.6.
-  EXPECT_NEAR(world->staticClearance(robot, {3, 1.5, 0}), 0.6, 1e-4);
+  EXPECT_NEAR(world->staticClearance(robot, {3, 1.5, 0}), 0.6 - CollisionWorld::kContactPadding, 1e-4);
   EXPECT_DOUBLE_EQ(world->staticClearance(robot, {3, 0.8, 0}), 0.0);
 }
 

@@ -94,7 +94,7 @@ TEST_F(MeshUrdfTest, MeshObstaclesCollideLikeTheCube) {
     EXPECT_FALSE(world->isStaticValid(r, {4.03, 5, 0})) << file;
     EXPECT_FALSE(world->isStaticValid(r, {5.2, 5.9, 0})) << file;
     EXPECT_TRUE(world->isStaticValid(r, {5.0, 6.02, 0})) << file;
-    EXPECT_NEAR(world->staticClearance(r, {3.0, 5, 0}), 1.0, 1e-3) << file;
+    EXPECT_NEAR(world->staticClearance(r, {3.0, 5, 0}), 1.0 - CollisionWorld::kContactPadding, 1e-3) << file;
   }
 }
 

@@ -135,6 +135,15 @@ std::optional<Pose2> ActionValidator::standOff(const std::string& robot, const P
   return std::nullopt;
 }
 
+bool ActionValidator::graspableAt(const std::string& robot, const std::string& object, const Pose2& pose) const {
+  const geometry::GraspModel* grasp = model_.scene().grasp(robot, object);
+  const SymbolicBody* r = model_.binding().body(robot);
+  if (grasp == nullptr || r == nullptr) return false;
+  const Pose2 inv = grasp->object_in_robot.inverse();
+  if (model_.world().isStaticValid(r->body, pose.compose(inv))) return true;
+  return grasp->both_ends && model_.world().isStaticValid(r->body, flipped(pose).compose(inv));
+}
+
 bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
   const auto& world = model_.world();
   for (auto obstacle : model_.presentObstacles(child)) {
@@ -239,6 +248,9 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         const Pose2 placed = gs.heldObjectPose(m.body, q, grasp);
         if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
         if (!model_.validPlacement(target.object, placed)) return false;
+        if (graspable_by_ != nullptr && graspable_by_->object == target.object &&
+            !graspableAt(graspable_by_->robot, target.object, placed))
+          return false;
         if (!clearOfCorridor(object_body, placed)) return false;
         if (soft && !clearOfSoftCorridors(object_body, placed)) return false;
         for (const auto& other : others) {
@@ -275,7 +287,10 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
             const double yaw = geometry::normalizeAngle(std::numbers::pi / 2 * quarter);
             for (int k = 1; k <= 40; ++k) {
               const Pose2 placed{cx + dx * k * kStep, cy + dy * k * kStep, yaw};
-              if (!model_.footprintInside(target.object, placed, *region)) continue;
+              // The first step inside the region that is also a valid placement (a zone against a
+              // wall: the first one inside touches the wall).
+              if (!model_.footprintInside(target.object, placed, *region) || !model_.validPlacement(target.object, placed))
+                continue;
               map.addNode(placed.compose(inv));
               break;
             }
@@ -443,6 +458,9 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   if (!had_candidates && (all.empty() || forced_target != nullptr)) {
     failure->reason = ValidationFailure::Reason::kNoCandidates;
     failure->message = "no reachable element in the accessibility list of " + m.to;
+    if (target->kind == PositionKind::kGraspApproach && sb->kind == SymbolicBody::Kind::kRobot &&
+        gs.poses.count(target->object) && !graspableAt(m.body, target->object, gs.poses.at(target->object)))
+      failure->ungraspable = ValidationFailure::Ungraspable{m.body, target->object};
     if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = m.body;
     return out;
   }

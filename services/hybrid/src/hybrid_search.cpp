@@ -367,6 +367,14 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
     chain.push_back(nodes_[static_cast<std::size_t>(chain.back())].parent);
   }
   const Corridor* corridor = failure.corridor.poses.empty() ? nullptr : &failure.corridor;
+  // An object lying where the robot about to take it cannot grasp it: earlier put-downs of it are
+  // re-instantiated only where that robot can (the relay of B1: F2 must leave the flat box outside
+  // the beam's shadow for F1).
+  struct WishScope {
+    ActionValidator& v;
+    ~WishScope() { v.setPutDownsGraspableBy(nullptr); }
+  } wish_scope{validator_};
+  if (failure.ungraspable) validator_.setPutDownsGraspableBy(&*failure.ungraspable);
   int budget = settings_.backprop_budget;
   const std::size_t cap = static_cast<std::size_t>(settings_.max_geometric_states);
   for (std::size_t k = 1; k < chain.size() && budget > 0 && !deadline_.expired(); ++k) {
@@ -422,6 +430,7 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
         result.front().parent = index;
         out = std::move(result);
         ++stats_.backprop_successes;
+        if (failure.ungraspable) ++stats_.relay_backprops;
         return true;
       }
       nogoods_.insert(nogoodKey(node_id, action, failing.geo[static_cast<std::size_t>(index)]));

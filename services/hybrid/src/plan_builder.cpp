@@ -141,6 +141,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
                   {"repaired_approaches", outcome.stats.repaired_approaches},
                   {"corridor_searches", outcome.stats.corridor_searches},
                   {"deferred_successors", outcome.stats.deferred},
+                  {"relay_backprops", outcome.stats.relay_backprops},
                   {"roadmap_nodes", outcome.stats.roadmap_nodes},
                   {"planning_seconds", outcome.stats.seconds},
                   {"actions", outcome.steps.size()},

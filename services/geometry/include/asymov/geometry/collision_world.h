@@ -34,6 +34,14 @@ enum class BodyKind { kRobot, kObject, kObstacle, kComposed };
 // ALL query methods are const and thread safe (the backend keeps per-thread scratch objects).
 class CollisionWorld {
  public:
+  // Robots and objects (primitives; meshes as they are) are checked grown by this much in x and y,
+  // not in z (a carried object sits on its forks): the planner never accepts a pose where two bodies
+  // merely touch. Touching is contact (benchmarks/README.md), and at an exact touch two FCL queries
+  // that differ only in rounding -- the planner's and the independent validator's -- can disagree.
+  // Collisions, clearances and distances are those of the grown shapes; the bounds test is not.
+  // 1 mm is far below every clearance the scenes rely on (a grasp leaves 5 cm).
+  static constexpr double kContactPadding = 1e-3;
+
   virtual ~CollisionWorld() = default;
 
   // Builds the FCL backend. Fails (INVALID_ARGUMENT) on unusable geometry (unreadable files, grasps

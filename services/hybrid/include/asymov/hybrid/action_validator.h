@@ -34,6 +34,12 @@ struct ValidationFailure {
   std::vector<std::string> blockers;      // bodies whose removal would free the path
   std::vector<geometry::BodyId> blocking_obstacles;  // conditional obstacles in the way (a closed door)
   Corridor corridor;                      // the path that would be free without the blockers
+  // An approach of `robot` to `object` found no grasp configuration where the object lies (under a
+  // beam the robot is too tall for): back-propagation puts it down elsewhere, where the robot can.
+  struct Ungraspable {
+    std::string robot, object;
+  };
+  std::optional<Ungraspable> ungraspable;
   std::string message;
 };
 
@@ -75,6 +81,11 @@ class ActionValidator {
   void setCorridorsToKeepClear(const std::vector<Corridor>* corridors) { soft_corridors_ = corridors; }
   // Are all motion validations lazy (least commitment)? Off: the target is picked at random.
   void setLeastCommitment(bool on) { least_commitment_ = on; }
+  // While set, put-downs of `object` only go where `robot` has a statically valid grasp
+  // configuration of it (back-propagation of an approach that found none). Not owned; nullptr: off.
+  void setPutDownsGraspableBy(const ValidationFailure::Ungraspable* wish) { graspable_by_ = wish; }
+  // Has `robot` a statically valid grasp configuration (either end, where allowed) of `object` at `pose`?
+  bool graspableAt(const std::string& robot, const std::string& object, const geometry::Pose2& pose) const;
 
  private:
   std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
@@ -95,6 +106,7 @@ class ActionValidator {
   std::unordered_set<std::uint64_t> corridor_searches_;  // situations whose corridor was searched
   bool least_commitment_ = true;
   const std::vector<Corridor>* soft_corridors_ = nullptr;
+  const ValidationFailure::Ungraspable* graspable_by_ = nullptr;
   bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
   bool densified_release_ = false;  // the retry of a put-down after densifyAround
   // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if
