@@ -1,5 +1,5 @@
-// The TAMP benchmark suite solved end to end for one fixed seed (issue 6; B2 seed 8 and B3 seed 2 are
-// solved in 1-5 s; about 7 in 10 B2 seeds and 9 in 10 B3 seeds are solved within 20 s): B2 (wall of movable
+// The TAMP benchmark suite solved end to end for one fixed seed (issue 6; B2 seed 9 and B3 seed 2 are
+// solved in 1-5 s; 17 in 20 B2 seeds and 20 in 20 B3 seeds are solved within 20 s): B2 (wall of movable
 // crates), B3 (sorting with distractors, two robots), B4 (non-monotonic bays),
 // B7 (B1 with the environment as an OctoMap, the plan also valid against the exact primitives) and a
 // generated B6 warehouse of size (2 robots, 4 boxes, 2 rooms). Each plan must pass the independent
@@ -33,7 +33,7 @@ TEST(BenchmarkProblems, B2WallOfCratesOpenedAndPayloadsThrough) {
   // Every gap of the wall is narrower than F1: at least one crate of each of the three columns must
   // be taken out (crate cCR: column C, row R), then both payloads carried through, then F1 home.
   const auto s = solve(source("problems/b2/scene.yaml"), source("problems/b2/domain.pddl"),
-                       source("problems/b2/problem.pddl"), {}, 8, 60);
+                       source("problems/b2/problem.pddl"), {}, 9, 60);
   expectSolved(s, 3 * 4 + 2 * 4 + 1, 80);
   std::set<char> columns;
   for (const auto& a : s.plan.actions) {

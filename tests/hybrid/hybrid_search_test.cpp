@@ -104,19 +104,12 @@ namespace {
 // where it stands, still under the beam, where F1 (too tall) has no grasp configuration. When F1's
 // approach then finds none, back-propagation re-instantiates F2's put-down only where F1 can grasp.
 TEST(HybridSearch, RelayPutDownIsReinstantiatedWhereTheNextRobotCanGrasp) {
-  Diagnostics d;
   const std::string scene_file = source("problems/b1/scene.yaml"), problem = source("problems/b1/problem.pddl");
-  auto scene = geometry::loadScene(scene_file, d);
-  ASSERT_TRUE(scene.isOk()) << d.toString();
-  auto task = symbolic::loadTask(source("problems/b1/domain.pddl"), problem, d);
-  ASSERT_TRUE(task.isOk()) << d.toString();
-  auto world = geometry::CollisionWorld::create(*scene);
-  ASSERT_TRUE(world.isOk());
-  auto binding = DomainBinding::create(**task, *scene, **world, problem, d);
-  ASSERT_TRUE(binding.isOk()) << d.toString();
-  WorldModel model(*scene, *world, *task, *binding, {});
-  const auto meanings = classifyActions(**task, **binding);
-  ActionValidator validator(model, meanings);
+  auto loaded = loadModel(scene_file, source("problems/b1/domain.pddl"), problem);
+  ASSERT_NE(loaded, nullptr);
+  WorldModel* model = loaded->model.get();
+  const auto meanings = classifyActions(model->task(), model->binding());
+  ActionValidator validator(*model, meanings);
   const geometry::Pose2 under_beam{3.0, 8.5, 0.0}, open_floor{3.0, 5.0, 0.0};
   EXPECT_FALSE(validator.graspableAt("f1", "fb", under_beam));  // F1's body (2.2 m) hits the beam (z 1.8)
   EXPECT_TRUE(validator.graspableAt("f2", "fb", under_beam));
@@ -130,6 +123,43 @@ TEST(HybridSearch, RelayPutDownIsReinstantiatedWhereTheNextRobotCanGrasp) {
   EXPECT_TRUE(s.report.valid) << s.report.toString();
   EXPECT_GT(s.outcome.stats.relay_backprops, 0u);
   EXPECT_NE(s.plan.ipc_plan.find("(grasp f1 fb"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace asymov::hybrid::testing
+
+namespace asymov::hybrid::testing {
+namespace {
+
+// B3's drop zones (3 x 1.5 m against a wall) hold three 0.8 m boxes only side by side: the packed
+// placements put each box next to the region's corner or the boxes already there, so that taking
+// the first one three times fills the zone.
+TEST(HybridSearch, PackedPlacementsFillAZoneWithThreeBoxes) {
+  auto loaded = loadModel(source("problems/b3/scene.yaml"), source("problems/b3/domain.pddl"),
+                          source("problems/b3/problem.pddl"));
+  ASSERT_NE(loaded, nullptr);
+  WorldModel* model = loaded->model.get();
+  const auto meanings = classifyActions(model->task(), model->binding());
+  ActionValidator validator(*model, meanings);
+  const geometry::Region* zone = model->scene().region("zone-e");
+  ASSERT_NE(zone, nullptr);
+  const auto& world = model->world();
+  std::vector<geometry::PlacedBody> placed;
+  for (const std::string box : {"blue1", "blue2", "blue3"}) {
+    const geometry::BodyId body = world.objectBody(box);
+    const auto& places = validator.packedPlacements(box, body, *zone, placed);
+    ASSERT_FALSE(places.empty()) << box << " after " << placed.size() << " boxes";
+    for (const auto& p : places) {
+      EXPECT_TRUE(model->footprintInside(box, p, *zone)) << box;
+      for (const auto& other : placed) EXPECT_FALSE(world.collide(body, p, other.body, other.pose)) << box;
+    }
+    // The first is snug: within one grid step of the zone's sides or the boxes already there.
+    const geometry::Region b = model->footprintBounds(box, places.front());
+    const bool x_snug = b.xmin - zone->xmin < 0.06 || zone->xmax - b.xmax < 0.06;
+    EXPECT_TRUE(x_snug || !placed.empty()) << box;
+    placed.push_back({body, places.front()});
+  }
+  EXPECT_EQ(placed.size(), 3u);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 #include "asymov/hybrid/action_validator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -258,6 +257,16 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
         return true;
       };
+      // Packed placements (region put-downs), as roadmap nodes from either end of the object.
+      std::unordered_set<roadmap::NodeId> packed;
+      const Pose2 inv = grasp.inverse();
+      if (region != nullptr) {
+        for (const Pose2& p : packedPlacements(target.object, object_body, *region, others)) {
+          for (const Pose2& placed : {p, flipped(p)}) {
+            if (auto id = map.addNode(placed.compose(inv))) packed.insert(*id);
+          }
+        }
+      }
       auto collect = [&] {
         out.clear();
         // Lazy choice first: put the object down where the robot already is.
@@ -273,29 +282,8 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         soft = false;  // no place clear of every corridor: anywhere will do
         collect();
       }
+      if (soft) soft_preference_applied_ = true;
       if (region != nullptr && out.size() < 3) {
-        const Pose2 inv = grasp.inverse();
-        // Packing first (B3: three boxes fill a zone only side by side, and the first one put down
-        // in the middle blocks the others): the placements nearest each corner of the region, for
-        // the four axis-aligned yaws — what leaves the most room to the objects still to come.
-        constexpr double kStep = 0.05;  // m, inward from the corner
-        for (const auto& [cx, cy, dx, dy] : {std::array{region->xmin, region->ymin, 1.0, 1.0},
-                                             std::array{region->xmax, region->ymin, -1.0, 1.0},
-                                             std::array{region->xmin, region->ymax, 1.0, -1.0},
-                                             std::array{region->xmax, region->ymax, -1.0, -1.0}}) {
-          for (int quarter = 0; quarter < 4; ++quarter) {
-            const double yaw = geometry::normalizeAngle(std::numbers::pi / 2 * quarter);
-            for (int k = 1; k <= 40; ++k) {
-              const Pose2 placed{cx + dx * k * kStep, cy + dy * k * kStep, yaw};
-              // The first step inside the region that is also a valid placement (a zone against a
-              // wall: the first one inside touches the wall).
-              if (!model_.footprintInside(target.object, placed, *region) || !model_.validPlacement(target.object, placed))
-                continue;
-              map.addNode(placed.compose(inv));
-              break;
-            }
-          }
-        }
         for (int k = 0; k < model_.settings().region_samples; ++k) {
           const double yaw = std::numbers::pi / 2 * std::floor(unit(model_.rng()) * 4);
           Pose2 placed{region->xmin + unit(model_.rng()) * (region->xmax - region->xmin),
@@ -305,11 +293,79 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
         collect();
       }
+      if (region != nullptr && !relaxed_placement_ && !packed.empty()) {
+        // Soft preference: the packed places, when one is free (else any place in the region).
+        std::vector<roadmap::NodeId> snug;
+        for (auto id : out) {
+          if (packed.count(id)) snug.push_back(id);
+        }
+        if (!snug.empty() && snug.size() < out.size()) {
+          out = std::move(snug);
+          soft_preference_applied_ = true;
+        }
+      }
       break;
     }
     case PositionKind::kAfterGrasp:
     case PositionKind::kPlaced:
       break;  // not a motion target
+  }
+  return out;
+}
+
+const std::vector<Pose2>& ActionValidator::packedPlacements(const std::string& object, geometry::BodyId object_body,
+                                                            const geometry::Region& region,
+                                                            const std::vector<geometry::PlacedBody>& others) {
+  const auto& world = model_.world();
+  // Only bodies near the region can touch a placement inside it.
+  constexpr double kNear = 3.0;  // m beyond the region
+  std::vector<geometry::PlacedBody> near;
+  std::uint64_t key = std::hash<std::string>{}(object) * 0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(region.name);
+  for (const auto& o : others) {
+    if (o.pose.x < region.xmin - kNear || o.pose.x > region.xmax + kNear || o.pose.y < region.ymin - kNear ||
+        o.pose.y > region.ymax + kNear)
+      continue;
+    near.push_back(o);
+    for (long v : {static_cast<long>(o.body), std::lround(o.pose.x * 100), std::lround(o.pose.y * 100),
+                   std::lround(o.pose.yaw * 100)})
+      key = (key ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
+  }
+  if (packed_cache_.size() > 20000) packed_cache_.clear();  // bounded memory; entries are cheap to redo
+  auto [it, fresh] = packed_cache_.try_emplace(key);
+  if (!fresh) return it->second;
+  std::vector<Pose2>& out = it->second;
+  constexpr double kStep = 0.05;  // m
+  auto free = [&](const Pose2& p) {
+    for (const auto& o : near) {
+      if (world.collide(object_body, p, o.body, o.pose)) return false;
+    }
+    return model_.validPlacement(object, p);
+  };
+  for (const double yaw : {0.0, std::numbers::pi / 2}) {
+    const geometry::Region b = model_.footprintBounds(object, Pose2{0, 0, yaw});
+    const double x_lo = region.xmin - b.xmin, x_hi = region.xmax - b.xmax;
+    const double y_lo = region.ymin - b.ymin, y_hi = region.ymax - b.ymax;
+    if (x_lo > x_hi || y_lo > y_hi) continue;
+    const int nx = static_cast<int>(std::floor((x_hi - x_lo) / kStep)) + 1;
+    const int ny = static_cast<int>(std::floor((y_hi - y_lo) / kStep)) + 1;
+    for (const double sx : {1.0, -1.0}) {
+      for (const double sy : {1.0, -1.0}) {
+        for (const bool rows_along_x : {true, false}) {
+          const int outer = rows_along_x ? ny : nx, inner = rows_along_x ? nx : ny;
+          bool found = false;
+          for (int a = 0; a < outer && !found; ++a) {
+            for (int c = 0; c < inner && !found; ++c) {
+              const int i = rows_along_x ? c : a, j = rows_along_x ? a : c;
+              const Pose2 p{sx > 0 ? x_lo + i * kStep : x_hi - i * kStep, sy > 0 ? y_lo + j * kStep : y_hi - j * kStep,
+                            yaw};
+              if (!free(p)) continue;
+              found = true;
+              if (std::none_of(out.begin(), out.end(), [&](const Pose2& q) { return samePose(p, q); })) out.push_back(p);
+            }
+          }
+        }
+      }
+    }
   }
   return out;
 }
@@ -381,6 +437,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     for (double back : {1.0, 2.0}) map.addNode(current->second.compose(Pose2{-back, 0.0, 0.0}));
   }
   std::vector<roadmap::NodeId> candidates;
+  soft_preference_applied_ = false;
   if (forced_target != nullptr) {
     if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow)) candidates.push_back(*node);
   } else {
@@ -394,6 +451,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     candidates.erase(candidates.begin() + 1, candidates.end());
   }
   const bool had_candidates = !candidates.empty();
+  const bool narrowed = soft_preference_applied_;  // by corridors to keep clear or by packing
   const std::vector<roadmap::NodeId> valid_candidates = candidates;
   while (!candidates.empty() && static_cast<int>(out.size()) < max_results && !deadline.expired()) {
     roadmap::QueryStats qs;
@@ -425,12 +483,12 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     std::erase(candidates, reached);
   }
   if (!out.empty()) return out;
-  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && soft_corridors_ != nullptr &&
-      !soft_corridors_->empty()) {
-    // The preferred places (clear of the corridors) were not reached. The sparse roadmap may only
-    // lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
+  const bool corridors = soft_corridors_ != nullptr && !soft_corridors_->empty();
+  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && (corridors || narrowed)) {
+    // The preferred places (clear of the corridors, packed) were not reached. The sparse roadmap may
+    // only lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
     // there once and try again; then any place.
-    if (!densified_release_ && densifyAround(map, current->second)) {
+    if (corridors && !densified_release_ && densifyAround(map, current->second)) {
       densified_release_ = true;
       out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
                         allow_target_overlap);

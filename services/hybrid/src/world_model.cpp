@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -187,10 +189,12 @@ StatusOr<GeometricState> WorldModel::initialGeometricState() const {
   return gs;
 }
 
-bool WorldModel::footprintInside(const std::string& object, const geometry::Pose2& pose,
-                                 const geometry::Region& r) const {
+geometry::Region WorldModel::footprintBounds(const std::string& object, const geometry::Pose2& pose) const {
+  geometry::Region b{object, pose.x, pose.x, pose.y, pose.y};
   const auto* model = scene_.object(object);
-  if (model == nullptr) return false;
+  if (model == nullptr) return b;
+  b.xmin = b.ymin = std::numeric_limits<double>::infinity();
+  b.xmax = b.ymax = -std::numeric_limits<double>::infinity();
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   for (const auto& shape : model->shapes) {
     double hx = shape.size_x / 2, hy = shape.size_y / 2;
@@ -200,10 +204,19 @@ bool WorldModel::footprintInside(const std::string& object, const geometry::Pose
       const double lx = (k & 1 ? hx : -hx), ly = (k & 2 ? hy : -hy);
       const double bx = shape.offset.x + co * lx - so * ly, by = shape.offset.y + so * lx + co * ly;
       const double wx = pose.x + c * bx - s * by, wy = pose.y + s * bx + c * by;
-      if (!r.contains(wx, wy)) return false;
+      b.xmin = std::min(b.xmin, wx), b.xmax = std::max(b.xmax, wx);
+      b.ymin = std::min(b.ymin, wy), b.ymax = std::max(b.ymax, wy);
     }
   }
-  return true;
+  return b;
+}
+
+bool WorldModel::footprintInside(const std::string& object, const geometry::Pose2& pose,
+                                 const geometry::Region& r) const {
+  if (scene_.object(object) == nullptr) return false;
+  // Every corner inside the (axis-aligned) region <=> their bounds inside it.
+  const geometry::Region b = footprintBounds(object, pose);
+  return r.contains(b.xmin, b.ymin) && r.contains(b.xmax, b.ymax);
 }
 
 bool WorldModel::validPlacement(const std::string& object, const geometry::Pose2& pose) const {

@@ -8,8 +8,9 @@
 #pragma once
 
 #include <optional>
-#include <unordered_set>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "asymov/core/deadline.h"
@@ -84,6 +85,13 @@ class ActionValidator {
   // While set, put-downs of `object` only go where `robot` has a statically valid grasp
   // configuration of it (back-propagation of an approach that found none). Not owned; nullptr: off.
   void setPutDownsGraspableBy(const ValidationFailure::Ungraspable* wish) { graspable_by_ = wish; }
+  // Bottom-left packing of `object` into `region` around what stands there: from each corner, for
+  // the two axis-aligned yaws and both scan orders (rows along x, rows along y), the first free
+  // valid placement on a 5 cm grid. What leaves the most room to the objects still to come (B3:
+  // three boxes fill a zone only side by side). Memoised per object, region and nearby bodies.
+  const std::vector<geometry::Pose2>& packedPlacements(const std::string& object, geometry::BodyId object_body,
+                                                       const geometry::Region& region,
+                                                       const std::vector<geometry::PlacedBody>& others);
   // Has `robot` a statically valid grasp configuration (either end, where allowed) of `object` at `pose`?
   bool graspableAt(const std::string& robot, const std::string& object, const geometry::Pose2& pose) const;
 
@@ -107,6 +115,8 @@ class ActionValidator {
   bool least_commitment_ = true;
   const std::vector<Corridor>* soft_corridors_ = nullptr;
   const ValidationFailure::Ungraspable* graspable_by_ = nullptr;
+  std::unordered_map<std::uint64_t, std::vector<geometry::Pose2>> packed_cache_;
+  bool soft_preference_applied_ = false;  // the last accessibility list was narrowed by a soft preference
   bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
   bool densified_release_ = false;  // the retry of a put-down after densifyAround
   // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if

@@ -103,6 +103,9 @@ class WorldModel {
   // Initial configuration of a symbolic body (robots and objects only).
   std::optional<geometry::Pose2> initialPose(const std::string& body) const;
 
+  // Axis-aligned bounds of the object's xy footprint (all shapes) at pose (box corners; round
+  // shapes by their radius).
+  geometry::Region footprintBounds(const std::string& object, const geometry::Pose2& pose) const;
   // Object's xy footprint (of all shapes) inside region?
   bool footprintInside(const std::string& object, const geometry::Pose2& pose, const geometry::Region& r) const;
   // Object at pose is a valid placement: static validity, and its placement regions.
