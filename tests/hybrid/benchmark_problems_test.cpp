@@ -40,6 +40,9 @@ TEST(BenchmarkProblems, B2WallOfCratesOpenedAndPayloadsThrough) {
     if (a.kind == "grasp" && a.object.size() == 3 && a.object[0] == 'c') columns.insert(a.object[1]);
   }
   EXPECT_EQ(columns, (std::set<char>{'1', '2', '3'}));
+  // From an approach that slid the forks under a crate, only its grasp is generated (driving
+  // elsewhere was two thirds of the failed validations on seed 5, unsolved in 20 s then).
+  EXPECT_GT(s.outcome.stats.pruned_forks_under, 0u);
 }
 
 TEST(BenchmarkProblems, B3SortingWithDistractorsSolvedAndValid) {

@@ -129,6 +129,7 @@ class Search {
   // The frontier is empty: learning on the most failing body and retrying the failed candidates.
   bool restartAfterExhaustion();
   double motionDistance(int node_id, ActionId action) const;
+  bool forksUnderObject(const std::vector<GeometricState>& geo, ActionId action) const;
   void reportProgress(bool force);
   // The chain of steps from the root to (goal_node, goal_geo); `initial` = its root geometric state.
   std::vector<SolutionStep> extractSteps(int goal_node, int goal_geo, GeometricState& initial) const;
@@ -290,8 +291,13 @@ void Search::generate(int node_id) {
     parent_h = evaluate(sym, &helpful);
     std::sort(helpful.begin(), helpful.end());
   }
+  const auto& geo = nodes_[static_cast<std::size_t>(node_id)].geo;
   for (ActionId a : applicable) {
     if (!usable_[static_cast<std::size_t>(a)]) continue;
+    if (forksUnderObject(geo, a)) {
+      ++stats_.pruned_forks_under;
+      continue;
+    }
     symbolic::State succ = task_.successor(sym, a);
     if (closed_.count(succ)) continue;
     if (defer && parent_h != symbolic::kInfinity && !std::binary_search(helpful.begin(), helpful.end(), a) &&
@@ -307,6 +313,16 @@ void Search::generate(int node_id) {
     frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
                          settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0, h_epoch_});
   }
+}
+
+bool Search::forksUnderObject(const std::vector<GeometricState>& geo, ActionId action) const {
+  // A robot whose approach slid its forks under an object (in every geometric state of the node)
+  // can only grasp it: driving anywhere else is blocked by that object (B2 seed 5: two thirds of
+  // the failed validations, each with a blocker diagnosis), and an approach no grasp follows would
+  // need repairing anyway.
+  const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
+  if (m.kind != ActionMeaning::Kind::kMotion || geo.empty()) return false;
+  return std::all_of(geo.begin(), geo.end(), [&](const GeometricState& g) { return g.pending_grasp.count(m.body) != 0; });
 }
 
 double Search::motionDistance(int node_id, ActionId action) const {

@@ -142,6 +142,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
                   {"corridor_searches", outcome.stats.corridor_searches},
                   {"deferred_successors", outcome.stats.deferred},
                   {"relay_backprops", outcome.stats.relay_backprops},
+                  {"pruned_forks_under", outcome.stats.pruned_forks_under},
                   {"roadmap_nodes", outcome.stats.roadmap_nodes},
                   {"planning_seconds", outcome.stats.seconds},
                   {"actions", outcome.steps.size()},

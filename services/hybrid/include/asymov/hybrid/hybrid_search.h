@@ -60,6 +60,7 @@ struct SearchStats {
   std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired (stand-off)
   std::uint64_t corridor_searches = 0;    // minimum-removal lattice searches of blocked motions
   std::uint64_t deferred = 0;             // successors not evaluated when generated (not helpful)
+  std::uint64_t pruned_forks_under = 0;   // motions not generated: the robot's forks are under an object
   std::uint64_t relay_backprops = 0;      // back-propagations that put an object down again where the
                                           // robot about to take it can grasp it (and succeeded)
   std::size_t roadmap_nodes = 0;
