@@ -735,7 +735,11 @@ SearchOutcome Search::run() {
         break;
       }
       ++stats_.dangling_goals;
-      if (settings_.trace) std::fprintf(stderr, "  goal state %d: an approach with forks under an object cannot be repaired\n", id);
+      if (settings_.trace) {
+        std::fprintf(stderr, "  goal state %d: an approach with forks under an object cannot be repaired\n", id);
+        for (std::size_t i : unjustifiedApproaches(steps, meanings_))
+          std::fprintf(stderr, "    step %zu/%zu %s\n", i, steps.size(), task_.actions()[static_cast<std::size_t>(steps[i].action)].toString().c_str());
+      }
     }
     generate(id);
   }
