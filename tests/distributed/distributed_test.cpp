@@ -303,7 +303,10 @@ TEST_F(DistributedTest, CoordinatorKilledThenReplaced) {
     before += s->grow_reused;
   }
   startCoordinator("c2", {"--min-workers", "2"});
-  auto& again = startPlan("again", "b1", true, {"--coordinator", id("c2")});
+  // The client's discovery of c2 took over 10 s in one CI run under load (c1 was SIGKILLed and its
+  // shared-memory ports linger until the participants' leases expire): what is tested here is the
+  // plan from the replacement, not that start-up time, so the client waits longer.
+  auto& again = startPlan("again", "b1", true, {"--coordinator", id("c2"), "--wait-coordinator", "40"});
   ASSERT_EQ(finish(again), 0) << again.log();
   EXPECT_EQ(validate("again"), 0);
   std::uint64_t reused = 0;
