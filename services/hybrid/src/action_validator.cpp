@@ -17,6 +17,14 @@ bool samePose(const Pose2& a, const Pose2& b, double tol = 1e-4) {
 
 Pose2 flipped(const Pose2& p) { return {p.x, p.y, geometry::normalizeAngle(p.yaw + std::numbers::pi)}; }
 
+// The robot configurations that grasp an object at object_pose (either end where allowed).
+std::vector<Pose2> graspConfigurations(const geometry::GraspModel& grasp, const Pose2& object_pose) {
+  const Pose2 inv = grasp.object_in_robot.inverse();
+  std::vector<Pose2> out{object_pose.compose(inv)};
+  if (grasp.both_ends) out.push_back(flipped(object_pose).compose(inv));
+  return out;
+}
+
 }  // namespace
 
 std::vector<GeometricState> ActionValidator::apply(const symbolic::State& sym, symbolic::ActionId action,
@@ -138,9 +146,9 @@ bool ActionValidator::graspableAt(const std::string& robot, const std::string& o
   const geometry::GraspModel* grasp = model_.scene().grasp(robot, object);
   const SymbolicBody* r = model_.binding().body(robot);
   if (grasp == nullptr || r == nullptr) return false;
-  const Pose2 inv = grasp->object_in_robot.inverse();
-  if (model_.world().isStaticValid(r->body, pose.compose(inv))) return true;
-  return grasp->both_ends && model_.world().isStaticValid(r->body, flipped(pose).compose(inv));
+  const auto configurations = graspConfigurations(*grasp, pose);
+  return std::any_of(configurations.begin(), configurations.end(),
+                     [&](const Pose2& q) { return model_.world().isStaticValid(r->body, q); });
 }
 
 bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
@@ -158,7 +166,7 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
                                                             roadmap::Roadmap& map, const GeometricState& gs,
                                                             const std::vector<geometry::PlacedBody>& others,
                                                             const std::vector<geometry::BodyId>& allow,
-                                                            const Corridor* keep_clear) {
+                                                            const Corridor* keep_clear, bool* packed_only) {
   std::vector<roadmap::NodeId> out;
   const auto& scene = model_.scene();
   const auto& world = model_.world();
@@ -201,10 +209,7 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       auto o = gs.poses.find(target.object);
       const geometry::GraspModel* grasp = scene.grasp(sb->robot, target.object);
       if (o == gs.poses.end() || grasp == nullptr) break;
-      const Pose2 inv = grasp->object_in_robot.inverse();
-      std::vector<Pose2> grasps{o->second.compose(inv)};
-      if (grasp->both_ends) grasps.push_back(flipped(o->second).compose(inv));
-      for (const auto& q : grasps) {
+      for (const auto& q : graspConfigurations(*grasp, o->second)) {
         // Pre-grasp configurations straight behind the grasp one: the last stretch of the approach
         // slides the forks in along the robot's axis (a car-like robot cannot curve into a pallet).
         for (double back : {1.0, 2.0}) map.addNode(q.compose(Pose2{-back, 0.0, 0.0}));
@@ -282,7 +287,6 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         soft = false;  // no place clear of every corridor: anywhere will do
         collect();
       }
-      if (soft) soft_preference_applied_ = true;
       if (region != nullptr && out.size() < 3) {
         for (int k = 0; k < model_.settings().region_samples; ++k) {
           const double yaw = std::numbers::pi / 2 * std::floor(unit(model_.rng()) * 4);
@@ -301,7 +305,7 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
         if (!snug.empty() && snug.size() < out.size()) {
           out = std::move(snug);
-          soft_preference_applied_ = true;
+          if (packed_only != nullptr) *packed_only = true;
         }
       }
       break;
@@ -437,11 +441,11 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     for (double back : {1.0, 2.0}) map.addNode(current->second.compose(Pose2{-back, 0.0, 0.0}));
   }
   std::vector<roadmap::NodeId> candidates;
-  soft_preference_applied_ = false;
+  bool packed_only = false;  // put-down places narrowed to the packed ones
   if (forced_target != nullptr) {
     if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow)) candidates.push_back(*node);
   } else {
-    candidates = accessibility(m, *target, map, gs, others, allow, keep_clear);
+    candidates = accessibility(m, *target, map, gs, others, allow, keep_clear, &packed_only);
   }
   std::erase_if(candidates, [&](roadmap::NodeId id) {
     return std::any_of(excluded.begin(), excluded.end(), [&](const Pose2& e) { return samePose(e, map.node(id), 1e-3); });
@@ -451,7 +455,6 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     candidates.erase(candidates.begin() + 1, candidates.end());
   }
   const bool had_candidates = !candidates.empty();
-  const bool narrowed = soft_preference_applied_;  // by corridors to keep clear or by packing
   const std::vector<roadmap::NodeId> valid_candidates = candidates;
   while (!candidates.empty() && static_cast<int>(out.size()) < max_results && !deadline.expired()) {
     roadmap::QueryStats qs;
@@ -484,7 +487,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   }
   if (!out.empty()) return out;
   const bool corridors = soft_corridors_ != nullptr && !soft_corridors_->empty();
-  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && (corridors || narrowed)) {
+  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && (corridors || packed_only)) {
     // The preferred places (clear of the corridors, packed) were not reached. The sparse roadmap may
     // only lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
     // there once and try again; then any place.

@@ -101,11 +101,13 @@ class ActionValidator {
                                           const Deadline& deadline, ValidationFailure* failure,
                                           const Corridor* keep_clear, const geometry::Pose2* forced_target = nullptr,
                                           bool allow_target_overlap = true);
-  // Accessibility list of the motion target: roadmap nodes (inserted if needed).
+  // Accessibility list of the motion target: roadmap nodes (inserted if needed). `packed_only`, if
+  // given, is set when a region put-down's list was narrowed to its packed places (a soft preference).
   std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
                                              roadmap::Roadmap& map, const GeometricState& gs,
                                              const std::vector<geometry::PlacedBody>& others,
-                                             const std::vector<geometry::BodyId>& allow, const Corridor* keep_clear);
+                                             const std::vector<geometry::BodyId>& allow, const Corridor* keep_clear,
+                                             bool* packed_only = nullptr);
   bool checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const;
 
   WorldModel& model_;
@@ -116,7 +118,6 @@ class ActionValidator {
   const std::vector<Corridor>* soft_corridors_ = nullptr;
   const ValidationFailure::Ungraspable* graspable_by_ = nullptr;
   std::unordered_map<std::uint64_t, std::vector<geometry::Pose2>> packed_cache_;
-  bool soft_preference_applied_ = false;  // the last accessibility list was narrowed by a soft preference
   bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
   bool densified_release_ = false;  // the retry of a put-down after densifyAround
   // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if
