@@ -103,7 +103,42 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
         last[i] = false;
     }
   }
-  // One attempt: the approaches of `stand` end at their stand-off pose, those of `drop` are left out.
+  // A robot's last approach may instead be justified at the end of the plan: the robot grasps the
+  // object it slid its forks under and puts it down again where the object lay (same symbolic
+  // position). Every other step keeps its configuration (B6 with eight robots: idle robots drove to
+  // the approaches of delivered boxes, out of the others' way, and the stand-off pose was in it).
+  symbolic::State final_state = model.task().initialState();
+  for (auto a : actions) final_state = model.task().successor(final_state, a);
+  std::vector<std::vector<symbolic::ActionId>> regrasp(steps.size());
+  for (std::size_t i : bad) {
+    if (!last[i]) continue;
+    const ActionMeaning& m = meanings[static_cast<std::size_t>(steps[i].action)];
+    const std::string& object = steps[i].after.pending_grasp.at(m.body);
+    for (std::size_t g = 0; g < meanings.size() && regrasp[i].empty(); ++g) {
+      const ActionMeaning& grasp = meanings[g];
+      if (grasp.kind != ActionMeaning::Kind::kCompose || grasp.robot != m.body || grasp.object != object ||
+          grasp.from != m.to || !model.task().isApplicable(final_state, static_cast<symbolic::ActionId>(g)))
+        continue;
+      for (std::size_t u = 0; u < meanings.size() && regrasp[i].empty(); ++u) {
+        const ActionMeaning& put = meanings[u];
+        if (put.kind != ActionMeaning::Kind::kDecompose || put.body != grasp.body || put.object != object ||
+            put.object_position != grasp.object_position)
+          continue;
+        for (std::size_t v = 0; v < meanings.size(); ++v) {
+          const ActionMeaning& carry = meanings[v];
+          if (carry.kind == ActionMeaning::Kind::kMotion && carry.body == grasp.body && carry.from == grasp.to &&
+              carry.to == put.from) {
+            regrasp[i] = {static_cast<symbolic::ActionId>(g), static_cast<symbolic::ActionId>(v),
+                          static_cast<symbolic::ActionId>(u)};
+            break;
+          }
+        }
+      }
+    }
+  }
+  std::vector<bool> regrasped(steps.size(), false);  // approaches justified at the end of the plan
+  // One attempt: the approaches of `stand` end at their stand-off pose, those of `drop` are left out,
+  // those of `regrasped` are followed by their object's re-placement at the end.
   auto attempt = [&](const std::vector<bool>& stand, const std::vector<bool>& drop, bool require_justified) {
     std::vector<symbolic::ActionId> kept_actions;
     std::vector<std::optional<geometry::Pose2>> kept_targets;
@@ -113,6 +148,14 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
       kept_actions.push_back(actions[i]);
       kept_targets.push_back(stand[i] ? stand_off_pose[i] : targets[i]);
       kept_stand_off.push_back(stand[i]);
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (!regrasped[i]) continue;
+      for (auto a : regrasp[i]) {
+        kept_actions.push_back(a);
+        kept_targets.push_back(std::nullopt);
+        kept_stand_off.push_back(false);
+      }
     }
     return replayPlan(model, validator, initial, kept_actions, kept_targets, deadline, &kept_stand_off,
                       require_justified);
@@ -141,6 +184,11 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
       stand[i] = true;
       fixed = attempt(stand, drop, false);
       if (!fixed) stand[i] = false;
+    }
+    if (!fixed && !regrasp[i].empty()) {
+      regrasped[i] = true;
+      fixed = attempt(stand, drop, false);
+      if (!fixed) regrasped[i] = false;
     }
     if (!fixed && last[i]) {
       drop[i] = true;
