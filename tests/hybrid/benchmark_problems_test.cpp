@@ -85,23 +85,27 @@ TEST(BenchmarkProblems, B7OctoMapSolvedAndValidAgainstThePrimitives) {
   EXPECT_TRUE(report.valid) << report.toString();
 }
 
-// A generated B6 warehouse (seed 1) in a scratch folder, removed with the object.
+// A generated B6 warehouse in a scratch folder, removed with the object; planned with the seed it
+// was generated with (as `asymov bench` does).
 struct Warehouse {
-  Warehouse(int robots, int boxes, int rooms)
-      : dir(std::filesystem::temp_directory_path() /
-            ("asymov-b6-" + std::to_string(robots) + "-" + std::to_string(boxes) + "-" + std::to_string(rooms) + "-test")) {
+  Warehouse(int robots, int boxes, int rooms, std::uint64_t seed = 1)
+      : seed(seed),
+        dir(std::filesystem::temp_directory_path() /
+            ("asymov-b6-" + std::to_string(robots) + "-" + std::to_string(boxes) + "-" + std::to_string(rooms) + "-s" +
+             std::to_string(seed) + "-test")) {
     coordinator::WarehouseSpec spec;
     spec.robots = robots;
     spec.boxes = boxes;
     spec.rooms = rooms;
-    spec.seed = 1;
+    spec.seed = seed;
     ok = coordinator::writeWarehouse(spec, dir.string()).isOk();
   }
   ~Warehouse() { std::filesystem::remove_all(dir); }
   testing::Solved solve(SearchSettings settings = {}) const {
     return testing::solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(),
-                          (dir / "problem.pddl").string(), settings, 1, 60);
+                          (dir / "problem.pddl").string(), settings, seed, 60);
   }
+  std::uint64_t seed;
   std::filesystem::path dir;
   bool ok = false;
 };
@@ -127,6 +131,30 @@ TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) 
   expectSolved(without, 8 * 3, 120);
   EXPECT_EQ(without.outcome.stats.deferred, 0u);
   EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
+}
+
+TEST(BenchmarkProblems, B6ApproachNoGraspFollowsIsJustifiedByAReplacementAtTheEnd) {
+  // Seed 5 of the (4, 12, 4) warehouse: a robot's last motion slides its forks under a box already
+  // delivered, and its stand-off pose is in another robot's way later. The repair leaves every step
+  // as it was and appends that robot's grasp of the box, a carry and the put-down in the same goal
+  // zone (the validator accepts forks under a box only next to its grasp or ungrasp).
+  const Warehouse w(4, 12, 4, 5);
+  ASSERT_TRUE(w.ok);
+  const auto s = w.solve();
+  expectSolved(s, 12 * 3, 150);
+  EXPECT_GT(s.outcome.stats.regrasped_approaches, 0u);
+  const auto& a = s.plan.actions;
+  ASSERT_GE(a.size(), 3u);
+  const auto& grasp = a[a.size() - 3];
+  const auto& carry = a[a.size() - 2];
+  const auto& put = a[a.size() - 1];
+  EXPECT_EQ(grasp.kind, "grasp");
+  EXPECT_EQ(carry.kind, "goto");
+  EXPECT_EQ(put.kind, "ungrasp");
+  EXPECT_EQ(grasp.object, put.object);
+  EXPECT_EQ(grasp.robot, put.robot);
+  // Put down where the goal wants it: "(ungrasp r b r-b p_from p_goal-b_b p_after)".
+  EXPECT_NE(put.pddl.find(" p_goal-" + put.object + "_" + put.object + " "), std::string::npos) << put.pddl;
 }
 
 }  // namespace

@@ -727,8 +727,10 @@ SearchOutcome Search::run() {
       // (the plan validator's rule): repaired to a stand-off pose where not; else search on.
       GeometricState initial_geo;
       auto steps = extractSteps(id, 0, initial_geo);
-      if (auto fixed = repairApproaches(model_, validator_, meanings_, initial_geo, steps, deadline_)) {
+      int regrasped = 0;
+      if (auto fixed = repairApproaches(model_, validator_, meanings_, initial_geo, steps, deadline_, &regrasped)) {
         if (fixed->size() != steps.size() || !unjustifiedApproaches(steps, meanings_).empty()) ++stats_.repaired_approaches;
+        stats_.regrasped_approaches += static_cast<std::uint64_t>(regrasped);
         repaired = std::move(*fixed);
         repaired_initial = std::move(initial_geo);
         goal_node = id;

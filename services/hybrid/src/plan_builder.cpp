@@ -139,6 +139,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
                   {"nogoods", outcome.stats.nogoods},
                   {"dangling_goals", outcome.stats.dangling_goals},
                   {"repaired_approaches", outcome.stats.repaired_approaches},
+                  {"regrasped_approaches", outcome.stats.regrasped_approaches},
                   {"corridor_searches", outcome.stats.corridor_searches},
                   {"deferred_successors", outcome.stats.deferred},
                   {"relay_backprops", outcome.stats.relay_backprops},

@@ -81,7 +81,8 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
                                                           const std::vector<ActionMeaning>& meanings,
                                                           const GeometricState& initial,
                                                           const std::vector<SolutionStep>& steps,
-                                                          const Deadline& deadline) {
+                                                          const Deadline& deadline, int* regrasped_count) {
+  if (regrasped_count != nullptr) *regrasped_count = 0;
   const std::vector<std::size_t> bad = unjustifiedApproaches(steps, meanings);
   if (bad.empty()) return steps;
   std::vector<symbolic::ActionId> actions;
@@ -200,6 +201,7 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   }
   // The last replay holds every repair: accepted when no approach is left unjustified.
   if (!replayed || !unjustifiedApproaches(*replayed, meanings).empty()) return std::nullopt;
+  if (regrasped_count != nullptr) *regrasped_count = static_cast<int>(std::count(regrasped.begin(), regrasped.end(), true));
   return replayed;
 }
 

@@ -57,7 +57,8 @@ struct SearchStats {
   std::uint64_t geometric_failures = 0, back_propagations = 0, backprop_successes = 0;
   std::uint64_t learning_actions = 0, nogoods = 0;
   std::uint64_t dangling_goals = 0;       // goal plans rejected: an approach with no grasp after it, unrepairable
-  std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired (stand-off)
+  std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired
+  std::uint64_t regrasped_approaches = 0; // of them, approaches justified by a re-placement at the end
   std::uint64_t corridor_searches = 0;    // minimum-removal lattice searches of blocked motions
   std::uint64_t deferred = 0;             // successors not evaluated when generated (not helpful)
   std::uint64_t pruned_forks_under = 0;   // motions not generated: the robot's forks are under an object

@@ -36,12 +36,15 @@ std::vector<std::size_t> unjustifiedApproaches(const std::vector<SolutionStep>& 
 // out, ActionValidator::standOff), or, when that does not replay, the approaches that are their
 // robot's last geometric action are dropped; when neither replays for all at once, they are repaired
 // one at a time (a stand-off that gets in the way of another robot's later motion spoils only its
-// own repair). The other motions keep their end configurations and everything is re-validated. Returns `steps` unchanged when nothing needs repair; nullopt when no
-// repair replays (the search then goes on).
+// own repair), each by its stand-off pose, else — for a robot's last approach — by a re-placement
+// at the end of the plan (the robot grasps the object and puts it down again at the same symbolic
+// position; `regrasped` counts them), else by dropping it. The other motions keep their end
+// configurations and everything is re-validated. Returns `steps` unchanged when nothing needs
+// repair; nullopt when no repair replays (the search then goes on).
 std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, ActionValidator& validator,
                                                           const std::vector<ActionMeaning>& meanings,
                                                           const GeometricState& initial,
                                                           const std::vector<SolutionStep>& steps,
-                                                          const Deadline& deadline);
+                                                          const Deadline& deadline, int* regrasped = nullptr);
 
 }  // namespace asymov::hybrid
