@@ -393,7 +393,19 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
   if (failure.ungraspable) validator_.setPutDownsGraspableBy(&*failure.ungraspable);
   int budget = settings_.backprop_budget;
   const std::size_t cap = static_cast<std::size_t>(settings_.max_geometric_states);
-  for (std::size_t k = 1; k < chain.size() && budget > 0 && !deadline_.expired(); ++k) {
+  // The order in which earlier motions are re-instantiated: nearest first; for an ungraspable
+  // object, the motions that carried it come first (its put-downs; B1 seed 15 spent the budget on
+  // F2's motions alone, which leave FB under the beam).
+  std::vector<std::size_t> order;
+  for (std::size_t k = 1; k < chain.size(); ++k) order.push_back(k);
+  if (failure.ungraspable) {
+    std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
+      const SymbolicBody* b = model_.binding().body(meanings_[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(chain[k - 1])].action)].body);
+      return b != nullptr && b->kind == SymbolicBody::Kind::kComposed && b->object == failure.ungraspable->object;
+    });
+  }
+  for (std::size_t k : order) {
+    if (budget <= 0 || deadline_.expired()) break;
     Node& child = nodes_[static_cast<std::size_t>(chain[k - 1])];
     const ActionMeaning& m = meanings_[static_cast<std::size_t>(child.action)];
     if (m.kind != ActionMeaning::Kind::kMotion) continue;
