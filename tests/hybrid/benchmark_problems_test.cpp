@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <set>
 
+#include "asymov/hybrid/planning_pipeline.h"
 #include "asymov/plan/plan_builder.h"
 #include "bench_gen.h"
 #include "test_support.h"
@@ -131,6 +132,25 @@ TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) 
   expectSolved(without, 8 * 3, 120);
   EXPECT_EQ(without.outcome.stats.deferred, 0u);
   EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
+}
+
+TEST(BenchmarkProblems, B6FourRobotsMoveAtTheSameTimeInAValidatedSchedule) {
+  // The pipeline's team schedule (partial order, ASAP) passes the independent validator: the plan
+  // handed out is the concurrent one, shorter than the sequence. (It fell back to the sequence on
+  // every B6 warehouse of four robots: a carry starting 1e-15 s before its grasp ended, and
+  // corner passes checked at other robots' sample times.)
+  const Warehouse w(4, 12, 4);
+  ASSERT_TRUE(w.ok);
+  PlanningRequest request;
+  request.scene_file = (w.dir / "scene.yaml").string();
+  request.domain_file = (w.dir / "domain.pddl").string();
+  request.problem_file = (w.dir / "problem.pddl").string();
+  request.world.seed = w.seed;
+  const PlanningResult r = runPlanningPipeline(request);
+  ASSERT_TRUE(r.plan.has_value()) << r.status.toString();
+  EXPECT_EQ(r.schedule_warning, "");
+  EXPECT_LT(r.plan->makespan(), 0.95 * r.sequential_duration);
+  EXPECT_TRUE(plan::validatePlan(*r.plan).valid);
 }
 
 TEST(BenchmarkProblems, B6ApproachNoGraspFollowsIsJustifiedByAReplacementAtTheEnd) {

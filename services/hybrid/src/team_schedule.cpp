@@ -139,12 +139,15 @@ void applySchedule(const TeamSchedule& schedule, plan::PlanFile& plan) {
   for (std::size_t j = 0; j < plan.actions.size(); ++j) {
     double t = 0;
     for (int i : schedule.predecessors[j]) t = std::max(t, end[static_cast<std::size_t>(i)]);
+    // Times relative to the action's start, added to its new start: an action starts exactly when
+    // its predecessor ends (a carry that started 1e-15 s before its grasp ended had the validator
+    // see the forks in the box it had not lifted yet).
     auto& a = plan.actions[j];
-    const double shift = t - a.start;
-    a.start += shift;
-    a.end += shift;
+    const double old_start = a.start;
+    a.start = t;
+    a.end = t + (a.end - old_start);
     for (auto& m : a.motions) {
-      for (auto& w : m.waypoints) w.t += shift;
+      for (auto& w : m.waypoints) w.t = t + (w.t - old_start);
     }
     end[j] = a.end;
   }

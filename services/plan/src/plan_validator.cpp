@@ -359,7 +359,12 @@ class Checker {
       add(label(check.action) + ": motion too long to check (" + std::to_string(check.times.size()) + " samples)");
       return;
     }
-    // Common time grid with every other robot moving at the same time.
+    // Common time grid with every other robot moving at the same time. The times of the other
+    // motions only check against what moves then: against the static world and bodies at rest, a
+    // motion is checked at its own samples whether or not another robot moves meanwhile (else a
+    // concurrent schedule would be held to a finer resolution than the same motion alone).
+    std::vector<double> own = check.times;
+    std::sort(own.begin(), own.end());
     std::vector<double> times = check.times;
     for (const auto& other : checks_) {
       if (other.robot == check.robot || other.t1 < check.t0 || other.t0 > check.t1) continue;
@@ -372,7 +377,7 @@ class Checker {
     std::set<std::string> reported;
     for (double t : times) {
       ++report_.samples_checked;
-      checkSample(check, t, reported);
+      checkSample(check, t, reported, std::binary_search(own.begin(), own.end(), t));
       if (report_.errors.size() > options_.max_errors) return;
     }
   }
@@ -390,7 +395,9 @@ class Checker {
         timeline_.body(check.robot).name + " at " + poseText(robot_pose) + ")");
   }
 
-  void checkSample(const MotionCheck& check, double t, std::set<std::string>& reported) {
+  // own: t is a sample of this motion (else of another robot's motion at the same time: only
+  // bodies moving at t are checked).
+  void checkSample(const MotionCheck& check, double t, std::set<std::string>& reported, bool own) {
     const Pose2 robot_pose = poseAt(check.motion->waypoints, t);
     // The moving composed body: the robot and what it carries at this time.
     std::vector<std::pair<int, Pose2>> moving{{check.robot, robot_pose}};
@@ -401,6 +408,7 @@ class Checker {
       is_moving[static_cast<std::size_t>(o)] = true;
     }
     for (const auto& [b, pose] : moving) {
+      if (!own) break;
       for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
         const auto fp = internal::footprintBounds(s, pose);
         if (fp.xmin < plan_.xmin || fp.xmax > plan_.xmax || fp.ymin < plan_.ymin || fp.ymax > plan_.ymax)
@@ -420,6 +428,7 @@ class Checker {
     for (std::size_t q = 0; q < timeline_.numBodies(); ++q) {
       if (is_moving[q]) continue;
       const int qi = static_cast<int>(q);
+      if (!own && !timeline_.movingAt(qi, t)) continue;
       const Pose2 qpose = timeline_.poseAt(qi, t);
       const GraspInfo* g = check.overlap_allowed.count(qi)
                                ? plan_.grasp(timeline_.body(check.robot).name, timeline_.body(qi).name)

@@ -42,6 +42,16 @@ int WorldTimeline::carrierAt(int object, double t) const {
   return spanAt(object, t).carrier;
 }
 
+bool WorldTimeline::movingAt(int b, double t) const {
+  if (!isRobot(b)) {
+    const int carrier = carrierAt(b, t);
+    return carrier >= 0 && movingAt(carrier, t);
+  }
+  for (const auto& m : motions_[static_cast<std::size_t>(b)])
+    if (m.t0 <= t && t <= m.t1) return true;
+  return false;
+}
+
 void replayPlan(const PlanFile& plan, WorldTimeline& timeline) {
   for (const auto& a : plan.actions) {
     if (a.kind == "goto") {

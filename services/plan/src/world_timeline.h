@@ -41,6 +41,8 @@ class WorldTimeline {
   geometry::Pose2 poseAt(int body, double t) const;
   // Robot body carrying `object` at time t, or -1.
   int carrierAt(int object, double t) const;
+  // A robot within one of its motions at time t, or an object carried by such a robot.
+  bool movingAt(int body, double t) const;
 
  private:
   const ObjectSpan& spanAt(int object, double t) const;

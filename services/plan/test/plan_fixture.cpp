@@ -119,6 +119,31 @@ PlanFile makeCrossingPlan(bool concurrent) {
   return p;
 }
 
+PlanFile makeCornerPassPlan(bool concurrent) {
+  PlanFile p;
+  p.xmin = 0, p.xmax = 10, p.ymin = 0, p.ymax = 8;
+  // r1 drives diagonally in 50 steps of 1.4 cm in x and y (times 0.02 s apart); at step 25 its body's
+  // top-left corner is at (1.75, 4.25). The crate's bottom-right corner is at (1.7584, 4.2556): clear
+  // of the body at steps 25 and 26, inside it half-way between them (by 1.4 mm in x and y).
+  constexpr double kStep = 0.014, kDt = 0.02;
+  constexpr int kSteps = 50;
+  std::vector<Waypoint> w1;
+  for (int k = 0; k <= kSteps; ++k) w1.push_back({k * kDt, 2 + k * kStep, 3.5 + k * kStep, 0});
+  p.bodies.push_back(forkLift("r1", {2, 3.5, 0}));
+  p.bodies[0].final_pose = {2 + kSteps * kStep, 3.5 + kSteps * kStep, 0};
+  const double h = -std::numbers::pi / 2;
+  p.bodies.push_back(forkLift("r2", {5, 6, h}));
+  p.bodies[1].final_pose = {5, 5.5, h};
+  p.bodies.push_back({"crate", "object", {box(0.6, 0.6, 1.0, {0, 0, 0.5, 0})}, {1.4584, 4.5556, 0}, {1.4584, 4.5556, 0}});
+  p.actions.push_back(gotoAction(0, "(goto r1 a b)", "r1", {}, std::move(w1)));
+  // r2 drives 0.5 m far from both, its samples between r1's (concurrent) or after r1 (sequential).
+  const double t0 = concurrent ? kDt / 2 : kSteps * kDt;
+  std::vector<Waypoint> w2;
+  for (int k = 0; k <= 25; ++k) w2.push_back({t0 + k * kDt, 5, 6 - k * 0.02, h});
+  p.actions.push_back(gotoAction(1, "(goto r2 c d)", "r2", {}, std::move(w2)));
+  return p;
+}
+
 int findAction(const PlanFile& plan, const std::string& pddl) {
   for (const auto& a : plan.actions)
     if (a.pddl == pddl) return a.index;

@@ -21,6 +21,11 @@ PlanFile makeRoomPlan(bool with_door = false);
 // (5, 6, -pi/2) -> (5, 2, -pi/2): during [6, 10] (sequential) or [0, 4] (concurrent: they meet).
 PlanFile makeCrossingPlan(bool concurrent);
 
+// r1 drives diagonally past the corner of a crate: clear at each of its waypoints (1.4 cm apart),
+// in contact half-way between two of them; r2 drives 0.5 m elsewhere, concurrently (its sample
+// times fall between r1's) or after r1.
+PlanFile makeCornerPassPlan(bool concurrent);
+
 // Index of the action with this pddl text, or -1.
 int findAction(const PlanFile& plan, const std::string& pddl);
 

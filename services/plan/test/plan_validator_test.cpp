@@ -192,6 +192,18 @@ TEST(PlanValidatorTest, ConcurrentRobotsAreCheckedAtCommonTimes) {
   EXPECT_TRUE(mentions(concurrent, "action 1 (goto r2 c d): r2 collides with r1 at t=")) << joined(concurrent);
 }
 
+TEST(PlanValidatorTest, AnotherRobotsSampleTimesCheckOnlyWhatMovesThen) {
+  // The same motion gets the same verdict against a body at rest whether or not another robot
+  // moves meanwhile: r1's corner pass is checked at r1's own samples (where it is clear), not also
+  // at r2's (half-way between r1's, where the corner cuts the crate by 1.4 mm).
+  const auto sequential = validatePlan(testing::makeCornerPassPlan(false), geometryOnly());
+  EXPECT_TRUE(sequential.valid) << joined(sequential);
+  const auto concurrent = validatePlan(testing::makeCornerPassPlan(true), geometryOnly());
+  EXPECT_TRUE(concurrent.valid) << joined(concurrent);
+  // Bodies that move at those times are still checked there (ConcurrentRobotsAreCheckedAtCommonTimes).
+  EXPECT_GT(concurrent.samples_checked, sequential.samples_checked);
+}
+
 TEST(PlanValidatorTest, ARobotCannotDoTwoThingsAtOnce) {
   PlanFile plan = makeCrossingPlan(false);
   plan.actions[1].motions[0].robot = "r1";  // r1 starts a second goto while still driving the first
