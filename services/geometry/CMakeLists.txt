@@ -9,6 +9,7 @@ add_library(asymov_geometry
   src/fcl_shapes.cpp
   src/collision_world.cpp
   src/fcl_collision_world.cpp
+  src/prism_distance.cpp
   src/urdf_robot.cpp
   src/octomap_builder.cpp
 )
@@ -50,8 +51,10 @@ if(ASYMOV_BUILD_TESTS)
     test/b1_scene_test.cpp
     test/b5_scene_test.cpp
     test/mesh_urdf_test.cpp
+    test/prism_distance_test.cpp
   )
   target_link_libraries(geometry_test PRIVATE asymov::geometry asymov::warnings GTest::gtest_main)
+  target_include_directories(geometry_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # prism_distance.h
   target_compile_definitions(geometry_test PRIVATE ASYMOV_PROBLEMS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../problems")
   gtest_discover_tests(geometry_test)
 endif()

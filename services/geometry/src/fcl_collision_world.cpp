@@ -166,6 +166,8 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
   world->static_manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
   std::size_t owner = 0;
   std::vector<fcl::CollisionObjectd*> registered;
+  bool all_boxes = true;
+  auto addPrism = [&](const Prism& p) { world->static_prisms_.push_back({p, p.xmin(), p.xmax(), p.ymin(), p.ymax()}); };
   for (const auto& o : scene.obstacles) {
     if (!o.absent_when.empty()) continue;
     for (const auto& shape : o.shapes) {
@@ -187,15 +189,25 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
           fcl::Transform3d local = fcl::Transform3d::Identity();
           local.translation() = fcl::Vector3d(b[0], b[1], b[2]);
           add(std::make_shared<fcl::Boxd>(b[3], b[4], b[5]), offsetTransform(shape.offset) * local);
+          addPrism(placePrism(shape.offset.x, shape.offset.y, shape.offset.yaw, b[0], b[1], shape.offset.z + b[2], 0.0,
+                              b[3] / 2, b[4] / 2, b[5] / 2));
         }
         continue;
       }
       add(*geometry, offsetTransform(shape.offset));
+      if (shape.kind == Shape::Kind::kBox) {
+        addPrism(placePrism(0, 0, 0, shape.offset.x, shape.offset.y, shape.offset.z, shape.offset.yaw, shape.size_x / 2,
+                            shape.size_y / 2, shape.size_z / 2));
+      } else {
+        all_boxes = false;
+      }
     }
     ++owner;
   }
   world->static_manager_->registerObjects(registered);
   world->static_manager_->setup();
+  world->exact_clearance_ = all_boxes && world->static_prisms_.size() <= kMaxExactClearanceBoxes;
+  if (!world->exact_clearance_) world->static_prisms_.clear();
 
   // Body geometry.
   std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometryd>>> base_geometry(world->bodies_.size());
@@ -204,6 +216,7 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
     BodyGeometry body;
     body.zmin = std::numeric_limits<double>::max();
     body.zmax = std::numeric_limits<double>::lowest();
+    body.all_boxes = !info.shapes.empty();
     for (std::size_t k = 0; k < info.shapes.size(); ++k) {
       const Shape& shape = info.shapes[k];
       ShapeGeometry sg;
@@ -231,6 +244,13 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
       sg.hx = c * lx + s * ly;
       sg.hy = s * lx + c * ly;
       const double pad = info.kind != BodyKind::kObstacle && paddable(shape) ? kContactPadding : 0.0;
+      if (shape.kind == Shape::Kind::kBox) {
+        sg.box = true;
+        sg.ox = shape.offset.x, sg.oy = shape.offset.y, sg.oz = shape.offset.z, sg.oyaw = shape.offset.yaw;
+        sg.lx = shape.size_x / 2 + pad, sg.ly = shape.size_y / 2 + pad, sg.lz = shape.size_z / 2;
+      } else {
+        body.all_boxes = false;
+      }
       sg.bx = c * (lx - pad) + s * (ly - pad);
       sg.by = s * (lx - pad) + c * (ly - pad);
       sg.zmin = centre.z() - aabb.depth() / 2;
@@ -371,9 +391,35 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
   return collided;
 }
 
+double FclCollisionWorld::exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const {
+  double best = std::numeric_limits<double>::max();
+  std::uint64_t checks = 0;
+  for (const auto& sg : body.shapes) {
+    const Prism q = placePrism(pose.x, pose.y, pose.yaw, sg.ox, sg.oy, sg.oz, sg.oyaw, sg.lx, sg.ly, sg.lz);
+    const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
+    for (const auto& p : static_prisms_) {
+      // Lower bound from the xy bounds and the z intervals first (most boxes are far).
+      const double dx = std::max({0.0, qx0 - p.xmax, p.xmin - qx1});
+      const double dy = std::max({0.0, qy0 - p.ymax, p.ymin - qy1});
+      const double dz = std::max({0.0, q.zmin - p.prism.zmax, p.prism.zmin - q.zmax});
+      if (dx * dx + dy * dy + dz * dz >= best * best) continue;
+      ++checks;
+      best = std::min(best, prismDistance(q, p.prism));
+      if (best <= 0.0) {
+        addChecks(checks);
+        return 0.0;
+      }
+    }
+  }
+  addChecks(checks);
+  return best;
+}
+
 double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const {
   if (!validId(body) || static_objects_.empty()) return std::numeric_limits<double>::max();
   if (!finite(pose)) return 0.0;
+  const auto& geometry = geometries_[static_cast<std::size_t>(body)];
+  if (exact_clearance_ && geometry.all_boxes) return exactStaticClearance(geometry, pose);
   auto& objects = scratch().objects[static_cast<std::size_t>(body)];
   const auto& shapes = geometries_[static_cast<std::size_t>(body)].shapes;
   const fcl::Transform3d base = poseTransform(pose);

@@ -9,6 +9,7 @@
 #include <fcl/fcl.h>
 
 #include "asymov/geometry/collision_world.h"
+#include "prism_distance.h"
 
 namespace asymov::geometry::internal {
 
@@ -33,11 +34,20 @@ class FclCollisionWorld final : public CollisionWorld {
     double zmin = 0, zmax = 0;  // z range
     BodyId robot = kNoBody;     // the robot this shape belongs to (robots, robot part of composed)
     std::vector<BodyId> may_overlap;  // objects this shape may overlap under allow_grasp_overlap
+    // A box (padded): centre, yaw and half extents in the body frame (the exact clearance).
+    bool box = false;
+    double ox = 0, oy = 0, oz = 0, oyaw = 0, lx = 0, ly = 0, lz = 0;
   };
   struct BodyGeometry {
     std::vector<ShapeGeometry> shapes;
     double radius = 0;  // xy bounding circle about the body origin
     double zmin = 0, zmax = 0;
+    bool all_boxes = false;
+  };
+  // A static box with its xy bounds (pruning of the exact clearance).
+  struct StaticPrism {
+    Prism prism;
+    double xmin, xmax, ymin, ymax;
   };
   struct WorldBox {  // a shape's world-frame AABB
     double xmin, xmax, ymin, ymax, zmin, zmax;
@@ -53,6 +63,12 @@ class FclCollisionWorld final : public CollisionWorld {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> static_objects_;
   std::vector<std::size_t> static_owner_;  // static object -> index in static_obstacle_names_
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> static_manager_;
+  // Every static shape as a box (none of mesh, cylinder, sphere) and not too many of them: clearances
+  // of all-box bodies are computed exactly (prism_distance.h) instead of by FCL's GJK.
+  std::vector<StaticPrism> static_prisms_;
+  bool exact_clearance_ = false;
+  static constexpr std::size_t kMaxExactClearanceBoxes = 2048;
+  double exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const;
   std::uint64_t uid_ = 0;
 };
 
