@@ -246,7 +246,8 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
       const double pad = info.kind != BodyKind::kObstacle && paddable(shape) ? kContactPadding : 0.0;
       if (shape.kind == Shape::Kind::kBox) {
         sg.box = true;
-        sg.ox = shape.offset.x, sg.oy = shape.offset.y, sg.oz = shape.offset.z, sg.oyaw = shape.offset.yaw;
+        sg.ox = shape.offset.x, sg.oy = shape.offset.y, sg.oz = shape.offset.z;
+        sg.ocos = std::cos(shape.offset.yaw), sg.osin = std::sin(shape.offset.yaw);
         sg.lx = shape.size_x / 2 + pad, sg.ly = shape.size_y / 2 + pad, sg.lz = shape.size_z / 2;
       } else {
         body.all_boxes = false;
@@ -341,6 +342,9 @@ bool FclCollisionWorld::staticQuery(BodyId body, const Pose2& pose, std::vector<
 
 bool FclCollisionWorld::isStaticValid(BodyId body, const Pose2& pose) const {
   if (!insideBounds(body, pose)) return false;
+  if (static_objects_.empty()) return true;
+  const auto& geometry = geometries_[static_cast<std::size_t>(body)];
+  if (exact_clearance_ && geometry.all_boxes) return !exactStaticCollides(geometry, pose);
   return !staticQuery(body, pose, nullptr);
 }
 
@@ -394,8 +398,9 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
 double FclCollisionWorld::exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const {
   double best = std::numeric_limits<double>::max();
   std::uint64_t checks = 0;
+  const double pc = std::cos(pose.yaw), ps = std::sin(pose.yaw);
   for (const auto& sg : body.shapes) {
-    const Prism q = placePrism(pose.x, pose.y, pose.yaw, sg.ox, sg.oy, sg.oz, sg.oyaw, sg.lx, sg.ly, sg.lz);
+    const Prism q = placePrism(pose.x, pose.y, pc, ps, sg.ox, sg.oy, sg.oz, sg.ocos, sg.osin, sg.lx, sg.ly, sg.lz);
     const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
     for (const auto& p : static_prisms_) {
       // Lower bound from the xy bounds and the z intervals first (most boxes are far).
@@ -413,6 +418,28 @@ double FclCollisionWorld::exactStaticClearance(const BodyGeometry& body, const P
   }
   addChecks(checks);
   return best;
+}
+
+bool FclCollisionWorld::exactStaticCollides(const BodyGeometry& body, const Pose2& pose) const {
+  std::uint64_t checks = 0;
+  const double pc = std::cos(pose.yaw), ps = std::sin(pose.yaw);
+  bool hit = false;
+  for (const auto& sg : body.shapes) {
+    const Prism q = placePrism(pose.x, pose.y, pc, ps, sg.ox, sg.oy, sg.oz, sg.ocos, sg.osin, sg.lx, sg.ly, sg.lz);
+    const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
+    for (const auto& p : static_prisms_) {
+      if (qx1 < p.xmin || p.xmax < qx0 || qy1 < p.ymin || p.ymax < qy0 || q.zmax < p.prism.zmin || p.prism.zmax < q.zmin)
+        continue;
+      ++checks;
+      if (prismsIntersect(q, p.prism)) {
+        hit = true;
+        break;
+      }
+    }
+    if (hit) break;
+  }
+  addChecks(checks);
+  return hit;
 }
 
 double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const {

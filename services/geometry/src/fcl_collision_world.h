@@ -36,7 +36,7 @@ class FclCollisionWorld final : public CollisionWorld {
     std::vector<BodyId> may_overlap;  // objects this shape may overlap under allow_grasp_overlap
     // A box (padded): centre, yaw and half extents in the body frame (the exact clearance).
     bool box = false;
-    double ox = 0, oy = 0, oz = 0, oyaw = 0, lx = 0, ly = 0, lz = 0;
+    double ox = 0, oy = 0, oz = 0, ocos = 1, osin = 0, lx = 0, ly = 0, lz = 0;
   };
   struct BodyGeometry {
     std::vector<ShapeGeometry> shapes;
@@ -69,6 +69,7 @@ class FclCollisionWorld final : public CollisionWorld {
   bool exact_clearance_ = false;
   static constexpr std::size_t kMaxExactClearanceBoxes = 2048;
   double exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const;
+  bool exactStaticCollides(const BodyGeometry& body, const Pose2& pose) const;
   std::uint64_t uid_ = 0;
 };
 

@@ -69,6 +69,27 @@ Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z
   return p;
 }
 
+Prism placePrism(double fx, double fy, double fc, double fs, double x, double y, double z, double c, double s,
+                 double hx, double hy, double hz) {
+  Prism p;
+  p.cx = fx + fc * x - fs * y;
+  p.cy = fy + fs * x + fc * y;
+  p.c = fc * c - fs * s;
+  p.s = fs * c + fc * s;
+  p.hx = hx;
+  p.hy = hy;
+  p.zmin = z - hz;
+  p.zmax = z + hz;
+  return p;
+}
+
+bool prismsIntersect(const Prism& a, const Prism& b) {
+  if (a.zmax < b.zmin || b.zmax < a.zmin) return false;
+  const auto ca = corners(a), cb = corners(b);
+  return overlapOn(ca, cb, a.c, a.s) && overlapOn(ca, cb, -a.s, a.c) && overlapOn(ca, cb, b.c, b.s) &&
+         overlapOn(ca, cb, -b.s, b.c);
+}
+
 double prismBoundsDistance(const Prism& a, const Prism& b) {
   const double dx = std::max({0.0, a.xmin() - b.xmax(), b.xmin() - a.xmax()});
   const double dy = std::max({0.0, a.ymin() - b.ymax(), b.ymin() - a.ymax()});

@@ -25,8 +25,15 @@ struct Prism {
 Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx, double hy,
                  double hz);
 
+// The same with the frame's and the box's yaw given by their cosines and sines (no trigonometry).
+Prism placePrism(double fx, double fy, double fc, double fs, double x, double y, double z, double c, double s,
+                 double hx, double hy, double hz);
+
 // Euclidean distance between the two solids (0 when they touch or overlap).
 double prismDistance(const Prism& a, const Prism& b);
+
+// Do the two solids touch or overlap?
+bool prismsIntersect(const Prism& a, const Prism& b);
 
 // A lower bound of prismDistance from the xy bounds and z intervals (exact for axis-aligned boxes).
 double prismBoundsDistance(const Prism& a, const Prism& b);

@@ -28,6 +28,13 @@ double fclDistance(const Prism& a, const Prism& b) {
   return std::max(0.0, result.min_distance);
 }
 
+bool fclCollide(const Prism& a, const Prism& b) {
+  fcl::Boxd ba(2 * a.hx, 2 * a.hy, a.zmax - a.zmin), bb(2 * b.hx, 2 * b.hy, b.zmax - b.zmin);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&ba, transformOf(a), &bb, transformOf(b), request, result) > 0;
+}
+
 TEST(PrismDistance, AxisAlignedCases) {
   const Prism a = placePrism(0, 0, 0, 0, 0, 1, 0, 1, 0.5, 1);      // x [-1, 1], y [-0.5, 0.5], z [0, 2]
   EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 3, 0, 1, 0, 1, 1, 1)), 1.0);   // side by side
@@ -51,6 +58,8 @@ TEST(PrismDistance, AgreesWithFclOnRandomBoxPairs) {
     const Prism b = placePrism(0, 0, 0, pos(rng), pos(rng), z(rng), yaw(rng), half(rng), half(rng), half(rng));
     const double exact = prismDistance(a, b), reference = fclDistance(a, b);
     EXPECT_NEAR(exact, reference, 1e-6) << i;
+    EXPECT_EQ(prismsIntersect(a, b), fclCollide(a, b)) << i;
+    EXPECT_EQ(prismsIntersect(a, b), exact == 0.0) << i;
     EXPECT_LE(prismBoundsDistance(a, b), exact + 1e-12) << i;
     separated += exact > 0;
   }
@@ -66,8 +75,8 @@ TEST(PrismDistance, AgreesWithFclOnRandomBoxPairs) {
 namespace asymov::geometry {
 namespace {
 
-// On the B1 and B2 scenes (boxes only: the exact clearance is used), a pose with clearance is free
-// by FCL's collision test, and a pose FCL finds in collision has none.
+// On the B1 and B2 scenes (boxes only: the exact clearance and collision test are used), a pose
+// with clearance is free and a pose in collision has none.
 TEST(PrismDistance, StaticClearanceAgreesWithTheCollisionTest) {
   for (const char* problem : {"b1", "b2"}) {
     Diagnostics d;
