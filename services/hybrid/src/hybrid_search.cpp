@@ -63,7 +63,9 @@ class Search {
         validator_(model, meanings_),
         heuristic_(settings.heuristic ? settings.heuristic : makeLocalHeuristic(model.task())),
         penalties_(model.task().numActions(), 0.0),
-        costs_(model.task().numActions(), 0.0) {
+        costs_(model.task().numActions(), 0.0),
+        hint_(model.task().numActions(), 0.0),
+        hint_epoch_(model.task().numActions(), 0) {
     validator_.setLeastCommitment(settings.least_commitment);
     if (settings.blocker_subgoals) validator_.setCorridorsToKeepClear(&corridors_);
     // Motions to positions that only a grasp or an ungrasp reaches, or of bodies that cannot move
@@ -166,6 +168,11 @@ class Search {
   std::set<std::pair<geometry::BodyId, std::vector<std::string>>> corridor_keys_;  // (mover, blockers) seen
   std::uint64_t order_ = 0;
   std::uint32_t h_epoch_ = 0;  // bumped when the heuristic changes (roadmaps grew, new subgoals)
+  // Per action: the priority hints (blocker bonus, irrelevant-object delay) and the epoch of the sets
+  // they were computed from (blockers_, relevant_, blocking_facts_).
+  mutable std::vector<double> hint_;
+  mutable std::vector<std::uint32_t> hint_epoch_;
+  std::uint32_t hint_sets_epoch_ = 1;
   SearchStats stats_;
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
 };
@@ -260,10 +267,17 @@ bool Search::approachesBlocker(ActionId action) const {
 }
 
 double Search::priority(const Candidate& c) const {
-  double p = c.h + penalties_[static_cast<std::size_t>(c.action)];
-  if (settings_.blocker_hint && movesBlocker(c.action)) p -= 1.5;
-  if (settings_.blocker_hint && approachesIrrelevantObject(c.action)) p += kIrrelevantObjectDelay;
-  return p;
+  const auto a = static_cast<std::size_t>(c.action);
+  if (hint_epoch_[a] != hint_sets_epoch_) {
+    // Cached per action: the whole frontier is scanned at every pick (20,000 candidates on B6 with
+    // eight robots: these set lookups by name were a quarter of the search's time).
+    double hint = 0;
+    if (settings_.blocker_hint && movesBlocker(c.action)) hint -= 1.5;
+    if (settings_.blocker_hint && approachesIrrelevantObject(c.action)) hint += kIrrelevantObjectDelay;
+    hint_[a] = hint;
+    hint_epoch_[a] = hint_sets_epoch_;
+  }
+  return c.h + penalties_[a] + hint_[a];
 }
 
 bool Search::approachesIrrelevantObject(ActionId action) const {
@@ -475,6 +489,7 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
                                                penalties_[static_cast<std::size_t>(c.action)];
   for (const auto& b : failure.blockers) ++blockers_[b];
   if (servesObjectOf(c.action, relevant_)) relevant_.insert(failure.blockers.begin(), failure.blockers.end());
+  ++hint_sets_epoch_;  // blockers_, relevant_ (and below blocking_facts_) changed: the hints are stale
   bool refresh = false;
   if (settings_.blocker_subgoals && servesObjectOf(c.action, goal_objects_)) {
     const symbolic::State& where = nodes_[static_cast<std::size_t>(c.node)].sym;
@@ -509,7 +524,10 @@ void Search::noteFailure(const Candidate& c, const ValidationFailure& failure) {
     in >> pred;
     std::vector<std::string> args;
     while (in >> arg) args.push_back(arg);
-    if (auto f = task_.findFact(pred, args); f && blocking_facts_.insert(*f).second) refresh = true;
+    if (auto f = task_.findFact(pred, args); f && blocking_facts_.insert(*f).second) {
+      refresh = true;
+      ++hint_sets_epoch_;
+    }
   }
   if (refresh) refreshFrontier();
   if (!failure.roadmap_body.empty()) failures_.push_back({c, failure.roadmap_body});
