@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 
 #include <fcl/geometry/octree/octree.h>
@@ -362,7 +363,7 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
   if (geometry::distance(pa, pb) > ga.radius + gb.radius) return false;
   if (ga.zmax < gb.zmin || gb.zmax < ga.zmin) return false;
   const double ca = std::cos(pa.yaw), sa = std::sin(pa.yaw), cb = std::cos(pb.yaw), sb = std::sin(pb.yaw);
-  const fcl::Transform3d ta = poseTransform(pa), tb = poseTransform(pb);
+  std::optional<fcl::Transform3d> ta, tb;  // for the FCL queries of non-box shapes
   const BodyKind kind_a = bodyKind(a), kind_b = bodyKind(b);
   std::uint64_t checks = 0;
   bool collided = false;
@@ -380,10 +381,22 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
           box_a.zmax < box_b.zmin || box_b.zmax < box_a.zmin) {
         continue;
       }
+      ++checks;
+      if (sa_geom.box && sb_geom.box) {  // exact, without FCL (prism_distance.h)
+        const Prism qa = placePrism(pa.x, pa.y, ca, sa, sa_geom.ox, sa_geom.oy, sa_geom.oz, sa_geom.ocos, sa_geom.osin,
+                                    sa_geom.lx, sa_geom.ly, sa_geom.lz);
+        const Prism qb = placePrism(pb.x, pb.y, cb, sb, sb_geom.ox, sb_geom.oy, sb_geom.oz, sb_geom.ocos, sb_geom.osin,
+                                    sb_geom.lx, sb_geom.ly, sb_geom.lz);
+        if (prismsIntersect(qa, qb)) {
+          collided = true;
+          break;
+        }
+        continue;
+      }
+      if (!ta) ta = poseTransform(pa), tb = poseTransform(pb);
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
-      ++checks;
-      if (fcl::collide(sa_geom.geometry.get(), ta * sa_geom.local, sb_geom.geometry.get(), tb * sb_geom.local, request,
+      if (fcl::collide(sa_geom.geometry.get(), *ta * sa_geom.local, sb_geom.geometry.get(), *tb * sb_geom.local, request,
                        result) > 0) {
         collided = true;
         break;
