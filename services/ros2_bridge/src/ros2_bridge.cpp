@@ -99,7 +99,16 @@ StatusOr<fdds::DataWriter*> makeWriter(transport::Participant& participant, cons
   return writer;
 }
 
+// How long a write waits for the readers to acknowledge the writer's earlier samples.
+constexpr std::int32_t kSyncWaitMs = 500;
+
 Status write(fdds::DataWriter* writer, void* sample) {
+  // A Cyclone DDS reader that has not yet had a heartbeat of this writer drops a sample that comes in
+  // fragments and never asks for it again (docs/ros2.md). A reader that acknowledged the earlier
+  // samples has had one: wait for that first (bounded: a reader that went away is not waited for
+  // long). On B5, planned in 70 ms, the 260 kB plan result followed the small result of a broken
+  // request within the 100 ms heartbeat period and was lost (one run in five).
+  (void)writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, kSyncWaitMs * 1'000'000U));
   if (!writer->write(sample)) {
     return unavailable("ros2: DDS write on topic '" + writer->get_topic()->get_name() + "' failed");
   }
