@@ -231,10 +231,12 @@ TEST_F(DistributedTest, WorkerKilledMidPlan) {
 }
 
 // 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same.
+// w2's growth is slow enough that the plan outlasts the 3 s worker timeout after the stop (with
+// 700 ms, B1 was planned in 3.1 s once the geometry got faster, before the drop was noticed).
 TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
-  startWorker("w2", {"--grow-delay-ms", "700"});
+  startWorker("w2", {"--grow-delay-ms", "1500"});
   startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
