@@ -304,10 +304,11 @@ TEST_F(DistributedTest, CoordinatorKilledThenReplaced) {
     ASSERT_TRUE(s.isOk()) << w << ": " << s.status().toString();
     before += s->grow_reused;
   }
-  startCoordinator("c2", {"--min-workers", "2"});
-  // The client's discovery of c2 took over 10 s in one CI run under load (c1 was SIGKILLed and its
-  // shared-memory ports linger until the participants' leases expire): what is tested here is the
-  // plan from the replacement, not that start-up time, so the client waits longer.
+  // Discovery after the SIGKILL is slow at times (c1's shared-memory ports linger until the
+  // participants' leases expire): the client's discovery of c2 took over 10 s in one CI run, c2's
+  // discovery of the second worker over 10 s in another. What is tested here is the plan from the
+  // replacement, not that start-up time, so both wait longer.
+  startCoordinator("c2", {"--min-workers", "2", "--worker-wait", "40"});
   auto& again = startPlan("again", "b1", true, {"--coordinator", id("c2"), "--wait-coordinator", "40"});
   ASSERT_EQ(finish(again), 0) << again.log();
   EXPECT_EQ(validate("again"), 0);
