@@ -343,7 +343,6 @@ bool FclCollisionWorld::staticQuery(BodyId body, const Pose2& pose, std::vector<
 
 bool FclCollisionWorld::isStaticValid(BodyId body, const Pose2& pose) const {
   if (!insideBounds(body, pose)) return false;
-  if (static_objects_.empty()) return true;
   const auto& geometry = geometries_[static_cast<std::size_t>(body)];
   if (exact_clearance_ && geometry.all_boxes) return !exactStaticCollides(geometry, pose);
   return !staticQuery(body, pose, nullptr);
@@ -383,11 +382,7 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
       }
       ++checks;
       if (sa_geom.box && sb_geom.box) {  // exact, without FCL (prism_distance.h)
-        const Prism qa = placePrism(pa.x, pa.y, ca, sa, sa_geom.ox, sa_geom.oy, sa_geom.oz, sa_geom.ocos, sa_geom.osin,
-                                    sa_geom.lx, sa_geom.ly, sa_geom.lz);
-        const Prism qb = placePrism(pb.x, pb.y, cb, sb, sb_geom.ox, sb_geom.oy, sb_geom.oz, sb_geom.ocos, sb_geom.osin,
-                                    sb_geom.lx, sb_geom.ly, sb_geom.lz);
-        if (prismsIntersect(qa, qb)) {
+        if (prismsIntersect(worldPrism(sa_geom, pa, ca, sa), worldPrism(sb_geom, pb, cb, sb))) {
           collided = true;
           break;
         }
@@ -408,12 +403,16 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
   return collided;
 }
 
+Prism FclCollisionWorld::worldPrism(const ShapeGeometry& s, const Pose2& pose, double c, double sn) {
+  return placePrism(pose.x, pose.y, c, sn, s.ox, s.oy, s.oz, s.ocos, s.osin, s.lx, s.ly, s.lz);
+}
+
 double FclCollisionWorld::exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const {
   double best = std::numeric_limits<double>::max();
   std::uint64_t checks = 0;
   const double pc = std::cos(pose.yaw), ps = std::sin(pose.yaw);
   for (const auto& sg : body.shapes) {
-    const Prism q = placePrism(pose.x, pose.y, pc, ps, sg.ox, sg.oy, sg.oz, sg.ocos, sg.osin, sg.lx, sg.ly, sg.lz);
+    const Prism q = worldPrism(sg, pose, pc, ps);
     const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
     for (const auto& p : static_prisms_) {
       // Lower bound from the xy bounds and the z intervals first (most boxes are far).
@@ -438,7 +437,7 @@ bool FclCollisionWorld::exactStaticCollides(const BodyGeometry& body, const Pose
   const double pc = std::cos(pose.yaw), ps = std::sin(pose.yaw);
   bool hit = false;
   for (const auto& sg : body.shapes) {
-    const Prism q = placePrism(pose.x, pose.y, pc, ps, sg.ox, sg.oy, sg.oz, sg.ocos, sg.osin, sg.lx, sg.ly, sg.lz);
+    const Prism q = worldPrism(sg, pose, pc, ps);
     const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
     for (const auto& p : static_prisms_) {
       if (qx1 < p.xmin || p.xmax < qx0 || qy1 < p.ymin || p.ymax < qy0 || q.zmax < p.prism.zmin || p.prism.zmax < q.zmin)
@@ -461,7 +460,7 @@ double FclCollisionWorld::staticClearance(BodyId body, const Pose2& pose) const 
   const auto& geometry = geometries_[static_cast<std::size_t>(body)];
   if (exact_clearance_ && geometry.all_boxes) return exactStaticClearance(geometry, pose);
   auto& objects = scratch().objects[static_cast<std::size_t>(body)];
-  const auto& shapes = geometries_[static_cast<std::size_t>(body)].shapes;
+  const auto& shapes = geometry.shapes;
   const fcl::Transform3d base = poseTransform(pose);
   DistanceData data;
   for (std::size_t k = 0; k < shapes.size() && data.min_distance > 0.0; ++k) {

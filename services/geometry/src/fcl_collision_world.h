@@ -68,6 +68,8 @@ class FclCollisionWorld final : public CollisionWorld {
   std::vector<StaticPrism> static_prisms_;
   bool exact_clearance_ = false;
   static constexpr std::size_t kMaxExactClearanceBoxes = 2048;
+  // A box shape (s.box) placed at pose, whose yaw has cosine c and sine sn.
+  static Prism worldPrism(const ShapeGeometry& s, const Pose2& pose, double c, double sn);
   double exactStaticClearance(const BodyGeometry& body, const Pose2& pose) const;
   bool exactStaticCollides(const BodyGeometry& body, const Pose2& pose) const;
   std::uint64_t uid_ = 0;

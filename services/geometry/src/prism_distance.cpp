@@ -56,17 +56,7 @@ double Prism::ymax() const { return cy + (std::fabs(s) * hx + std::fabs(c) * hy)
 
 Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx, double hy,
                  double hz) {
-  const double fc = std::cos(fyaw), fs = std::sin(fyaw);
-  Prism p;
-  p.cx = fx + fc * x - fs * y;
-  p.cy = fy + fs * x + fc * y;
-  p.c = std::cos(fyaw + yaw);
-  p.s = std::sin(fyaw + yaw);
-  p.hx = hx;
-  p.hy = hy;
-  p.zmin = z - hz;
-  p.zmax = z + hz;
-  return p;
+  return placePrism(fx, fy, std::cos(fyaw), std::sin(fyaw), x, y, z, std::cos(yaw), std::sin(yaw), hx, hy, hz);
 }
 
 Prism placePrism(double fx, double fy, double fc, double fs, double x, double y, double z, double c, double s,

@@ -21,7 +21,9 @@ fcl::Transform3d transformOf(const Prism& p) {
 double fclDistance(const Prism& a, const Prism& b) {
   fcl::Boxd ba(2 * a.hx, 2 * a.hy, a.zmax - a.zmin), bb(2 * b.hx, 2 * b.hy, b.zmax - b.zmin);
   fcl::DistanceRequestd request;
-  request.gjk_solver_type = fcl::GST_INDEP;
+  // libccd: FCL's own GJK (GST_INDEP, which the world's FCL path uses for speed) overestimated one
+  // of these pairs by 0.5 mm (0.42450 m against 0.42399 m from libccd and the exact distance).
+  request.gjk_solver_type = fcl::GST_LIBCCD;
   request.distance_tolerance = 1e-9;
   fcl::DistanceResultd result;
   fcl::distance(&ba, transformOf(a), &bb, transformOf(b), request, result);

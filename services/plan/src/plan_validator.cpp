@@ -363,8 +363,7 @@ class Checker {
     // motions only check against what moves then: against the static world and bodies at rest, a
     // motion is checked at its own samples whether or not another robot moves meanwhile (else a
     // concurrent schedule would be held to a finer resolution than the same motion alone).
-    std::vector<double> own = check.times;
-    std::sort(own.begin(), own.end());
+    const std::vector<double>& own = check.times;  // increasing (checked in simulateMotion)
     std::vector<double> times = check.times;
     for (const auto& other : checks_) {
       if (other.robot == check.robot || other.t1 < check.t0 || other.t0 > check.t1) continue;
