@@ -454,7 +454,7 @@ std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
   c->bench_->add_option("--plan-arg", b.plan_args, "extra argument for `asymov plan`, e.g. --plan-arg=--no-backprop (repeatable)");
   c->bench_->add_flag("--ablations", b.ablations,
                       "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak, "
-                      "--no-blocker-subgoals");
+                      "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps");
   c->bench_->add_flag("--quiet", b.quiet, "only the table");
   c->gen_ = app.add_subcommand("bench-gen", "write a B6 warehouse instance (scene.yaml, domain.pddl, problem.pddl)");
   c->gen_->add_option("--rooms", c->gen_spec_.rooms, "rooms (8 x 8 m, in a grid, 2 m doors)");

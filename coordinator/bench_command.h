@@ -62,7 +62,7 @@ struct BenchRow {
 // The ablations of `asymov bench --ablations` (flags of `asymov plan`), after the full planner.
 inline const std::vector<std::string> kAblations = {"--no-backprop", "--no-learning", "--no-lazy",
                                                     "--no-distance-tiebreak", "--no-blocker-subgoals",
-                                                    "--no-helpful-actions"};
+                                                    "--no-helpful-actions", "--no-shared-roadmaps"};
 
 // Median over solved runs (figures) / over all (counts). Pure: used by the tests.
 BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs);

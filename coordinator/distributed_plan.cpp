@@ -77,6 +77,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.distance_tiebreak(!o.no_distance_tiebreak);
   request.blocker_subgoals(!o.no_blocker_subgoals);
   request.helpful_actions(!o.no_helpful_actions);
+  request.shared_roadmaps(!o.no_shared_roadmaps);
 
   auto participant = transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
   if (!participant.isOk()) return unavailableError("cannot join DDS: " + participant.status().toString());

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
                  "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
   plan->add_flag("--no-helpful-actions", po.no_helpful_actions,
                  "ablation: every successor is evaluated when generated (no deferral of those not through FF's helpful actions)");
+  plan->add_flag("--no-shared-roadmaps", po.no_shared_roadmaps,
+                 "ablation: every composed robot grows its own TA roadmap (none shared between identical ones)");
   plan->add_flag("--distributed", po.distributed, "send the request to a running asymov-coordinator over DDS");
   plan->add_option("--wait-coordinator", po.wait_coordinator, "--distributed: seconds to find a coordinator (default 10)")
       ->check(CLI::Range(0.0, 3600.0));

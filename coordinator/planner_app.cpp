@@ -45,6 +45,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.search.distance_tiebreak = !o.no_distance_tiebreak;
   request.search.blocker_subgoals = !o.no_blocker_subgoals;
   request.search.helpful_actions = !o.no_helpful_actions;
+  request.world.share_roadmaps = !o.no_shared_roadmaps;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(stderr,

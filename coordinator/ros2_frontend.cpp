@@ -34,6 +34,7 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   r.distance_tiebreak(true);
   r.blocker_subgoals(true);
   r.helpful_actions(true);
+  r.shared_roadmaps(true);
   return r;
 }
 

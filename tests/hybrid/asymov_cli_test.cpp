@@ -73,6 +73,27 @@ TEST_F(AsymovCli, PlansAndValidates) {
   EXPECT_NE(v.output.find("valid"), std::string::npos);
 }
 
+// The `"roadmaps"` figure of --json-stats (-1 if absent).
+long roadmapsIn(const std::string& output) {
+  const auto at = output.find("\"roadmaps\":");
+  return at == std::string::npos ? -1 : std::stol(output.substr(at + 11));
+}
+
+TEST(AsymovCliRoadmaps, IdenticalCompositesShareARoadmapUnlessAblated) {
+  // B3: two forklifts, twelve identical boxes. Shared: f1, f2 and one transfer roadmap per robot.
+  const std::string args = "plan " + src("problems/b3/scene.yaml") + " " + src("problems/b3/domain.pddl") + " " +
+                           src("problems/b3/problem.pddl") + " --seed 1 --quiet --json-stats --time-limit 120";
+  auto shared = run(args);
+  ASSERT_EQ(shared.code, asymov::kExitSolved) << shared.output;
+  EXPECT_NE(shared.output.find("\"validated\":true"), std::string::npos) << shared.output;
+  EXPECT_GE(roadmapsIn(shared.output), 3);
+  EXPECT_LE(roadmapsIn(shared.output), 4);
+  auto own = run(args + " --no-shared-roadmaps");
+  ASSERT_EQ(own.code, asymov::kExitSolved) << own.output;
+  EXPECT_NE(own.output.find("\"validated\":true"), std::string::npos) << own.output;
+  EXPECT_GT(roadmapsIn(own.output), 4);  // one per composite the search moved
+}
+
 TEST_F(AsymovCli, ValidateRejectsACollision) {
   ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
   auto path = broken("collision.json", [](asymov::plan::PlanFile& p) {

@@ -522,7 +522,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     if (target->kind == PositionKind::kGraspApproach && sb->kind == SymbolicBody::Kind::kRobot &&
         gs.poses.count(target->object) && !graspableAt(m.body, target->object, gs.poses.at(target->object)))
       failure->ungraspable = ValidationFailure::Ungraspable{m.body, target->object};
-    if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = m.body;
+    if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = model_.roadmapKey(m.body);
     return out;
   }
   // Elements exist but other bodies occupy them (a box parked in front of the one to grasp, in a
@@ -531,7 +531,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   ++stats_.motion_queries;
   if (!map.shortestPathToAny(*start, all, {}, deadline, nullptr, allow)) {
     failure->reason = ValidationFailure::Reason::kNoStaticPath;
-    failure->roadmap_body = m.body;
+    failure->roadmap_body = model_.roadmapKey(m.body);
     failure->message = "no path in the roadmap of " + m.body + " to " + m.to;
     return out;
   }

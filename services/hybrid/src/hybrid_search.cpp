@@ -590,7 +590,7 @@ bool Search::restartAfterExhaustion() {
   std::map<std::string, int> failures;
   for (const auto& c : failed_) {
     const ActionMeaning& m = meanings_[static_cast<std::size_t>(c.action)];
-    if (m.kind == ActionMeaning::Kind::kMotion) ++failures[m.body];
+    if (m.kind == ActionMeaning::Kind::kMotion) ++failures[model_.roadmapKey(m.body)];
   }
   std::string body;
   double best = 0;
@@ -777,6 +777,7 @@ SearchOutcome Search::run() {
   }
   stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.roadmap_nodes = model_.totalNodes();
+  stats_.roadmaps = model_.roadmapCount();
   stats_.corridor_searches = validator_.stats().corridor_searches;
   reportProgress(true);
   if (goal_node >= 0) {

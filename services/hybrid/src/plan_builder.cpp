@@ -145,6 +145,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
                   {"relay_backprops", outcome.stats.relay_backprops},
                   {"pruned_forks_under", outcome.stats.pruned_forks_under},
                   {"roadmap_nodes", outcome.stats.roadmap_nodes},
+                  {"roadmaps", outcome.stats.roadmaps},
                   {"planning_seconds", outcome.stats.seconds},
                   {"actions", outcome.steps.size()},
                   {"duration", t},

@@ -80,6 +80,22 @@ WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::Co
     c.fact = task_->findFact(pred, args);
     conditionals_.push_back(c);
   }
+  // Composed robots of identical geometry (the same robot holding identical objects the same way)
+  // share one transfer roadmap: it is built against the static environment only, so it serves them
+  // all, and growth (learning) for one serves every one. Named after the first in name order.
+  if (settings_.share_roadmaps) {
+    std::map<std::pair<std::string, std::uint64_t>, std::string> first;
+    for (const auto& [name, sb] : binding_->bodies()) {
+      if (sb.kind != SymbolicBody::Kind::kComposed) continue;
+      auto [it, inserted] = first.emplace(std::make_pair(sb.robot, world_->bodyHash(sb.body)), name);
+      if (!inserted) roadmap_keys_[name] = it->second;
+    }
+  }
+}
+
+const std::string& WorldModel::roadmapKey(const std::string& body) const {
+  auto it = roadmap_keys_.find(body);
+  return it == roadmap_keys_.end() ? body : it->second;
 }
 
 std::optional<RoadmapSpec> WorldModel::roadmapSpec(const std::string& body) const {
@@ -112,7 +128,7 @@ void WorldModel::prefetchRoadmaps() {
   // Robots first (the search needs them first), then the composed robots.
   for (auto kind : {SymbolicBody::Kind::kRobot, SymbolicBody::Kind::kComposed}) {
     for (const auto& [name, sb] : binding_->bodies()) {
-      if (sb.kind != kind || roadmaps_.count(name) != 0) continue;
+      if (sb.kind != kind || roadmaps_.count(name) != 0 || roadmapKey(name) != name) continue;
       if (auto spec = roadmapSpec(name)) specs.push_back(std::move(*spec));
     }
   }
@@ -120,19 +136,22 @@ void WorldModel::prefetchRoadmaps() {
 }
 
 roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline& deadline) {
-  auto it = roadmaps_.find(body);
-  if (it != roadmaps_.end()) return *it->second;
-  auto spec = roadmapSpec(body);
-  if (!spec) throw std::invalid_argument("WorldModel::roadmapOf: '" + body + "' is not a robot or composed robot");
-  auto map = backend_->create(*spec, settings_.initial_nodes, deadline);
-  ++version_;
-  return *roadmaps_.emplace(body, std::move(map)).first->second;
+  const std::string& key = roadmapKey(body);
+  auto it = roadmaps_.find(key);
+  if (it == roadmaps_.end()) {
+    auto spec = roadmapSpec(key);
+    if (!spec) throw std::invalid_argument("WorldModel::roadmapOf: '" + body + "' is not a robot or composed robot");
+    auto map = backend_->create(*spec, settings_.initial_nodes, deadline);
+    ++version_;
+    it = roadmaps_.emplace(key, std::move(map)).first;
+  }
+  return *it->second;
 }
 
 int WorldModel::grow(const std::string& body, int n, const Deadline& deadline) {
   roadmapOf(body, deadline);
-  auto spec = roadmapSpec(body);
-  int added = backend_->extend(*spec, roadmaps_.at(body), n, deadline);
+  const std::string& key = roadmapKey(body);
+  int added = backend_->extend(*roadmapSpec(key), roadmaps_.at(key), n, deadline);
   ++version_;
   return added;
 }

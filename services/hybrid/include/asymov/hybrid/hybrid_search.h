@@ -65,6 +65,7 @@ struct SearchStats {
   std::uint64_t relay_backprops = 0;      // back-propagations that put an object down again where the
                                           // robot about to take it can grasp it (and succeeded)
   std::size_t roadmap_nodes = 0;
+  std::size_t roadmaps = 0;  // distinct roadmaps (composed robots of identical geometry share one)
   double seconds = 0;
   double best_h = 0;
 };

@@ -27,6 +27,7 @@ struct WorldSettings {
   int initial_nodes = 150;        // nodes grown when a roadmap is created
   double connection_radius = 3.0;
   int region_samples = 12;        // samples drawn into a goal/specific region when it lacks nodes
+  bool share_roadmaps = true;     // composed robots of identical geometry share one TA roadmap
 };
 
 // What a roadmap is: the body it belongs to and everything its growth depends on.
@@ -79,10 +80,15 @@ class WorldModel {
 
   // The roadmap of a robot or composed robot (created and grown to initial_nodes on first use).
   roadmap::Roadmap& roadmapOf(const std::string& body, const Deadline& deadline);
-  bool hasRoadmap(const std::string& body) const { return roadmaps_.count(body) != 0; }
+  bool hasRoadmap(const std::string& body) const { return roadmaps_.count(roadmapKey(body)) != 0; }
+  // The roadmap a body's motions are planned on: its own, or for a composed robot the one it shares
+  // with the robot's other composites of identical geometry (same robot, grasp and object shapes;
+  // named after the first of them).
+  const std::string& roadmapKey(const std::string& body) const;
   // Learning action: grows the body's roadmap by n nodes; returns nodes added.
   int grow(const std::string& body, int n, const Deadline& deadline);
   std::size_t totalNodes() const;
+  std::size_t roadmapCount() const { return roadmaps_.size(); }
   // What the roadmap of a robot or composed robot is (settings derived from the world seed and the
   // body name); nullopt for other names.
   std::optional<RoadmapSpec> roadmapSpec(const std::string& body) const;
@@ -120,7 +126,8 @@ class WorldModel {
   std::shared_ptr<const DomainBinding> binding_;
   WorldSettings settings_;
   std::shared_ptr<RoadmapBackend> backend_;
-  std::map<std::string, std::unique_ptr<roadmap::Roadmap>> roadmaps_;
+  std::map<std::string, std::unique_ptr<roadmap::Roadmap>> roadmaps_;  // by roadmapKey
+  std::map<std::string, std::string> roadmap_keys_;                     // composed body -> key
   struct Conditional {
     geometry::BodyId body;
     std::optional<symbolic::FactId> fact;  // absent while true; nullopt: fact never true -> always there
