@@ -157,6 +157,7 @@ class Search {
   std::vector<Failure> failures_;
   std::vector<Candidate> failed_;  // every candidate that failed geometrically (retried after learning)
   std::map<std::string, int> learned_;        // learning actions per roadmap
+  std::uint64_t progress_at_ = 0;             // expansions when best_h last improved (or a roadmap grew)
   std::map<std::string, int> blockers_;       // bodies that blocked motions
   std::set<symbolic::FactId> blocking_facts_; // facts whose truth removes a blocking obstacle
   std::map<std::string, std::vector<symbolic::FactId>> on_facts_;       // object -> its `on` facts
@@ -702,8 +703,12 @@ SearchOutcome Search::run() {
       }
       continue;
     }
-    if (learningWorthIt(best == frontier_.size() ? symbolic::kInfinity : best_p)) {
+    // A plateau (no better h for many expansions) while motions fail for want of roadmap: searching
+    // on is worth less than its estimate says, invest in the roadmap.
+    const bool plateau = stats_.expansions - progress_at_ >= static_cast<std::uint64_t>(settings_.plateau_expansions);
+    if (learningWorthIt(plateau || best == frontier_.size() ? symbolic::kInfinity : best_p)) {
       learn();
+      progress_at_ = stats_.expansions;
       continue;
     }
     if (best == frontier_.size() && restartAfterExhaustion()) continue;
@@ -750,6 +755,7 @@ SearchOutcome Search::run() {
     child.geo = std::move(geo);
     const int id = static_cast<int>(nodes_.size());
     closed_.emplace(child.sym, id);
+    if (child.h < stats_.best_h) progress_at_ = stats_.expansions;
     stats_.best_h = std::min(stats_.best_h, child.h);
     nodes_.push_back(std::move(child));
     if (task_.isGoal(nodes_.back().sym)) {

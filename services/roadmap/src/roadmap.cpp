@@ -157,32 +157,57 @@ std::vector<NodeId> Roadmap::neighbours(NodeId id) const {
   return out;
 }
 
+// GNAT picks its pivots with OMPL's process-wide random seed, so among nodes at the same distance
+// (lattice corridors, packed placements, mirrored pre-grasp nodes) it may answer any, in any order.
+// The answers here are ordered by (distance, id), ties at the k-th place resolved by id: the same in
+// every run and every process (a roadmap worker grows what the embedded mode would).
+void Roadmap::sortByDistance(const Pose2& q, std::vector<NodeId>& ids) const {
+  std::vector<std::pair<double, NodeId>> keyed;
+  keyed.reserve(ids.size());
+  for (NodeId id : ids) keyed.emplace_back(steering_.distance(q, node(id)), id);
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].second;
+}
+
 std::vector<NodeId> Roadmap::nodesNear(const Pose2& q, double radius) const {
   std::vector<NodeId> out;
   if (nodes_.empty()) return out;
   std::lock_guard lock(nn_mutex_);
   query_pose_ = q;
   nn_->nearestR(kQueryId, radius, out);
+  sortByDistance(q, out);
   return out;
 }
 
 std::optional<NodeId> Roadmap::nearestNode(const Pose2& q) const {
-  if (nodes_.empty()) return std::nullopt;
-  std::lock_guard lock(nn_mutex_);
-  query_pose_ = q;
-  return nn_->nearest(kQueryId);
+  auto one = nearestK(q, 1);
+  if (one.empty()) return std::nullopt;
+  return one.front();
 }
 
 std::vector<NodeId> Roadmap::nearestK(const Pose2& q, std::size_t k) const {
   std::vector<NodeId> out;
-  if (nodes_.empty()) return out;
+  if (nodes_.empty() || k == 0) return out;
   std::lock_guard lock(nn_mutex_);
   query_pose_ = q;
-  nn_->nearestK(kQueryId, k, out);
+  nn_->nearestK(kQueryId, k + 1, out);
+  sortByDistance(q, out);
+  if (out.size() > k) {
+    const double dk = steering_.distance(q, node(out[k - 1]));
+    if (steering_.distance(q, node(out[k])) <= dk) {
+      // A tie across the k-th place: every node at that distance, then the lowest ids.
+      out.clear();
+      nn_->nearestR(kQueryId, dk * (1 + 1e-12) + 1e-12, out);
+      sortByDistance(q, out);
+    }
+    out.resize(k);
+  }
   return out;
 }
 
 double Roadmap::distanceEstimate(NodeId a, NodeId b) const { return steering_.distance(node(a), node(b)); }
+
+double Roadmap::distanceTo(const Pose2& q, NodeId id) const { return steering_.distance(q, node(id)); }
 
 bool Roadmap::staticEdgeValid(const Pose2& a, const Pose2& b) const {
   thread_local std::vector<Pose2> poses;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <ompl/util/RandomNumbers.h>
 
 #include "test_scenes.h"
@@ -134,6 +136,60 @@ TEST(RoadmapTest, TransferRoadmapOfTheComposedBody) {
   EXPECT_GT(roadmap.numNodes(), 5u);
   for (NodeId n = 0; n < static_cast<NodeId>(roadmap.numNodes()); ++n)
     ASSERT_TRUE(world->isStaticValid(composed, roadmap.node(n)));
+}
+
+}  // namespace
+}  // namespace asymov::roadmap
+
+namespace asymov::roadmap {
+namespace {
+
+// Nearest-neighbour answers do not depend on GNAT's pivots (OMPL's process-wide seed): among nodes
+// at the same distance (a lattice here, like corridor nodes and packed placements) the lowest ids
+// come first, so two roadmaps with the same nodes answer alike and a search is reproducible.
+TEST(RoadmapTest, NearestNeighboursAtEqualDistancesAreOrderedById) {
+  const auto scene = testing::openRoom();
+  const auto world = testing::makeWorld(scene);
+  auto settings = testing::settingsFor(scene, "r");
+  Roadmap a(world, world->robotBody("r"), RoadmapType::kTransit, settings);
+  Roadmap b(world, world->robotBody("r"), RoadmapType::kTransit, settings);
+  for (Roadmap* map : {&a, &b}) {
+    for (int i = 0; i < 16; ++i) {
+      for (int j = 0; j < 16; ++j) map->addNode(geometry::Pose2{1.0 + 0.4 * i, 0.8 + 0.4 * j, 0.0});
+    }
+  }
+  ASSERT_EQ(a.numNodes(), b.numNodes());
+  ASSERT_GT(a.numNodes(), 200u);
+  int ties = 0;
+  for (int i = 0; i < 15; ++i) {
+    for (int j = 0; j < 15; ++j) {
+      const geometry::Pose2 q{1.2 + 0.4 * i, 1.0 + 0.4 * j, 0.0};  // a cell centre: 4 nodes at one distance
+      for (std::size_t k : {1u, 2u, 3u, 6u}) {
+        const auto na = a.nearestK(q, k);
+        ASSERT_EQ(na, b.nearestK(q, k));
+        ASSERT_EQ(na.size(), k);
+        for (std::size_t m = 1; m < na.size(); ++m) {
+          const double d0 = a.distanceTo(q, na[m - 1]), d1 = a.distanceTo(q, na[m]);
+          ASSERT_LE(d0, d1);
+          if (d0 == d1) {
+            ++ties;
+            ASSERT_LT(na[m - 1], na[m]);
+          }
+        }
+        // The k nearest are the k lowest ids among the nearest distances: every node not returned is
+        // further away, or as far with a higher id.
+        const double dk = a.distanceTo(q, na.back());
+        for (NodeId n = 0; n < static_cast<NodeId>(a.numNodes()); ++n) {
+          if (std::find(na.begin(), na.end(), n) != na.end()) continue;
+          const double d = a.distanceTo(q, n);
+          ASSERT_TRUE(d > dk || (d == dk && n > na.back())) << "node " << n;
+        }
+      }
+      EXPECT_EQ(a.nearestNode(q), b.nearestNode(q));
+      EXPECT_EQ(a.nodesNear(q, 0.5), b.nodesNear(q, 0.5));
+    }
+  }
+  EXPECT_GT(ties, 100);
 }
 
 }  // namespace

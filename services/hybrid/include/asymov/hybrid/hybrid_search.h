@@ -40,6 +40,7 @@ struct SearchSettings {
   int learning_nodes = 100;          // nodes added by one learning action
   int max_learning_actions = 40;
   double learning_cost = 2.0;        // estimated cost (in heuristic units) of one learning action
+  int plateau_expansions = 300;      // expansions without a better h after which learning beats searching on
   double failure_penalty = 2.0;      // dynamic heuristic: extra cost per geometric failure
   bool trace = false;                // print every validation on stderr
   // Where the FF values come from (null: in this process; a task worker: coordinator/remote_heuristic.h).

@@ -146,6 +146,7 @@ class Roadmap {
                          const Deadline& deadline, std::span<const BodyId> allow_overlap_with = {});
   // Steering distance between two nodes (admissible A* heuristic).
   double distanceEstimate(NodeId a, NodeId b) const;
+  double distanceTo(const Pose2& q, NodeId id) const;  // the metric of the nearest-neighbour queries
   // Is the pose free against `others` (static validity is NOT re-checked)? Cached per node.
   bool nodeFreeOf(NodeId id, std::span<const geometry::PlacedBody> others,
                   std::span<const BodyId> allow_overlap_with = {}, QueryStats* stats = nullptr) const;
@@ -195,6 +196,7 @@ class Roadmap {
   bool staticEdgeValid(const Pose2& a, const Pose2& b) const;
   // Is a static clearance query cheap enough (vs a collision check) for staticEdgeValid's march?
   bool clearanceIsCheap() const;
+  void sortByDistance(const Pose2& q, std::vector<NodeId>& ids) const;  // by (distance to q, id)
   NodeId findRoot(NodeId id) const;
   void unite(NodeId a, NodeId b);
   // Would an edge (q, b) close a useful cycle with one of q's accepted edges (neighbour, length)?
