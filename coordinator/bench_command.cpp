@@ -281,6 +281,43 @@ std::string formatTable(const std::vector<BenchRow>& rows) {
   return out.str();
 }
 
+std::string formatGrowth(const std::vector<BenchRow>& rows) {
+  // B6 rows grouped by (robots, rooms); a group with two box counts or more gets the exponent of
+  // M in median time: the least-squares slope of log(median time) against log(M).
+  std::map<std::pair<int, int>, std::vector<std::pair<int, const BenchRow*>>> groups;
+  for (const auto& r : rows) {
+    WarehouseSpec s;
+    if (parseB6(r.problem, s)) groups[{s.robots, s.rooms}].emplace_back(s.boxes, &r);
+  }
+  std::ostringstream out;
+  for (auto& [key, points] : groups) {
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (points.size() < 2 || points.front().first == points.back().first) continue;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int unsolved = 0;
+    bool usable = true;
+    for (const auto& [m, row] : points) {
+      unsolved += row->total - row->solved;
+      if (row->solved == 0 || !(row->median_time > 0)) usable = false;
+      const double x = std::log(static_cast<double>(m)), y = std::log(std::max(row->median_time, 1e-9));
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double n = static_cast<double>(points.size());
+    char line[256];
+    if (!usable) {
+      std::snprintf(line, sizeof line, "B6 growth in boxes (%d robots, %d rooms): a size was never solved\n", key.first,
+                    key.second);
+    } else {
+      const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+      std::snprintf(line, sizeof line,
+                    "B6 growth in boxes (%d robots, %d rooms): median time ~ M^%.2f over M = %d..%d (%d runs unsolved)\n",
+                    key.first, key.second, slope, points.front().first, points.back().first, unsolved);
+    }
+    out << line;
+  }
+  return out.str();
+}
+
 std::string renderScalingSvg(const std::vector<BenchRow>& rows, double time_limit) {
   struct Point {
     WarehouseSpec spec;
@@ -404,7 +441,7 @@ int runBench(const BenchOptions& options) {
     rows.push_back(summarize(n, runs));
    }
   }
-  std::cout << formatTable(rows);
+  std::cout << formatTable(rows) << formatGrowth(rows);
   if (!o.svg.empty()) {
     std::ofstream svg(o.svg);
     svg << renderScalingSvg(rows, o.time_limit);

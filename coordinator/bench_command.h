@@ -67,6 +67,9 @@ inline const std::vector<std::string> kAblations = {"--no-backprop", "--no-learn
 // Median over solved runs (figures) / over all (counts). Pure: used by the tests.
 BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs);
 std::string formatTable(const std::vector<BenchRow>& rows);
+// For B6 sizes differing only in boxes M: the exponent of M in the median time (log-log fit), per
+// (robots, rooms). Empty without such sizes.
+std::string formatGrowth(const std::vector<BenchRow>& rows);
 // The B6 curve as an SVG plot (x: boxes M, y: median planning time), one point per size.
 std::string renderScalingSvg(const std::vector<BenchRow>& rows, double time_limit);
 // Sum of the xy lengths of every motion's waypoints in a plan JSON document.

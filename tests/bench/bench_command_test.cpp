@@ -44,6 +44,19 @@ TEST(BenchFigures, MediansOverSolvedRunsCountsOverAll) {
   EXPECT_NE(table.find("3/4"), std::string::npos);
 }
 
+TEST(BenchFigures, GrowthInBoxesIsTheLogLogSlopeOfMedianTime) {
+  BenchRow m8{"b6-4-8-9", 3, 3, 0.5, 1, 40, 0, 0, 0, 0, 0, 0};
+  BenchRow m16{"b6-4-16-9", 3, 3, 2.0, 3, 80, 0, 0, 0, 0, 0, 0};   // x2 boxes, x4 time
+  BenchRow m32{"b6-4-32-9", 2, 3, 8.0, 9, 160, 0, 0, 0, 0, 0, 0};  // x2 boxes, x4 time
+  BenchRow other{"b6-2-4-2", 1, 1, 1.0, 1, 10, 0, 0, 0, 0, 0, 0};  // alone in its group: no line
+  const std::string g = formatGrowth({m8, other, m16, m32});
+  EXPECT_NE(g.find("(4 robots, 9 rooms): median time ~ M^2.00 over M = 8..32 (1 runs unsolved)"), std::string::npos) << g;
+  EXPECT_EQ(g.find("2 robots"), std::string::npos) << g;
+  BenchRow never{"b6-4-64-9", 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_NE(formatGrowth({m8, never}).find("never solved"), std::string::npos);
+  EXPECT_EQ(formatGrowth({BenchRow{"b1", 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}}), "");
+}
+
 TEST(BenchFigures, ScalingSvgHasAPointPerB6Size) {
   BenchRow a{"b6-1-2-2", 2, 2, 1.5, 2.0, 8, 10, 12, 100, 1, 0, 1000};
   BenchRow b{"b6-2-4-2", 1, 2, 4.0, 4.0, 16, 20, 24, 200, 2, 0, 2000};

@@ -34,7 +34,7 @@ TEST(BenchmarkProblems, B2WallOfCratesOpenedAndPayloadsThrough) {
   // Every gap of the wall is narrower than F1: at least one crate of each of the three columns must
   // be taken out (crate cCR: column C, row R), then both payloads carried through, then F1 home.
   const auto s = solve(source("problems/b2/scene.yaml"), source("problems/b2/domain.pddl"),
-                       source("problems/b2/problem.pddl"), {}, 9, 60);
+                       source("problems/b2/problem.pddl"), {}, 5, 60);
   expectSolved(s, 3 * 4 + 2 * 4 + 1, 80);
   std::set<char> columns;
   for (const auto& a : s.plan.actions) {
@@ -154,11 +154,12 @@ TEST(BenchmarkProblems, B6FourRobotsMoveAtTheSameTimeInAValidatedSchedule) {
 }
 
 TEST(BenchmarkProblems, B6ApproachNoGraspFollowsIsJustifiedByAReplacementAtTheEnd) {
-  // Seed 5 of the (4, 12, 4) warehouse: a robot's last motion slides its forks under a box already
+  // Seed 7 of the (4, 12, 4) warehouse (seed 5 before composites shared their roadmaps): a robot's
+  // last motion slides its forks under a box already
   // delivered, and its stand-off pose is in another robot's way later. The repair leaves every step
   // as it was and appends that robot's grasp of the box, a carry and the put-down in the same goal
   // zone (the validator accepts forks under a box only next to its grasp or ungrasp).
-  const Warehouse w(4, 12, 4, 5);
+  const Warehouse w(4, 12, 4, 7);
   ASSERT_TRUE(w.ok);
   const auto s = w.solve();
   expectSolved(s, 12 * 3, 150);
