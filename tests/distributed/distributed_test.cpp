@@ -213,6 +213,7 @@ TEST_F(DistributedTest, WorkerKilledMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
   startWorker("w2", {"--grow-delay-ms", "700"});
+  ASSERT_TRUE(status("w1").isOk());  // discovered before the plan: waitForRoadmaps answers at once
   startCoordinator("c", {"--min-workers", "2"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
@@ -237,6 +238,9 @@ TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
   startWorker("w2", {"--grow-delay-ms", "1500"});
+  // Discovered before the plan starts: the status client's first discovery took seconds under CI
+  // load, and the plan (3.2 s) was over when w1 was stopped (nothing left to drop).
+  ASSERT_TRUE(status("w1").isOk());
   startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));

@@ -93,7 +93,7 @@ WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::Co
   }
 }
 
-const std::string& WorldModel::roadmapKey(const std::string& body) const {
+std::string WorldModel::roadmapKey(const std::string& body) const {
   auto it = roadmap_keys_.find(body);
   return it == roadmap_keys_.end() ? body : it->second;
 }
@@ -136,7 +136,7 @@ void WorldModel::prefetchRoadmaps() {
 }
 
 roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline& deadline) {
-  const std::string& key = roadmapKey(body);
+  const std::string key = roadmapKey(body);
   auto it = roadmaps_.find(key);
   if (it == roadmaps_.end()) {
     auto spec = roadmapSpec(key);
@@ -150,7 +150,7 @@ roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline&
 
 int WorldModel::grow(const std::string& body, int n, const Deadline& deadline) {
   roadmapOf(body, deadline);
-  const std::string& key = roadmapKey(body);
+  const std::string key = roadmapKey(body);
   int added = backend_->extend(*roadmapSpec(key), roadmaps_.at(key), n, deadline);
   ++version_;
   return added;

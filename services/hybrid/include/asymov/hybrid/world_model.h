@@ -84,7 +84,7 @@ class WorldModel {
   // The roadmap a body's motions are planned on: its own, or for a composed robot the one it shares
   // with the robot's other composites of identical geometry (same robot, grasp and object shapes;
   // named after the first of them).
-  const std::string& roadmapKey(const std::string& body) const;
+  std::string roadmapKey(const std::string& body) const;
   // Learning action: grows the body's roadmap by n nodes; returns nodes added.
   int grow(const std::string& body, int n, const Deadline& deadline);
   std::size_t totalNodes() const;
