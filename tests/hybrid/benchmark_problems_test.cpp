@@ -9,6 +9,8 @@
 // (4, 12, 4) gave a plan whose approach slid forks under a box no grasp followed (exit 50).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <set>
 
@@ -61,6 +63,27 @@ TEST(BenchmarkProblems, B3SortingWithDistractorsSolvedAndValid) {
       ++delivered;
   }
   EXPECT_GE(delivered, 6);
+}
+
+TEST(BenchmarkProblems, B3DistractorsArePutDownOutsideTheDeliveryZones) {
+  // Seed 13: a red box moved out of the way was put down in zone E's corner, the blues packed
+  // against it left no room for the third (unsolved in 20 s). Put-downs "anywhere" now stay out of
+  // the regions other objects are delivered into (soft: anywhere when nothing else is left).
+  const auto s = solve(source("problems/b3/scene.yaml"), source("problems/b3/domain.pddl"),
+                       source("problems/b3/problem.pddl"), {}, 13, 60);
+  expectSolved(s, 6 * 3, 160);
+  int reds = 0;
+  for (const auto& b : s.plan.bodies) {
+    if (b.kind != "object" || b.name.rfind("red", 0) != 0) continue;
+    ++reds;
+    const double half = 0.4 * (std::abs(std::cos(b.final_pose.yaw)) + std::abs(std::sin(b.final_pose.yaw)));
+    for (const auto& [x0, x1] : {std::pair{12.5, 14.0}, std::pair{0.0, 1.5}}) {  // zone E, zone W (y 5.5..8.5)
+      const bool inside = b.final_pose.x + half > x0 && b.final_pose.x - half < x1 && b.final_pose.y + half > 5.5 &&
+                          b.final_pose.y - half < 8.5;
+      EXPECT_FALSE(inside) << b.name << " at (" << b.final_pose.x << ", " << b.final_pose.y << ")";
+    }
+  }
+  EXPECT_EQ(reds, 6);
 }
 
 TEST(BenchmarkProblems, B4NonMonotonicBaysSolvedAndValid) {

@@ -248,9 +248,28 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const geometry::BodyId object_body = world.objectBody(target.object);
       // Soft preference, dropped when no element meets it: clear of the corridors goal motions need.
       bool soft = !relaxed_placement_ && soft_corridors_ != nullptr && !soft_corridors_->empty();
+      // Soft too: an object put down anywhere stays out of the regions other objects must be
+      // delivered into (B3: a red box parked in the blue zone's corner left no room for the third blue).
+      std::vector<const geometry::Region*> zones;
+      if (region == nullptr && !relaxed_placement_) {
+        for (const auto& [name, pm] : model_.binding().positions()) {
+          if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty() ||
+              pm.object == target.object)
+            continue;
+          const geometry::Region* z = scene.region(pm.region);
+          if (z != nullptr && std::find(zones.begin(), zones.end(), z) == zones.end()) zones.push_back(z);
+        }
+      }
+      bool avoid_zones = !zones.empty();
       auto placementOk = [&](const Pose2& q) {
         const Pose2 placed = gs.heldObjectPose(m.body, q, grasp);
         if (region != nullptr && !model_.footprintInside(target.object, placed, *region)) return false;
+        if (avoid_zones) {
+          const geometry::Region b = model_.footprintBounds(target.object, placed);
+          for (const auto* z : zones) {
+            if (b.xmax > z->xmin && b.xmin < z->xmax && b.ymax > z->ymin && b.ymin < z->ymax) return false;
+          }
+        }
         if (!model_.validPlacement(target.object, placed)) return false;
         if (graspable_by_ != nullptr && graspable_by_->object == target.object &&
             !graspableAt(graspable_by_->robot, target.object, placed))
@@ -285,6 +304,10 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       collect();
       if (out.empty() && soft) {
         soft = false;  // no place clear of every corridor: anywhere will do
+        collect();
+      }
+      if (out.empty() && avoid_zones) {
+        avoid_zones = false;  // no place outside the delivery zones
         collect();
       }
       if (region != nullptr && out.size() < 3) {
