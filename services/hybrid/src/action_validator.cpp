@@ -252,12 +252,9 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       // delivered into (B3: a red box parked in the blue zone's corner left no room for the third blue).
       std::vector<const geometry::Region*> zones;
       if (region == nullptr && !relaxed_placement_) {
-        for (const auto& [name, pm] : model_.binding().positions()) {
-          if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty() ||
-              pm.object == target.object)
-            continue;
-          const geometry::Region* z = scene.region(pm.region);
-          if (z != nullptr && std::find(zones.begin(), zones.end(), z) == zones.end()) zones.push_back(z);
+        for (const auto& z : delivery_zones_) {
+          if (z.object != target.object && std::find(zones.begin(), zones.end(), z.region) == zones.end())
+            zones.push_back(z.region);
         }
       }
       bool avoid_zones = !zones.empty();
@@ -336,6 +333,18 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
     case PositionKind::kAfterGrasp:
     case PositionKind::kPlaced:
       break;  // not a motion target
+  }
+  return out;
+}
+
+std::vector<ActionValidator::DeliveryZone> ActionValidator::deliveryZones(const WorldModel& model) {
+  std::vector<DeliveryZone> out;
+  for (const auto& [name, pm] : model.binding().positions()) {
+    if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty()) continue;
+    const geometry::Region* z = model.scene().region(pm.region);
+    if (z == nullptr) continue;
+    if (std::none_of(out.begin(), out.end(), [&](const DeliveryZone& d) { return d.object == pm.object && d.region == z; }))
+      out.push_back({pm.object, z});
   }
   return out;
 }

@@ -164,7 +164,7 @@ std::vector<NodeId> Roadmap::neighbours(NodeId id) const {
 void Roadmap::sortByDistance(const Pose2& q, std::vector<NodeId>& ids) const {
   std::vector<std::pair<double, NodeId>> keyed;
   keyed.reserve(ids.size());
-  for (NodeId id : ids) keyed.emplace_back(steering_.distance(q, node(id)), id);
+  for (NodeId id : ids) keyed.emplace_back(distanceTo(q, id), id);
   std::sort(keyed.begin(), keyed.end());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = keyed[i].second;
 }
@@ -193,8 +193,8 @@ std::vector<NodeId> Roadmap::nearestK(const Pose2& q, std::size_t k) const {
   nn_->nearestK(kQueryId, k + 1, out);
   sortByDistance(q, out);
   if (out.size() > k) {
-    const double dk = steering_.distance(q, node(out[k - 1]));
-    if (steering_.distance(q, node(out[k])) <= dk) {
+    const double dk = distanceTo(q, out[k - 1]);
+    if (distanceTo(q, out[k]) <= dk) {
       // A tie across the k-th place: every node at that distance, then the lowest ids.
       out.clear();
       nn_->nearestR(kQueryId, dk * (1 + 1e-12) + 1e-12, out);

@@ -53,7 +53,8 @@ struct ValidatorStats {
 
 class ActionValidator {
  public:
-  ActionValidator(WorldModel& model, const std::vector<ActionMeaning>& meanings) : model_(model), meanings_(meanings) {}
+  ActionValidator(WorldModel& model, const std::vector<ActionMeaning>& meanings)
+      : model_(model), meanings_(meanings), delivery_zones_(deliveryZones(model)) {}
 
   // New geometric states (at most max_results, most lazy first) for the child of `sym` by `action`,
   // from geometric state `gs`; motions avoid the targets listed in `excluded` (back-propagation asks
@@ -118,6 +119,14 @@ class ActionValidator {
   const std::vector<Corridor>* soft_corridors_ = nullptr;
   const ValidationFailure::Ungraspable* graspable_by_ = nullptr;
   std::unordered_map<std::uint64_t, std::vector<geometry::Pose2>> packed_cache_;
+  // (object, region) for every region an object must be put down in (its placed / release
+  // positions with a region), once per pair: where other objects are not parked.
+  struct DeliveryZone {
+    std::string object;
+    const geometry::Region* region;
+  };
+  static std::vector<DeliveryZone> deliveryZones(const WorldModel& model);
+  std::vector<DeliveryZone> delivery_zones_;
   bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
   bool densified_release_ = false;  // the retry of a put-down after densifyAround
   // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if
