@@ -61,6 +61,11 @@ class DistributedTest : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     auto& child = spawn(ROADMAP_WORKER_BIN, args, name);
     EXPECT_TRUE(child.waitForLog("READY " + id(name), kStart)) << child.log();
+    // The test's status client discovers the worker now, not mid-plan: under CI load that first
+    // discovery took seconds, and a plan (3.2 s) could be over before waitForRoadmaps answered,
+    // so the worker or coordinator was killed or stopped too late to test anything.
+    auto s = status(name);
+    EXPECT_TRUE(s.isOk()) << s.status().toString();
     return child;
   }
   ChildProcess& startCoordinator(const std::string& name, std::vector<std::string> extra = {}) {
@@ -213,7 +218,6 @@ TEST_F(DistributedTest, WorkerKilledMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
   startWorker("w2", {"--grow-delay-ms", "700"});
-  ASSERT_TRUE(status("w1").isOk());  // discovered before the plan: waitForRoadmaps answers at once
   startCoordinator("c", {"--min-workers", "2"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
@@ -238,9 +242,6 @@ TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
   startWorker("w2", {"--grow-delay-ms", "1500"});
-  // Discovered before the plan starts: the status client's first discovery took seconds under CI
-  // load, and the plan (3.2 s) was over when w1 was stopped (nothing left to drop).
-  ASSERT_TRUE(status("w1").isOk());
   startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
