@@ -22,6 +22,7 @@ if(DEFINED ENV{CI})
   set(ASYMOV_WERROR ON)
 endif()
 
+include(cmake/AsymovInstall.cmake)
 include(cmake/AsymovWarnings.cmake)
 
 # --- Dependencies (all from Debian 12 packages; see deploy/install-deps.sh) ---------------------
@@ -38,12 +39,14 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# OMPL ships no imported target; wrap it (and drop the Boost libraries its config names, see
-# ../shared/notes/dependencies.md "OMPL link error").
+# OMPL ships no imported target; wrap it (Debian's OMPL config also names Boost libraries that
+# its package does not pull in: link ${OMPL_LIBRARIES}, the OMPL library itself, only).
 add_library(asymov_ompl INTERFACE)
 add_library(asymov::ompl ALIAS asymov_ompl)
 target_include_directories(asymov_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(asymov_ompl INTERFACE ${OMPL_LIBRARIES})
+set_target_properties(asymov_ompl PROPERTIES EXPORT_NAME ompl)
+install(TARGETS asymov_ompl EXPORT asymov-targets COMPONENT development)
 
 if(ASYMOV_BUILD_TESTS)
   enable_testing()
@@ -54,7 +57,8 @@ if(ASYMOV_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# Directory of the XML QoS profiles, compiled into the transport library as the default.
+# Directory of the XML QoS profiles, compiled into the transport library as the default of a build
+# tree; an installed binary finds them in <prefix>/share/asymov/profiles (asymov/core/data_paths.h).
 set(ASYMOV_PROFILES_DIR "${CMAKE_SOURCE_DIR}/deploy/profiles")
 
 add_subdirectory(idl)
@@ -66,13 +70,28 @@ if(ASYMOV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# --- Installation (deploy/systemd/install.sh: cmake --install build --prefix /usr/local) ---------
-# The processes and the XML profiles; installed processes find the profiles through ASYMOV_PROFILES
-# (deploy/systemd/asymov.env).
+# --- Installation: cmake --install build [--prefix P]; deploy/package.sh makes a .deb of it ---------
+# Processes, libraries + headers + the CMake package (find_package(asymov CONFIG)), the XML profiles
+# (found relative to the installed binaries), the shipped problems, systemd units and docs.
 set(ASYMOV_INSTALLED_PROGRAMS asymov asymov-task asymov-roadmap asymov-task-worker asymov-roadmap-worker)
 if(TARGET asymov-coordinator)
   list(APPEND ASYMOV_INSTALLED_PROGRAMS asymov-coordinator)
 endif()
-install(TARGETS ${ASYMOV_INSTALLED_PROGRAMS} RUNTIME DESTINATION bin)
-install(DIRECTORY deploy/profiles/ DESTINATION share/asymov/profiles FILES_MATCHING PATTERN "*.xml")
-install(FILES README.md ARCHITECTURE.md DESTINATION share/doc/asymov)
+install(TARGETS ${ASYMOV_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(DIRECTORY deploy/profiles/ DESTINATION ${CMAKE_INSTALL_DATADIR}/asymov/profiles COMPONENT runtime
+        FILES_MATCHING PATTERN "*.xml")
+install(DIRECTORY problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/asymov/problems COMPONENT runtime)
+install(CODE "set(ASYMOV_SYSTEMD_DIR \"${CMAKE_SOURCE_DIR}/deploy/systemd\")
+              include(\"${CMAKE_SOURCE_DIR}/cmake/InstallPrefixedFiles.cmake\")" COMPONENT runtime)
+install(FILES README.md ARCHITECTURE.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+
+install(EXPORT asymov-targets NAMESPACE asymov:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/asymov
+        COMPONENT development)
+configure_package_config_file(cmake/asymovConfig.cmake.in ${CMAKE_BINARY_DIR}/asymovConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/asymov)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/asymovConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/asymovConfig.cmake ${CMAKE_BINARY_DIR}/asymovConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/asymov COMPONENT development)
+
+include(cmake/AsymovPackage.cmake)

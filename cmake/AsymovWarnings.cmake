@@ -15,3 +15,6 @@ if(ASYMOV_SANITIZE)
                                                    -fno-sanitize-recover=undefined)
   target_link_options(asymov_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+# Exported with the libraries (they link it PRIVATE, so consumers only see its link options).
+set_target_properties(asymov_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS asymov_warnings EXPORT asymov-targets COMPONENT development)

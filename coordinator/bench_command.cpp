@@ -30,7 +30,7 @@ namespace asymov::coordinator {
 namespace fs = std::filesystem;
 namespace {
 
-// The B6 series of ../shared/benchmarks/README.md: (K robots, M boxes, rooms).
+// The B6 series of docs/benchmarks.md: (K robots, M boxes, rooms).
 constexpr int kB6Series[][3] = {{1, 2, 2}, {2, 4, 2}, {2, 8, 4}, {4, 12, 4}, {4, 16, 6}, {8, 32, 9}};
 
 struct ProblemFiles {
@@ -70,7 +70,8 @@ bool parseB6(const std::string& name, WarehouseSpec& spec) {
 StatusOr<ProblemFiles> resolveProblem(const std::string& name, std::uint64_t seed, const BenchOptions& o) {
   const fs::path dir(o.problems_dir);
   auto triple = [](const fs::path& d, const std::string& scene) {
-    return ProblemFiles{(d / scene).string(), (d / "domain.pddl").string(), (d / "problem.pddl").string(), {}};
+    return ProblemFiles{
+        (d / scene).string(), (d / "domain.pddl").string(), (d / "problem.pddl").string(), {}};
   };
   WarehouseSpec spec;
   if (parseB6(name, spec)) {
@@ -95,8 +96,8 @@ StatusOr<ProblemFiles> resolveProblem(const std::string& name, std::uint64_t see
 }
 
 // Runs ARGS as a child in its own process group; stdout/stderr to files; killed after `kill_after`.
-BenchRun runChild(const std::vector<std::string>& args, const std::string& out_file, const std::string& err_file,
-                  double kill_after) {
+BenchRun runChild(const std::vector<std::string>& args, const std::string& out_file,
+                  const std::string& err_file, double kill_after) {
   BenchRun run;
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
@@ -155,7 +156,8 @@ double number(const nlohmann::json& j, const char* key) {
 }
 
 // B7: the plan must also be valid against the exact primitives of `exact_scene`.
-std::string checkAgainstPrimitives(const std::string& plan_file, const std::string& exact_scene, bool& valid) {
+std::string checkAgainstPrimitives(const std::string& plan_file, const std::string& exact_scene,
+                                   bool& valid) {
   valid = false;
   Diagnostics diagnostics;
   auto plan = plan::readPlanJson(plan_file, diagnostics);
@@ -165,10 +167,12 @@ std::string checkAgainstPrimitives(const std::string& plan_file, const std::stri
   plan->obstacles = plan::planSkeleton(*scene).obstacles;
   const auto report = plan::validatePlan(*plan);
   valid = report.valid;
-  return valid ? "valid against the exact primitives" : "INVALID against the exact primitives: " + report.toString();
+  return valid ? "valid against the exact primitives"
+               : "INVALID against the exact primitives: " + report.toString();
 }
 
-BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o, const std::string& variant) {
+BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o,
+                const std::string& variant) {
   BenchRun run;
   auto files = resolveProblem(name, seed, o);
   if (!files.isOk()) {
@@ -180,9 +184,19 @@ BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions&
   std::string tag = variant;
   std::replace(tag.begin(), tag.end(), ' ', '_');
   const std::string stem = (fs::path(o.work_dir) / (name + tag + "-seed" + std::to_string(seed))).string();
-  std::vector<std::string> args = {o.asymov_exe, "plan", files->scene, files->domain, files->problem, "-o", stem + ".json",
-                                   "--seed", std::to_string(seed), "--time-limit", std::to_string(o.time_limit),
-                                   "--quiet", "--json-stats"};
+  std::vector<std::string> args = {o.asymov_exe,
+                                   "plan",
+                                   files->scene,
+                                   files->domain,
+                                   files->problem,
+                                   "-o",
+                                   stem + ".json",
+                                   "--seed",
+                                   std::to_string(seed),
+                                   "--time-limit",
+                                   std::to_string(o.time_limit),
+                                   "--quiet",
+                                   "--json-stats"};
   args.insert(args.end(), o.plan_args.begin(), o.plan_args.end());
   if (!variant.empty()) args.push_back(variant);
   std::error_code ec;
@@ -191,7 +205,8 @@ BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions&
   run.problem = variant.empty() ? name : name + " " + variant;
   run.seed = seed;
   const auto stats = lastJsonLine(stem + ".out");
-  run.planning_seconds = stats.contains("planning_seconds") ? number(stats, "planning_seconds") : run.wall_seconds;
+  run.planning_seconds =
+      stats.contains("planning_seconds") ? number(stats, "planning_seconds") : run.wall_seconds;
   run.actions = number(stats, "actions");
   run.roadmap_nodes = number(stats, "roadmap_nodes");
   run.back_propagations = number(stats, "back_propagations");
@@ -228,7 +243,8 @@ double planPathLength(const nlohmann::json& plan) {
       if (!motion.contains("waypoints")) continue;
       const auto& w = motion["waypoints"];
       for (std::size_t i = 1; i < w.size(); ++i) {
-        total += std::hypot(w[i][1].get<double>() - w[i - 1][1].get<double>(), w[i][2].get<double>() - w[i - 1][2].get<double>());
+        total += std::hypot(w[i][1].get<double>() - w[i - 1][1].get<double>(),
+                            w[i][2].get<double>() - w[i - 1][2].get<double>());
       }
     }
   }
@@ -267,17 +283,20 @@ BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs
 std::string formatTable(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-28s %7s %9s %9s %7s %9s %9s %8s %8s %6s %8s\n", "problem", "solved", "med_t[s]",
-                "max_t[s]", "actions", "path[m]", "mkspan[s]", "nodes", "backprop", "learn", "mem[MB]");
+  std::snprintf(line, sizeof line, "%-28s %7s %9s %9s %7s %9s %9s %8s %8s %6s %8s\n", "problem", "solved",
+                "med_t[s]", "max_t[s]", "actions", "path[m]", "mkspan[s]", "nodes", "backprop", "learn",
+                "mem[MB]");
   out << line;
   for (const auto& r : rows) {
     const std::string solved = std::to_string(r.solved) + "/" + std::to_string(r.total);
-    std::snprintf(line, sizeof line, "%-28s %7s %9.2f %9.2f %7.1f %9.1f %9.1f %8.0f %8.1f %6.1f %8.1f\n", r.problem.c_str(),
-                  solved.c_str(), r.median_time, r.max_time, r.actions, r.path_length, r.makespan, r.roadmap_nodes,
-                  r.back_propagations, r.learning_actions, static_cast<double>(r.peak_rss_kb) / 1024.0);
+    std::snprintf(line, sizeof line, "%-28s %7s %9.2f %9.2f %7.1f %9.1f %9.1f %8.0f %8.1f %6.1f %8.1f\n",
+                  r.problem.c_str(), solved.c_str(), r.median_time, r.max_time, r.actions, r.path_length,
+                  r.makespan, r.roadmap_nodes, r.back_propagations, r.learning_actions,
+                  static_cast<double>(r.peak_rss_kb) / 1024.0);
     out << line;
   }
-  out << "(figures: medians over solved runs; time = planning_seconds of `asymov plan`; mem = peak RSS of the child)\n";
+  out << "(figures: medians over solved runs; time = planning_seconds of `asymov plan`; mem = peak RSS of "
+         "the child)\n";
   return out.str();
 }
 
@@ -305,12 +324,13 @@ std::string formatGrowth(const std::vector<BenchRow>& rows) {
     const double n = static_cast<double>(points.size());
     char line[256];
     if (!usable) {
-      std::snprintf(line, sizeof line, "B6 growth in boxes (%d robots, %d rooms): a size was never solved\n", key.first,
-                    key.second);
+      std::snprintf(line, sizeof line, "B6 growth in boxes (%d robots, %d rooms): a size was never solved\n",
+                    key.first, key.second);
     } else {
       const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
       std::snprintf(line, sizeof line,
-                    "B6 growth in boxes (%d robots, %d rooms): median time ~ M^%.2f over M = %d..%d (%d runs unsolved)\n",
+                    "B6 growth in boxes (%d robots, %d rooms): median time ~ M^%.2f over M = %d..%d (%d runs "
+                    "unsolved)\n",
                     key.first, key.second, slope, points.front().first, points.back().first, unsolved);
     }
     out << line;
@@ -328,7 +348,8 @@ std::string renderScalingSvg(const std::vector<BenchRow>& rows, double time_limi
     WarehouseSpec s;
     if (parseB6(r.problem, s)) points.push_back({s, &r});
   }
-  std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.spec.boxes < b.spec.boxes; });
+  std::sort(points.begin(), points.end(),
+            [](const Point& a, const Point& b) { return a.spec.boxes < b.spec.boxes; });
   const double w = 640, h = 400, left = 70, right = 20, top = 40, bottom = 60;
   double max_m = 1, max_t = 1;
   for (const auto& p : points) {
@@ -339,28 +360,37 @@ std::string renderScalingSvg(const std::vector<BenchRow>& rows, double time_limi
   auto sy = [&](double t) { return h - bottom - (h - top - bottom) * t / max_t; };
   std::ostringstream svg;
   char buf[512];
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<text x=\"" << w / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">B6 warehouse: planning time against size</text>\n";
-  std::snprintf(buf, sizeof buf, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n",
+  svg << "<text x=\"" << w / 2
+      << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">B6 warehouse: planning time against "
+         "size</text>\n";
+  std::snprintf(buf, sizeof buf,
+                "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n<line x1=\"%g\" y1=\"%g\" "
+                "x2=\"%g\" y2=\"%g\" stroke=\"black\"/>\n",
                 left, h - bottom, w - right, h - bottom, left, h - bottom, left, top);
   svg << buf;
   for (int i = 0; i <= 4; ++i) {
     const double t = max_t * i / 4;
-    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%.1f</text>\n", left - 6, sy(t) + 4, t);
+    std::snprintf(buf, sizeof buf, "<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%.1f</text>\n", left - 6,
+                  sy(t) + 4, t);
     svg << buf;
   }
-  svg << "<text x=\"" << w / 2 << "\" y=\"" << h - 12 << "\" text-anchor=\"middle\">boxes M (labels: K robots, M boxes, rooms; solved/total)</text>\n";
-  svg << "<text x=\"16\" y=\"" << h / 2 << "\" transform=\"rotate(-90 16 " << h / 2 << ")\" text-anchor=\"middle\">planning time [s]</text>\n";
+  svg << "<text x=\"" << w / 2 << "\" y=\"" << h - 12
+      << "\" text-anchor=\"middle\">boxes M (labels: K robots, M boxes, rooms; solved/total)</text>\n";
+  svg << "<text x=\"16\" y=\"" << h / 2 << "\" transform=\"rotate(-90 16 " << h / 2
+      << ")\" text-anchor=\"middle\">planning time [s]</text>\n";
   std::string poly;
   for (const auto& p : points) {
     const double x = sx(p.spec.boxes), y = sy(p.row->median_time);
     if (p.row->solved > 0) poly += std::to_string(x) + "," + std::to_string(y) + " ";
     std::snprintf(buf, sizeof buf,
-                  "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#888\"/>\n<circle cx=\"%g\" cy=\"%g\" r=\"4\" fill=\"%s\"/>\n"
+                  "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#888\"/>\n<circle cx=\"%g\" "
+                  "cy=\"%g\" r=\"4\" fill=\"%s\"/>\n"
                   "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\" font-size=\"10\">(%d,%d,%d) %d/%d</text>\n",
-                  x, sy(p.row->max_time), x, y, x, y, p.row->solved == p.row->total ? "#1f77b4" : "#d62728", x, h - bottom + 16,
-                  p.spec.robots, p.spec.boxes, p.spec.rooms, p.row->solved, p.row->total);
+                  x, sy(p.row->max_time), x, y, x, y, p.row->solved == p.row->total ? "#1f77b4" : "#d62728",
+                  x, h - bottom + 16, p.spec.robots, p.spec.boxes, p.spec.rooms, p.row->solved, p.row->total);
     svg << buf;
   }
   if (!poly.empty()) svg << "<polyline points=\"" << poly << "\" fill=\"none\" stroke=\"#1f77b4\"/>\n";
@@ -391,7 +421,9 @@ int runBench(const BenchOptions& options) {
   for (std::string item; std::getline(list, item, ',');) {
     if (item.empty()) continue;
     if (item == "b6-series") {
-      for (const auto& s : kB6Series) names.push_back("b6-" + std::to_string(s[0]) + "-" + std::to_string(s[1]) + "-" + std::to_string(s[2]));
+      for (const auto& s : kB6Series)
+        names.push_back("b6-" + std::to_string(s[0]) + "-" + std::to_string(s[1]) + "-" +
+                        std::to_string(s[2]));
     } else {
       names.push_back(item);
     }
@@ -411,35 +443,38 @@ int runBench(const BenchOptions& options) {
       std::cerr << "error: bench: cannot write " << o.csv << "\n";
       return kExitInputError;
     }
-    csv << "problem,seed,exit_code,killed,solved,planning_seconds,wall_seconds,actions,path_length,makespan,roadmap_nodes,"
+    csv << "problem,seed,exit_code,killed,solved,planning_seconds,wall_seconds,actions,path_length,makespan,"
+           "roadmap_nodes,"
            "back_propagations,learning_actions,peak_rss_kb\n";
   }
-  if (!o.quiet) std::cout << "bench: " << names.size() << " problems x " << o.seeds << " seeds, time limit " << o.time_limit
-                          << " s; plans and logs in " << o.work_dir << "\n";
+  if (!o.quiet)
+    std::cout << "bench: " << names.size() << " problems x " << o.seeds << " seeds, time limit "
+              << o.time_limit << " s; plans and logs in " << o.work_dir << "\n";
   std::vector<BenchRun> runs;
   std::vector<BenchRow> rows;
   std::vector<std::string> variants{""};
   if (o.ablations) variants.insert(variants.end(), kAblations.begin(), kAblations.end());
   for (const auto& problem : names) {
-   for (const auto& variant : variants) {
-    const std::string n = variant.empty() ? problem : problem + " " + variant;
-    for (int i = 0; i < o.seeds; ++i) {
-      const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
-      BenchRun r = runOne(problem, seed, o, variant);
-      if (!o.quiet) {
-        std::cout << "  " << n << " seed " << seed << ": " << (r.solved ? "solved" : "not solved") << " (exit "
-                  << r.exit_code << (r.killed ? ", killed" : "") << ") " << r.planning_seconds << " s"
-                  << (r.note.empty() ? "" : "; " + r.note) << std::endl;
+    for (const auto& variant : variants) {
+      const std::string n = variant.empty() ? problem : problem + " " + variant;
+      for (int i = 0; i < o.seeds; ++i) {
+        const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
+        BenchRun r = runOne(problem, seed, o, variant);
+        if (!o.quiet) {
+          std::cout << "  " << n << " seed " << seed << ": " << (r.solved ? "solved" : "not solved")
+                    << " (exit " << r.exit_code << (r.killed ? ", killed" : "") << ") " << r.planning_seconds
+                    << " s" << (r.note.empty() ? "" : "; " + r.note) << std::endl;
+        }
+        if (csv) {
+          csv << r.problem << "," << r.seed << "," << r.exit_code << "," << r.killed << "," << r.solved << ","
+              << r.planning_seconds << "," << r.wall_seconds << "," << r.actions << "," << r.path_length
+              << "," << r.makespan << "," << r.roadmap_nodes << "," << r.back_propagations << ","
+              << r.learning_actions << "," << r.peak_rss_kb << "\n";
+        }
+        runs.push_back(r);
       }
-      if (csv) {
-        csv << r.problem << "," << r.seed << "," << r.exit_code << "," << r.killed << "," << r.solved << "," << r.planning_seconds
-            << "," << r.wall_seconds << "," << r.actions << "," << r.path_length << "," << r.makespan << "," << r.roadmap_nodes << ","
-            << r.back_propagations << "," << r.learning_actions << "," << r.peak_rss_kb << "\n";
-      }
-      runs.push_back(r);
+      rows.push_back(summarize(n, runs));
     }
-    rows.push_back(summarize(n, runs));
-   }
   }
   std::cout << formatTable(rows) << formatGrowth(rows);
   if (!o.svg.empty()) {
@@ -470,7 +505,8 @@ std::optional<int> BenchCommands::dispatch() const {
       std::cerr << "error: " << st.message() << "\n";
       return kExitInputError;
     }
-    std::cout << "wrote " << octomap_out_ << " (" << voxels << " occupied voxels of " << octomap_resolution_ << " m)\n";
+    std::cout << "wrote " << octomap_out_ << " (" << voxels << " occupied voxels of " << octomap_resolution_
+              << " m)\n";
     return kExitSolved;
   }
   return std::nullopt;
@@ -479,27 +515,34 @@ std::optional<int> BenchCommands::dispatch() const {
 std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
   auto c = std::unique_ptr<BenchCommands>(new BenchCommands());
   BenchOptions& b = c->bench_options_;
-  c->bench_ = app.add_subcommand("bench", "run TAMP benchmark problems over seeds (each run a subprocess) and print a table");
+  c->bench_ = app.add_subcommand(
+      "bench", "run TAMP benchmark problems over seeds (each run a subprocess) and print a table");
   c->bench_->add_option("--seeds", b.seeds, "runs per problem (seeds first-seed, first-seed+1, ...)");
   c->bench_->add_option("--first-seed", b.first_seed, "first seed");
   c->bench_->add_option("--time-limit", b.time_limit, "seconds per run (the child is killed 5 s later)");
-  c->bench_->add_option("--problems", b.problems, "comma-separated: b1,b1-carlike,b2,b3,b4,b5,b7,b6-K-M-R,b6-series or folders");
-  c->bench_->add_option("--problems-dir", b.problems_dir, "folder holding b1/ b2/ ... (default: found above cwd or binary)");
+  c->bench_->add_option("--problems", b.problems,
+                        "comma-separated: b1,b1-carlike,b2,b3,b4,b5,b7,b6-K-M-R,b6-series or folders");
+  c->bench_->add_option("--problems-dir", b.problems_dir,
+                        "folder holding b1/ b2/ ... (default: found above cwd or binary)");
   c->bench_->add_option("--work-dir", b.work_dir, "where plans and logs go (default: a new folder in /tmp)");
   c->bench_->add_option("--csv", b.csv, "write one row per run");
   c->bench_->add_option("--svg", b.svg, "write the B6 curve (time against size) as SVG");
-  c->bench_->add_option("--plan-arg", b.plan_args, "extra argument for `asymov plan`, e.g. --plan-arg=--no-backprop (repeatable)");
-  c->bench_->add_flag("--ablations", b.ablations,
-                      "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak, "
-                      "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps");
+  c->bench_->add_option("--plan-arg", b.plan_args,
+                        "extra argument for `asymov plan`, e.g. --plan-arg=--no-backprop (repeatable)");
+  c->bench_->add_flag(
+      "--ablations", b.ablations,
+      "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak, "
+      "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps");
   c->bench_->add_flag("--quiet", b.quiet, "only the table");
-  c->gen_ = app.add_subcommand("bench-gen", "write a B6 warehouse instance (scene.yaml, domain.pddl, problem.pddl)");
+  c->gen_ = app.add_subcommand("bench-gen",
+                               "write a B6 warehouse instance (scene.yaml, domain.pddl, problem.pddl)");
   c->gen_->add_option("--rooms", c->gen_spec_.rooms, "rooms (8 x 8 m, in a grid, 2 m doors)");
   c->gen_->add_option("--robots", c->gen_spec_.robots, "fork-lifts K (F1/F2 alternating)");
   c->gen_->add_option("--boxes", c->gen_spec_.boxes, "boxes M");
   c->gen_->add_option("--seed", c->gen_spec_.seed, "random seed");
   c->gen_->add_option("-o,--output", c->gen_dir_, "output folder")->required();
-  c->octomap_ = app.add_subcommand("bench-octomap", "write the static primitives of SCENE as an OctoMap (.bt) of surface voxels");
+  c->octomap_ = app.add_subcommand(
+      "bench-octomap", "write the static primitives of SCENE as an OctoMap (.bt) of surface voxels");
   c->octomap_->add_option("scene", c->octomap_scene_, "scene YAML")->required()->check(CLI::ExistingFile);
   c->octomap_->add_option("-o,--output", c->octomap_out_, "OctoMap file (.bt)")->required();
   c->octomap_->add_option("--resolution", c->octomap_resolution_, "voxel size in metres (default 0.05)");

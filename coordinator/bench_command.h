@@ -1,13 +1,12 @@
 // `asymov bench`, `asymov bench-gen` and `asymov bench-octomap`: the TAMP benchmark suite
-// (../shared/benchmarks/README.md, issue 6). `bench` runs every problem over seeds, each run a
+// (docs/benchmarks.md). `bench` runs every problem over seeds, each run a
 // subprocess of `asymov plan --json-stats` killed at the time limit, and prints a table of figures.
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,11 +23,11 @@ struct BenchOptions {
   // Names: b1, b1-carlike, b2, b3, b4, b5, b7, b6-K-M-R (a generated instance per seed),
   // b6-series (the six B6 sizes), or a folder holding scene.yaml, domain.pddl, problem.pddl.
   std::string problems = "b1,b1-carlike,b2,b3,b4,b5,b7";
-  std::string problems_dir;  // default: the `problems` folder found above the cwd or the binary
-  std::string work_dir;      // plans and logs; default: a fresh folder under /tmp
-  std::string csv;           // one row per run
-  std::string svg;           // B6 curve: planning time against size
-  std::string asymov_exe;    // default: this executable
+  std::string problems_dir;            // default: the `problems` folder found above the cwd or the binary
+  std::string work_dir;                // plans and logs; default: a fresh folder under /tmp
+  std::string csv;                     // one row per run
+  std::string svg;                     // B6 curve: planning time against size
+  std::string asymov_exe;              // default: this executable
   std::vector<std::string> plan_args;  // extra arguments for `asymov plan` (ablations)
   // Runs every problem once per variant: the full planner, then each ablation of kAblations (rows
   // named "b1 --no-backprop" ...), on the same seeds.
@@ -40,15 +39,15 @@ struct BenchOptions {
 struct BenchRun {
   std::string problem;
   std::uint64_t seed = 0;
-  int exit_code = -1;      // the child's exit code; -1 when killed by a signal
-  bool killed = false;     // killed at time limit + grace
-  bool solved = false;     // exit 0 and a plan file that validates
+  int exit_code = -1;   // the child's exit code; -1 when killed by a signal
+  bool killed = false;  // killed at time limit + grace
+  bool solved = false;  // exit 0 and a plan file that validates
   double wall_seconds = 0, planning_seconds = 0;
   double path_length = 0;  // sum over all motions of the robots' xy path lengths
   double makespan = 0;
   double actions = 0, roadmap_nodes = 0, back_propagations = 0, learning_actions = 0;
-  long peak_rss_kb = 0;    // ru_maxrss of the child (wait4)
-  std::string note;        // e.g. "exact primitives: valid"
+  long peak_rss_kb = 0;  // ru_maxrss of the child (wait4)
+  std::string note;      // e.g. "exact primitives: valid"
 };
 
 struct BenchRow {
@@ -60,9 +59,9 @@ struct BenchRow {
 };
 
 // The ablations of `asymov bench --ablations` (flags of `asymov plan`), after the full planner.
-inline const std::vector<std::string> kAblations = {"--no-backprop", "--no-learning", "--no-lazy",
-                                                    "--no-distance-tiebreak", "--no-blocker-subgoals",
-                                                    "--no-helpful-actions", "--no-shared-roadmaps"};
+inline const std::vector<std::string> kAblations = {
+    "--no-backprop",         "--no-learning",        "--no-lazy",           "--no-distance-tiebreak",
+    "--no-blocker-subgoals", "--no-helpful-actions", "--no-shared-roadmaps"};
 
 // Median over solved runs (figures) / over all (counts). Pure: used by the tests.
 BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs);

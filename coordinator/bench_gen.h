@@ -1,4 +1,4 @@
-// B6 warehouse generator (../shared/benchmarks/README.md "B6"): a grid of 8 x 8 m rooms joined by 2 m
+// B6 warehouse generator (docs/benchmarks.md "B6"): a grid of 8 x 8 m rooms joined by 2 m
 // doors, K fork-lifts (F1/F2 alternating), M boxes on random free placements and a random goal region
 // per box, reproducible for a seed. Also the B7 OctoMap maker (static primitives -> surface voxels).
 #pragma once

@@ -39,18 +39,22 @@ int main(int argc, char** argv) {
   spec.add_flags = [&](CLI::App& app) {
     app.add_option("--min-workers", options.min_workers, "roadmap workers a request waits for (default 1)")
         ->check(CLI::Range(0, 1000));
-    app.add_option("--worker-wait", worker_wait, "seconds a request waits for --min-workers workers (default 10)")
+    app.add_option("--worker-wait", worker_wait,
+                   "seconds a request waits for --min-workers workers (default 10)")
         ->check(CLI::Range(0.0, 3600.0));
     app.add_option("--worker-timeout", worker_timeout,
                    "seconds one roadmap request may take on one worker before it counts as hung (default 20)")
         ->check(CLI::Range(0.1, 3600.0));
-    app.add_flag("--embedded-roadmaps", options.embedded_roadmaps, "grow the roadmaps in this process (no workers)");
+    app.add_flag("--embedded-roadmaps", options.embedded_roadmaps,
+                 "grow the roadmaps in this process (no workers)");
     app.add_option("--work-dir", options.work_dir, "folder for the per-request temporary files");
-    app.add_option("--task-worker", options.task_worker,
-                   "compute the search heuristic on a task worker: 'any' or a worker id (default: in process)");
-    app.add_flag("--ros2", ros2,
-                 "also serve ROS 2 nodes: publish the scene and each plan (nav_msgs/Path, MarkerArray) and take "
-                 "asymov_msgs/PlanRequest (docs/ros2.md)");
+    app.add_option(
+        "--task-worker", options.task_worker,
+        "compute the search heuristic on a task worker: 'any' or a worker id (default: in process)");
+    app.add_flag(
+        "--ros2", ros2,
+        "also serve ROS 2 nodes: publish the scene and each plan (nav_msgs/Path, MarkerArray) and take "
+        "asymov_msgs/PlanRequest (docs/ros2.md)");
   };
   spec.start = [&](const std::shared_ptr<transport::Participant>& participant,
                    const std::string& id) -> StatusOr<transport::RunningService> {

@@ -1,7 +1,6 @@
 // CoordinatorService: request -> temporary input files -> runPlanningPipeline (distributed roadmaps)
 // -> PlanResult; progress samples while planning; shutdown semantics.
 #include "coordinator_service.h"
-#include "remote_heuristic.h"
 
 #include <signal.h>
 #include <spdlog/spdlog.h>
@@ -9,7 +8,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-
 #include <filesystem>
 #include <fstream>
 
@@ -18,6 +16,7 @@
 #include "asymov/plan/plan_json.h"
 #include "asymov/roadmap_rpc/distributed_backend.h"
 #include "asymov/transport/cdr_codec.h"
+#include "remote_heuristic.h"
 
 namespace asymov::coordinator {
 
@@ -25,8 +24,10 @@ namespace fs = std::filesystem;
 
 Status checkInputFileName(const std::string& name, const char* what) {
   if (name.empty()) return invalidArgument(std::string(what) + ": empty file name");
-  if (name == "." || name == ".." || name.find('/') != std::string::npos || name.find('\0') != std::string::npos)
-    return invalidArgument(std::string(what) + ": file name '" + name + "' must be a plain name without folders");
+  if (name == "." || name == ".." || name.find('/') != std::string::npos ||
+      name.find('\0') != std::string::npos)
+    return invalidArgument(std::string(what) + ": file name '" + name +
+                           "' must be a plain name without folders");
   return Status::ok();
 }
 
@@ -69,12 +70,13 @@ void removeStaleRequestFolders(const fs::path& base) {
 
 }  // namespace
 
-StatusOr<std::unique_ptr<CoordinatorService>> CoordinatorService::create(std::shared_ptr<transport::Participant> participant,
-                                                                         CoordinatorOptions options) {
+StatusOr<std::unique_ptr<CoordinatorService>> CoordinatorService::create(
+    std::shared_ptr<transport::Participant> participant, CoordinatorOptions options) {
   std::unique_ptr<CoordinatorService> self(new CoordinatorService());
   self->options_ = options;
   self->participant_ = participant;
-  removeStaleRequestFolders(options.work_dir.empty() ? fs::temp_directory_path() : fs::path(options.work_dir));
+  removeStaleRequestFolders(options.work_dir.empty() ? fs::temp_directory_path()
+                                                     : fs::path(options.work_dir));
   if (!options.embedded_roadmaps) {
     roadmap_rpc::WorkerPoolOptions pool_options;
     pool_options.attempt_timeout = options.worker_timeout;
@@ -82,8 +84,8 @@ StatusOr<std::unique_ptr<CoordinatorService>> CoordinatorService::create(std::sh
     if (!pool.isOk()) return pool.status();
     self->pool_ = *pool;
   }
-  auto progress = transport::Publisher<plan_service::PlanProgressPubSubType>::create(participant, kPlanProgressTopic,
-                                                                                      transport::kRpcWriterProfile);
+  auto progress = transport::Publisher<plan_service::PlanProgressPubSubType>::create(
+      participant, kPlanProgressTopic, transport::kRpcWriterProfile);
   if (!progress.isOk()) return progress.status();
   self->progress_ = std::move(*progress);
   transport::RpcServerOptions server_options;
@@ -93,9 +95,10 @@ StatusOr<std::unique_ptr<CoordinatorService>> CoordinatorService::create(std::sh
   auto server = transport::RpcServer::create(participant, server_options);
   if (!server.isOk()) return server.status();
   CoordinatorService* raw = self.get();
-  (*server)->registerHandler(kPlanMethod, [raw](const transport::RequestContext& context, const transport::Bytes& payload) {
-    return raw->handlePlan(context, payload);
-  });
+  (*server)->registerHandler(
+      kPlanMethod, [raw](const transport::RequestContext& context, const transport::Bytes& payload) {
+        return raw->handlePlan(context, payload);
+      });
   self->server_ = std::move(*server);
   return self;
 }
@@ -125,7 +128,8 @@ void CoordinatorService::setObserver(Observer observer) {
   observer_ = std::move(observer);
 }
 
-plan_service::PlanResult CoordinatorService::plan(const plan_service::PlanRequest& request, const CancelToken& cancel,
+plan_service::PlanResult CoordinatorService::plan(const plan_service::PlanRequest& request,
+                                                  const CancelToken& cancel,
                                                   const hybrid::ProgressFn& extra_progress) {
   std::lock_guard<std::mutex> one_at_a_time(plan_mutex_);
   {
@@ -146,7 +150,8 @@ plan_service::PlanResult CoordinatorService::plan(const plan_service::PlanReques
   return result;
 }
 
-plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanRequest& request, const CancelToken& cancel,
+plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanRequest& request,
+                                                     const CancelToken& cancel,
                                                      const hybrid::ProgressFn& extra_progress) {
   const std::string& id = request.request_id();
   if (shutting_down_) {
@@ -156,7 +161,8 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
                request.domain().name(), request.problem().name(), request.seed());
   for (auto [file, what] : {std::pair{&request.scene(), "scene"}, std::pair{&request.domain(), "domain"},
                             std::pair{&request.problem(), "problem"}}) {
-    if (Status st = checkInputFileName(file->name(), what); !st.isOk()) return resultOf(id, kExitInputError, st);
+    if (Status st = checkInputFileName(file->name(), what); !st.isOk())
+      return resultOf(id, kExitInputError, st);
   }
   if (!(request.time_limit() > 0) || request.initial_nodes() < 1) {
     return resultOf(id, kExitInputError, invalidArgument("time_limit must be > 0 and initial_nodes >= 1"));
@@ -164,7 +170,8 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   // The files, under the names the client gave (diagnostics name them), in a private folder.
   TempDir dir;
   const fs::path base = options_.work_dir.empty() ? fs::temp_directory_path() : fs::path(options_.work_dir);
-  dir.path = base / ("asymov-coordinator-" + std::to_string(::getpid()) + "-" + std::to_string(request_counter_++));
+  dir.path =
+      base / ("asymov-coordinator-" + std::to_string(::getpid()) + "-" + std::to_string(request_counter_++));
   std::error_code error;
   fs::create_directories(dir.path / "scene", error);
   fs::create_directories(dir.path / "domain", error);
@@ -201,12 +208,14 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;
   if (pool_) {
-    if (Status st = pool_->waitForWorkers(options_.min_workers, Deadline::in(options_.worker_wait, cancel)); !st.isOk()) {
+    if (Status st = pool_->waitForWorkers(options_.min_workers, Deadline::in(options_.worker_wait, cancel));
+        !st.isOk()) {
       spdlog::error("coordinator {}: request {}: {}", options_.id, id, st.toString());
-      return resultOf(id, kExitUnavailable,
-                      unavailable("coordinator " + options_.id + ": " + st.message() + " within " +
-                                  std::to_string(options_.worker_wait.count() / 1000.0) +
-                                  " s (start asymov-roadmap-worker, or run the coordinator with --embedded-roadmaps)"));
+      return resultOf(
+          id, kExitUnavailable,
+          unavailable("coordinator " + options_.id + ": " + st.message() + " within " +
+                      std::to_string(options_.worker_wait.count() / 1000.0) +
+                      " s (start asymov-roadmap-worker, or run the coordinator with --embedded-roadmaps)"));
     }
     pool_->setScene(request.scene().name(), request.scene().text());
     backend = std::make_shared<roadmap_rpc::DistributedRoadmapBackend>(pool_, cancel);
@@ -225,12 +234,12 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
     spec.problem_text = request.problem().text();
     auto participant = participant_;
     auto wait = options_.worker_wait;
-    planning.heuristic = [participant, spec, wait, cancel, this](const symbolic::GroundTask& task)
-        -> std::shared_ptr<hybrid::HeuristicService> {
+    planning.heuristic = [participant, spec, wait, cancel, this](
+                             const symbolic::GroundTask& task) -> std::shared_ptr<hybrid::HeuristicService> {
       auto remote = RemoteHeuristic::create(participant, task, spec, Deadline::in(wait, cancel));
       if (!remote.isOk()) {
-        spdlog::warn("coordinator {}: no task worker for the heuristic ({}); computing it in process", options_.id,
-                     remote.status().toString());
+        spdlog::warn("coordinator {}: no task worker for the heuristic ({}); computing it in process",
+                     options_.id, remote.status().toString());
         return nullptr;
       }
       spdlog::info("coordinator {}: heuristic from task worker {}", options_.id, (*remote)->workerId());
@@ -254,8 +263,9 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   auto outcome = hybrid::runPlanningPipeline(planning, progress);
   plan_service::PlanResult result = resultOf(id, outcome.exit_code, outcome.status);
   if (shutting_down_ && !outcome.plan) {
-    result = resultOf(id, kExitUnavailable,
-                      unavailable("coordinator " + options_.id + " shut down (SIGTERM/SIGINT) during the request"));
+    result = resultOf(
+        id, kExitUnavailable,
+        unavailable("coordinator " + options_.id + " shut down (SIGTERM/SIGINT) during the request"));
   }
   result.diagnostics(outcome.diagnostics);
   result.schedule_warning(outcome.schedule_warning);
@@ -263,9 +273,9 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   nlohmann::json statistics = backend ? backend->statistics() : nlohmann::json{{"embedded_roadmaps", true}};
   // Input errors name the client's files, not the temporary copies.
   auto client_names = [&](std::string text) {
-    for (const auto& [path, name] : {std::pair{*scene_path, request.scene().name()},
-                                     std::pair{*domain_path, request.domain().name()},
-                                     std::pair{*problem_path, request.problem().name()}}) {
+    for (const auto& [path, name] :
+         {std::pair{*scene_path, request.scene().name()}, std::pair{*domain_path, request.domain().name()},
+          std::pair{*problem_path, request.problem().name()}}) {
       for (auto pos = text.find(path); pos != std::string::npos; pos = text.find(path, pos + name.size()))
         text.replace(pos, path.size(), name);
     }

@@ -31,11 +31,11 @@ inline constexpr const char* kPlanProgressTopic = "asymov/plan_progress";
 
 struct CoordinatorOptions {
   std::string id = "coordinator";
-  std::size_t min_workers = 1;                   // roadmap workers a request waits for
-  std::chrono::milliseconds worker_wait{10000};  // how long it waits for them
+  std::size_t min_workers = 1;                      // roadmap workers a request waits for
+  std::chrono::milliseconds worker_wait{10000};     // how long it waits for them
   std::chrono::milliseconds worker_timeout{20000};  // one grow on one worker; past it: hung
-  bool embedded_roadmaps = false;                // grow roadmaps in this process (no workers)
-  std::string work_dir;                          // temporary folders go here (default: system temp)
+  bool embedded_roadmaps = false;                   // grow roadmaps in this process (no workers)
+  std::string work_dir;                             // temporary folders go here (default: system temp)
   // FF values from a task worker (asymov-task-worker) instead of this process: "" = in process,
   // "any" = any live task worker, else that worker's id. Without one within worker_wait the
   // request goes on in process (logged, and said in the plan statistics).
@@ -44,8 +44,8 @@ struct CoordinatorOptions {
 
 class CoordinatorService {
  public:
-  static StatusOr<std::unique_ptr<CoordinatorService>> create(std::shared_ptr<transport::Participant> participant,
-                                                              CoordinatorOptions options);
+  static StatusOr<std::unique_ptr<CoordinatorService>> create(
+      std::shared_ptr<transport::Participant> participant, CoordinatorOptions options);
   ~CoordinatorService();
   CoordinatorService(const CoordinatorService&) = delete;
   CoordinatorService& operator=(const CoordinatorService&) = delete;
@@ -64,7 +64,8 @@ class CoordinatorService {
 
  private:
   CoordinatorService() = default;
-  StatusOr<transport::Bytes> handlePlan(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handlePlan(const transport::RequestContext& context,
+                                        const transport::Bytes& payload);
   plan_service::PlanResult planOne(const plan_service::PlanRequest& request, const CancelToken& cancel,
                                    const hybrid::ProgressFn& progress);
 

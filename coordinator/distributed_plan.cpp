@@ -40,7 +40,9 @@ StatusOr<plan_service::InputFile> readInput(const std::string& path) {
   return file;
 }
 
-std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+std::string absolute(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
 
 }  // namespace
 
@@ -79,7 +81,8 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.helpful_actions(!o.no_helpful_actions);
   request.shared_roadmaps(!o.no_shared_roadmaps);
 
-  auto participant = transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
+  auto participant =
+      transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
   if (!participant.isOk()) return unavailableError("cannot join DDS: " + participant.status().toString());
   auto monitor = transport::PresenceMonitor::create(*participant);
   if (!monitor.isOk()) return unavailableError(monitor.status().toString());
@@ -96,7 +99,8 @@ int runPlanDistributed(const PlanCommandOptions& o) {
       if (!coordinator.empty()) break;
     }
     if (find_deadline.expired()) {
-      return unavailableError("no asymov coordinator" + (o.coordinator_id.empty() ? "" : " '" + o.coordinator_id + "'") +
+      return unavailableError("no asymov coordinator" +
+                              (o.coordinator_id.empty() ? "" : " '" + o.coordinator_id + "'") +
                               " answered within " + std::to_string(o.wait_coordinator) + " s on DDS domain " +
                               std::to_string(transport_options->domain_id) + " (transport " +
                               std::string(transport::transportModeName(transport_options->mode)) +
@@ -118,13 +122,14 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   const std::string id = request.request_id();
   callbacks.on_sample = [&quiet, id](plan_service::PlanProgress&& s, const transport::fdds::SampleInfo&) {
     if (quiet || s.request_id() != id) return;
-    std::fprintf(stderr,
-                 "[%6.2fs] expanded %llu  frontier %u  roadmap nodes %llu  best h %.1f  back-propagations %llu  "
-                 "learning %llu\n",
-                 s.seconds(), static_cast<unsigned long long>(s.expansions()), s.frontier(),
-                 static_cast<unsigned long long>(s.roadmap_nodes()), s.best_h(),
-                 static_cast<unsigned long long>(s.back_propagations()),
-                 static_cast<unsigned long long>(s.learning_actions()));
+    std::fprintf(
+        stderr,
+        "[%6.2fs] expanded %llu  frontier %u  roadmap nodes %llu  best h %.1f  back-propagations %llu  "
+        "learning %llu\n",
+        s.seconds(), static_cast<unsigned long long>(s.expansions()), s.frontier(),
+        static_cast<unsigned long long>(s.roadmap_nodes()), s.best_h(),
+        static_cast<unsigned long long>(s.back_propagations()),
+        static_cast<unsigned long long>(s.learning_actions()));
   };
   auto progress = transport::Subscriber<plan_service::PlanProgressPubSubType>::create(
       *participant, kPlanProgressTopic, transport::kRpcReaderProfile, callbacks);
@@ -137,13 +142,15 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   progress->reset();
   if (!reply.status.isOk()) {
     if (reply.status.code() == StatusCode::kUnavailable) {
-      return unavailableError("coordinator " + coordinator +
-                              " was lost during the request (it died or restarted): " + reply.status.message());
+      return unavailableError(
+          "coordinator " + coordinator +
+          " was lost during the request (it died or restarted): " + reply.status.message());
     }
     return unavailableError("coordinator " + coordinator + " gave no result: " + reply.status.toString());
   }
   auto result = transport::decodeMessage<plan_service::PlanResult>(reply.payload, "plan result");
-  if (!result.isOk()) return unavailableError("coordinator " + coordinator + ": " + result.status().toString());
+  if (!result.isOk())
+    return unavailableError("coordinator " + coordinator + ": " + result.status().toString());
   hybrid::PlanningResult planning;
   planning.exit_code = result->exit_code();
   planning.status = Status(static_cast<StatusCode>(result->status_code()), result->status_text());
@@ -157,7 +164,8 @@ int runPlanDistributed(const PlanCommandOptions& o) {
     auto plan = doc.is_discarded() ? StatusOr<plan::PlanFile>(invalidArgument("not JSON"))
                                    : plan::planFromJson(doc, "plan from " + coordinator, diagnostics);
     if (!plan.isOk()) {
-      std::cerr << "internal error: the coordinator's plan cannot be read: " << plan.status().toString() << "\n"
+      std::cerr << "internal error: the coordinator's plan cannot be read: " << plan.status().toString()
+                << "\n"
                 << diagnostics.toString();
       return kExitInternalError;
     }

@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/core/version.h"
 #include "bench_command.h"
 #include "planner_app.h"
 
 int main(int argc, char** argv) {
   using asymov::coordinator::PlanCommandOptions;
   CLI::App app{"asymov — aSyMov task-and-motion planner for teams of robots"};
+  app.set_version_flag("--version", std::string("asymov ") + asymov::kVersion);
   app.require_subcommand(1);
   PlanCommandOptions po;
   auto* plan = app.add_subcommand("plan", "plan SCENE DOMAIN PROBLEM (embedded coordinator + services)");
@@ -27,15 +29,21 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-learning", po.no_learning, "ablation: learning actions off");
   plan->add_flag("--no-lazy", po.no_lazy, "ablation: least-commitment choice off (random element)");
   plan->add_flag("--no-blocker-hint", po.no_blocker_hint, "ablation: blocker-aware priorities off");
-  plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak, "ablation: roadmap-distance tie-break off");
-  plan->add_flag("--no-blocker-subgoals", po.no_blocker_subgoals,
-                 "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
+  plan->add_flag("--no-distance-tiebreak", po.no_distance_tiebreak,
+                 "ablation: roadmap-distance tie-break off");
+  plan->add_flag(
+      "--no-blocker-subgoals", po.no_blocker_subgoals,
+      "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
   plan->add_flag("--no-helpful-actions", po.no_helpful_actions,
-                 "ablation: every successor is evaluated when generated (no deferral of those not through FF's helpful actions)");
-  plan->add_flag("--no-shared-roadmaps", po.no_shared_roadmaps,
-                 "ablation: every composed robot grows its own TA roadmap (none shared between identical ones)");
-  plan->add_flag("--distributed", po.distributed, "send the request to a running asymov-coordinator over DDS");
-  plan->add_option("--wait-coordinator", po.wait_coordinator, "--distributed: seconds to find a coordinator (default 10)")
+                 "ablation: every successor is evaluated when generated (no deferral of those not through "
+                 "FF's helpful actions)");
+  plan->add_flag(
+      "--no-shared-roadmaps", po.no_shared_roadmaps,
+      "ablation: every composed robot grows its own TA roadmap (none shared between identical ones)");
+  plan->add_flag("--distributed", po.distributed,
+                 "send the request to a running asymov-coordinator over DDS");
+  plan->add_option("--wait-coordinator", po.wait_coordinator,
+                   "--distributed: seconds to find a coordinator (default 10)")
       ->check(CLI::Range(0.0, 3600.0));
   plan->add_option("--coordinator", po.coordinator_id, "--distributed: the coordinator id (default: any)");
   asymov::transport::addTransportFlags(*plan, po.transport);

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "asymov/core/exit_codes.h"
@@ -48,12 +47,13 @@ int runPlan(const PlanCommandOptions& o) {
   request.world.share_roadmaps = !o.no_shared_roadmaps;
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
-    std::fprintf(stderr,
-                 "[%6.2fs] expanded %llu  frontier %zu  roadmap nodes %zu  best h %.1f  back-propagations %llu  "
-                 "learning %llu\n",
-                 s.seconds, static_cast<unsigned long long>(s.expansions), frontier, s.roadmap_nodes, s.best_h,
-                 static_cast<unsigned long long>(s.back_propagations),
-                 static_cast<unsigned long long>(s.learning_actions));
+    std::fprintf(
+        stderr,
+        "[%6.2fs] expanded %llu  frontier %zu  roadmap nodes %zu  best h %.1f  back-propagations %llu  "
+        "learning %llu\n",
+        s.seconds, static_cast<unsigned long long>(s.expansions), frontier, s.roadmap_nodes, s.best_h,
+        static_cast<unsigned long long>(s.back_propagations),
+        static_cast<unsigned long long>(s.learning_actions));
   };
   auto result = hybrid::runPlanningPipeline(request, progress);
   return reportPlanningResult(o, result);
@@ -84,8 +84,9 @@ int reportPlanningResult(const PlanCommandOptions& o, const hybrid::PlanningResu
     }
   }
   if (!o.quiet) {
-    std::cout << plan.ipc_plan << "; actions = " << plan.actions.size() << "\n; makespan = " << plan.makespan()
-              << " s (sequential " << result.sequential_duration << " s)\n";
+    std::cout << plan.ipc_plan << "; actions = " << plan.actions.size()
+              << "\n; makespan = " << plan.makespan() << " s (sequential " << result.sequential_duration
+              << " s)\n";
     std::cout << "; plan written to " << o.output << (o.svg.empty() ? "" : ", picture to " + o.svg) << "\n";
   }
   if (o.json_stats) std::cout << plan.statistics.dump() << "\n";
@@ -106,7 +107,8 @@ int runInit(const InitCommandOptions& o) {
   auto scene = geometry::loadScene(o.scene, diagnostics);
   if (!scene.isOk()) return inputError(diagnostics, scene.status());
   hybrid::BasicProblemRequest request;
-  auto split = [](const std::string& text, const char* option, std::vector<std::pair<std::string, std::string>>& out) {
+  auto split = [](const std::string& text, const char* option,
+                  std::vector<std::pair<std::string, std::string>>& out) {
     const auto colon = text.find(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
       std::cerr << "error: " << option << " expects NAME:REGION, got '" << text << "'\n";
@@ -123,7 +125,8 @@ int runInit(const InitCommandOptions& o) {
   }
   auto basic = hybrid::makeBasicProblem(*scene, request);
   if (!basic.isOk()) return inputError(diagnostics, basic.status());
-  for (const auto& [path, text] : {std::pair{o.domain_out, basic->domain}, std::pair{o.problem_out, basic->problem}}) {
+  for (const auto& [path, text] :
+       {std::pair{o.domain_out, basic->domain}, std::pair{o.problem_out, basic->problem}}) {
     std::ofstream out(path);
     out << text;
     if (!out) {

@@ -18,8 +18,8 @@ struct PlanCommandOptions {
   double time_limit = 60;
   bool quiet = false, json_stats = false;
   bool trace = false;
-  bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false, no_distance_tiebreak = false,
-       no_blocker_subgoals = false, no_helpful_actions = false,
+  bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false,
+       no_distance_tiebreak = false, no_blocker_subgoals = false, no_helpful_actions = false,
        no_shared_roadmaps = false;
   int initial_nodes = 150;
   // --distributed: the request goes to a running asymov-coordinator over DDS.

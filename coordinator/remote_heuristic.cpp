@@ -21,13 +21,15 @@ StatusOr<std::string> findTaskWorker(const std::shared_ptr<transport::Participan
   if (!monitor.isOk()) return monitor.status();
   while (true) {
     auto live = (*monitor)->liveWorkers();
-    std::sort(live.begin(), live.end(), [](const auto& a, const auto& b) { return a.worker_id < b.worker_id; });
+    std::sort(live.begin(), live.end(),
+              [](const auto& a, const auto& b) { return a.worker_id < b.worker_id; });
     for (const auto& w : live) {
       if (w.role == kTaskRole && (wanted.empty() || w.worker_id == wanted)) return w.worker_id;
     }
     if (deadline.expired()) {
-      return unavailable(wanted.empty() ? std::string("no task worker (asymov-task-worker) on this DDS domain")
-                                        : "task worker '" + wanted + "' is not on this DDS domain");
+      return unavailable(wanted.empty()
+                             ? std::string("no task worker (asymov-task-worker) on this DDS domain")
+                             : "task worker '" + wanted + "' is not on this DDS domain");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -35,24 +37,24 @@ StatusOr<std::string> findTaskWorker(const std::shared_ptr<transport::Participan
 
 }  // namespace
 
-StatusOr<std::unique_ptr<RemoteHeuristic>> RemoteHeuristic::create(std::shared_ptr<transport::Participant> participant,
-                                                                   const symbolic::GroundTask& local,
-                                                                   const RemoteHeuristicSpec& spec,
-                                                                   const Deadline& deadline) {
+StatusOr<std::unique_ptr<RemoteHeuristic>> RemoteHeuristic::create(
+    std::shared_ptr<transport::Participant> participant, const symbolic::GroundTask& local,
+    const RemoteHeuristicSpec& spec, const Deadline& deadline) {
   auto worker = findTaskWorker(participant, spec.worker_id, deadline);
   if (!worker.isOk()) return worker.status();
   auto client = symbolic_rpc::TaskServiceClient::create(participant, *worker);
   if (!client.isOk()) return client.status();
   if (Status s = (*client)->waitForWorker(deadline); !s.isOk()) return s;
   auto info = (*client)
-                  ->load(spec.problem_id, spec.domain_name, spec.domain_text, spec.problem_name, spec.problem_text,
-                         deadline)
+                  ->load(spec.problem_id, spec.domain_name, spec.domain_text, spec.problem_name,
+                         spec.problem_text, deadline)
                   .get();
   if (!info.isOk()) return info.status();
   if (info->num_facts != local.numFacts() || info->num_actions != local.numActions() ||
       !(info->initial_state == local.initialState())) {
-    return failedPrecondition("task worker " + *worker + " grounds the problem to " + std::to_string(info->num_facts) +
-                              " facts / " + std::to_string(info->num_actions) + " actions, this process to " +
+    return failedPrecondition("task worker " + *worker + " grounds the problem to " +
+                              std::to_string(info->num_facts) + " facts / " +
+                              std::to_string(info->num_actions) + " actions, this process to " +
                               std::to_string(local.numFacts()) + " / " + std::to_string(local.numActions()) +
                               " (different asymov versions?)");
   }
@@ -60,7 +62,8 @@ StatusOr<std::unique_ptr<RemoteHeuristic>> RemoteHeuristic::create(std::shared_p
 }
 
 RemoteHeuristic::RemoteHeuristic(std::unique_ptr<symbolic_rpc::TaskServiceClient> client,
-                                 const symbolic::GroundTask& local, RemoteHeuristicSpec spec, std::string worker_id)
+                                 const symbolic::GroundTask& local, RemoteHeuristicSpec spec,
+                                 std::string worker_id)
     : client_(std::move(client)),
       local_(hybrid::makeLocalHeuristic(local)),
       spec_(std::move(spec)),
@@ -77,10 +80,11 @@ double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const doubl
                                  std::vector<symbolic::ActionId>* helpful) {
   if (!fell_back_) {
     const symbolic::State states[1] = {s};
-    auto reply = client_
-                     ->evaluateWithFactCosts(spec_.problem_id, symbolic_rpc::HeuristicKind::kFF, states, costs, facts,
-                                             Deadline::in(std::chrono::duration<double>(spec_.call_timeout_seconds)))
-                     .get();
+    auto reply =
+        client_
+            ->evaluateWithFactCosts(spec_.problem_id, symbolic_rpc::HeuristicKind::kFF, states, costs, facts,
+                                    Deadline::in(std::chrono::duration<double>(spec_.call_timeout_seconds)))
+            .get();
     if (reply.isOk() && reply->size() == 1) {
       ++remote_evaluations_;
       fact_costs = std::move((*reply)[0].fact_costs);

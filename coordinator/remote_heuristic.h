@@ -28,13 +28,14 @@ class RemoteHeuristic final : public hybrid::HeuristicService {
  public:
   // UNAVAILABLE when no task worker answers before `deadline`; FAILED_PRECONDITION when the worker
   // grounds the PDDL differently.
-  static StatusOr<std::unique_ptr<RemoteHeuristic>> create(std::shared_ptr<transport::Participant> participant,
-                                                           const symbolic::GroundTask& local,
-                                                           const RemoteHeuristicSpec& spec, const Deadline& deadline);
+  static StatusOr<std::unique_ptr<RemoteHeuristic>> create(
+      std::shared_ptr<transport::Participant> participant, const symbolic::GroundTask& local,
+      const RemoteHeuristicSpec& spec, const Deadline& deadline);
   ~RemoteHeuristic() override;
 
-  double evaluate(const symbolic::State& s, std::span<const double> costs, std::span<const symbolic::FactId> facts,
-                  std::vector<double>& fact_costs, std::vector<symbolic::ActionId>* helpful = nullptr) override;
+  double evaluate(const symbolic::State& s, std::span<const double> costs,
+                  std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs,
+                  std::vector<symbolic::ActionId>* helpful = nullptr) override;
   std::string describe() const override;
 
   const std::string& workerId() const { return worker_id_; }

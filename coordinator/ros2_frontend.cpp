@@ -38,8 +38,8 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   return r;
 }
 
-StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(std::shared_ptr<transport::Participant> participant,
-                                                            CoordinatorService& service) {
+StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(
+    std::shared_ptr<transport::Participant> participant, CoordinatorService& service) {
   auto bridge = ros2::Ros2Bridge::create(std::move(participant));
   if (!bridge.isOk()) return bridge.status();
   std::unique_ptr<Ros2Frontend> self(new Ros2Frontend(std::move(*bridge), service));
@@ -50,9 +50,8 @@ StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(std::shared_ptr<tra
     raw->queue_.push_back(msg);
     raw->changed_.notify_all();
   });
-  service.setObserver([raw](const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
-    raw->publish(request, result);
-  });
+  service.setObserver([raw](const plan_service::PlanRequest& request,
+                            const plan_service::PlanResult& result) { raw->publish(request, result); });
   self->thread_ = std::thread([raw] { raw->run(); });
   return self;
 }
@@ -78,7 +77,8 @@ void Ros2Frontend::publishScene(const std::string& yaml, const std::string& name
   Diagnostics diagnostics;
   auto scene = geometry::loadSceneFromString(yaml, name, diagnostics);
   if (!scene.isOk()) return;
-  if (Status st = bridge_->publishScene(*scene); !st.isOk()) spdlog::warn("ros2: scene not published: {}", st.toString());
+  if (Status st = bridge_->publishScene(*scene); !st.isOk())
+    spdlog::warn("ros2: scene not published: {}", st.toString());
 }
 
 void Ros2Frontend::publish(const plan_service::PlanRequest& request, const plan_service::PlanResult& result) {
@@ -94,7 +94,8 @@ void Ros2Frontend::publish(const plan_service::PlanRequest& request, const plan_
   auto doc = nlohmann::json::parse(result.plan_json(), nullptr, false);
   auto plan = plan::planFromJson(doc, "plan", diagnostics);
   if (!plan.isOk()) return;
-  if (Status st = bridge_->publishPlan(*plan); !st.isOk()) spdlog::warn("ros2: plan not published: {}", st.toString());
+  if (Status st = bridge_->publishPlan(*plan); !st.isOk())
+    spdlog::warn("ros2: plan not published: {}", st.toString());
 }
 
 void Ros2Frontend::run() {
@@ -119,7 +120,8 @@ void Ros2Frontend::run() {
     }
     // The result topic is VOLATILE: give the requester's reader a moment to match first.
     if (!bridge_->waitForResultSubscribers(1, Deadline::in(std::chrono::seconds(5), cancel))) {
-      spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway", msg.correlation_id);
+      spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway",
+                   msg.correlation_id);
     }
     const std::string id = msg.correlation_id;
     auto progress = [this, id](const hybrid::SearchStats& s, std::size_t frontier) {
@@ -136,13 +138,15 @@ void Ros2Frontend::run() {
     out.correlation_id = id;
     if (!result.plan_json().empty()) {
       Diagnostics diagnostics;
-      auto plan = plan::planFromJson(nlohmann::json::parse(result.plan_json(), nullptr, false), "plan", diagnostics);
+      auto plan =
+          plan::planFromJson(nlohmann::json::parse(result.plan_json(), nullptr, false), "plan", diagnostics);
       if (plan.isOk()) out = ros2::solvedResult(id, *plan);
     }
     out.exit_code = result.exit_code();
     out.status = result.exit_code() == kExitSolved ? "OK" : result.status_text();
     out.diagnostics = result.diagnostics();
-    if (Status st = bridge_->publishResult(out); !st.isOk()) spdlog::warn("ros2: result not published: {}", st.toString());
+    if (Status st = bridge_->publishResult(out); !st.isOk())
+      spdlog::warn("ros2: result not published: {}", st.toString());
   }
 }
 

@@ -39,8 +39,10 @@ add_custom_command(
 add_library(asymov_idl ${idl_sources})
 add_library(asymov::idl ALIAS asymov_idl)
 # Consumers include <asymov/idl/envelope.h>; generated headers include each other by bare name.
-target_include_directories(asymov_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated
-                                                    ${idl_out_dir})
+target_include_directories(asymov_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                                    $<BUILD_INTERFACE:${idl_out_dir}>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asymov/idl>)
+asymov_install_library(asymov_idl idl ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(asymov_idl PUBLIC fastrtps fastcdr PRIVATE asymov::warnings)
 # Generated code is not ours to fix: keep the project's warnings but do not fail on unused
 # parameters in it.

@@ -40,14 +40,14 @@ if(TARGET asymov::transport AND TARGET asymov::idl)
     target_link_libraries(roadmap_worker_dds_test PRIVATE asymov_roadmap_worker_app asymov::warnings
                           GTest::gtest_main)
     target_compile_definitions(roadmap_worker_dds_test PRIVATE
-      ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+      ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
     add_dependencies(roadmap_worker_dds_test asymov-roadmap-worker)
     gtest_discover_tests(roadmap_worker_dds_test PROPERTIES TIMEOUT 120 LABELS "roadmap_worker;multiprocess")
 
     # The "grow" handler (distributed roadmaps, persistence, reuse) called directly, without DDS.
     add_executable(roadmap_worker_grow_test test/roadmap_worker_grow_test.cpp)
     target_link_libraries(roadmap_worker_grow_test PRIVATE asymov_roadmap_worker_app asymov::warnings GTest::gtest_main)
-    target_compile_definitions(roadmap_worker_grow_test PRIVATE PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+    target_compile_definitions(roadmap_worker_grow_test PRIVATE ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
     gtest_discover_tests(roadmap_worker_grow_test)
   endif()
 else()

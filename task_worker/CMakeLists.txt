@@ -7,7 +7,7 @@ add_executable(asymov-task
 )
 target_include_directories(asymov-task PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(asymov-task PRIVATE
-  ASYMOV_DEFAULT_IPC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc")
+  ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")  # bench default in a build tree
 target_link_libraries(asymov-task PRIVATE asymov::symbolic asymov::core CLI11::CLI11 asymov::warnings)
 
 add_executable(asymov-task-worker
@@ -19,15 +19,14 @@ target_link_libraries(asymov-task-worker PRIVATE asymov::symbolic_rpc asymov::sy
                       asymov::core CLI11::CLI11 asymov::warnings)
 
 if(ASYMOV_BUILD_TESTS)
-  set(_ipc_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc)
-  # Multi-process: starts the real asymov-task-worker and talks to it with TaskServiceClient.
+    # Multi-process: starts the real asymov-task-worker and talks to it with TaskServiceClient.
   add_executable(task_worker_dds_test test/task_worker_dds_test.cpp)
   target_include_directories(task_worker_dds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
   target_link_libraries(task_worker_dds_test PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
                         asymov::warnings GTest::gtest_main)
   target_compile_definitions(task_worker_dds_test PRIVATE
     TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>"
-    IPC_DIR="${_ipc_dir}" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
+    ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
     FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
   add_dependencies(task_worker_dds_test asymov-task-worker)
   gtest_discover_tests(task_worker_dds_test PROPERTIES TIMEOUT 120 LABELS "task_worker;multiprocess")
@@ -46,10 +45,10 @@ if(ASYMOV_BUILD_TESTS)
   target_link_libraries(task_worker_dds_bench PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
                         CLI11::CLI11 asymov::warnings)
   target_compile_definitions(task_worker_dds_bench PRIVATE
-    TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>" IPC_DIR="${_ipc_dir}")
+    TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>" ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
   add_dependencies(task_worker_dds_bench asymov-task-worker)
 
-  set(_ipc ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/benchmarks/ipc)
+  set(_ipc ${PROJECT_SOURCE_DIR}/problems/ipc)
   set(_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # CLI runs on small and medium IPC problems (the bench command covers all of them).
   foreach(_case

@@ -4,7 +4,7 @@
   together with one participant file (default.xml, udp_only.xml, shm_only.xml, discovery_client.xml).
 
   asymov_rpc_writer / asymov_rpc_reader: request/reply work streams (RpcClient, RpcServer). RELIABLE,
-    VOLATILE, KEEP_ALL (KEEP_LAST drops samples in bursts, see shared/notes/dependencies.md), AUTOMATIC
+    VOLATILE, KEEP_ALL (KEEP_LAST drops samples in bursts, see docs/dependencies.md), AUTOMATIC
     liveliness with a 1 s lease so a client notices a dead server (-> UNAVAILABLE) within ~1-2 s.
   asymov_presence_writer / asymov_presence_reader: worker announcements on "asymov/presence". RELIABLE,
     TRANSIENT_LOCAL + KEEP_LAST 1 per worker instance (late joiners see the current workers),

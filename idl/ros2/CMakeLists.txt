@@ -66,7 +66,10 @@ add_custom_command(
 
 add_library(asymov_ros2_idl ${ros2_sources})
 add_library(asymov::ros2_idl ALIAS asymov_ros2_idl)
-target_include_directories(asymov_ros2_idl SYSTEM PUBLIC ${ros2_out_dir})
+target_include_directories(asymov_ros2_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${ros2_out_dir}>)
+# Its headers are private to asymov::ros2 (they would clash with a ROS 2 install): only the library is installed.
+set_target_properties(asymov_ros2_idl PROPERTIES EXPORT_NAME ros2_idl)
+install(TARGETS asymov_ros2_idl EXPORT asymov-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 target_link_libraries(asymov_ros2_idl PUBLIC fastrtps fastcdr PRIVATE asymov::warnings)
 # Generated code is not ours to fix (same exception as asymov::idl).
 target_compile_options(asymov_ros2_idl PRIVATE -Wno-unused-parameter)

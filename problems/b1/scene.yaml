@@ -1,5 +1,5 @@
 # B1 — two rooms, relay (the aSyMov paper's Fig. 2), holonomic fork-lifts.
-# Spec: ../../../shared/benchmarks/README.md "B1"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B1"; format: ../../docs/scene-format.md.
 # Walls are 0.2 m thick boxes centred on their line, 2.5 m high; room interiors x in [0.1, 9.9]
 # (room A) and [10.1, 19.9] (room B), y in [0.1, 9.9].
 format: 1

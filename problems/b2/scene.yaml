@@ -1,6 +1,6 @@
 # B2 — wall of movable crates (after FFRob's wall-NAMO): one F1 must bring two payload boxes through a
 # "wall" of 18 crates (three columns, six rows; every gap narrower than F1) and come back to its start.
-# Spec: ../../../shared/benchmarks/README.md "B2"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B2"; format: ../../docs/scene-format.md.
 # The room 12 x 8 is interior: walls are centred 0.1 m outside it (x = -0.1, 12.1; y = -0.1, 8.1).
 format: 1
 name: b2-crate-wall

@@ -1,6 +1,6 @@
 # B3 — sorting with distractors (after Lagriffoul et al. P3): two fork-lifts put the three blue boxes
 # into drop zone E and the three green ones into zone W; the six red boxes are distractors.
-# Spec: ../../../shared/benchmarks/README.md "B3"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B3"; format: ../../docs/scene-format.md.
 # The room 14 x 14 is interior: walls are centred 0.1 m outside it. Box colours: a fixed shuffle
 # (Python random.Random(3).shuffle of 3 blue, 3 green, 6 red), row by row from y = 3.25, x ascending.
 format: 1

@@ -1,7 +1,7 @@
 # B4 — non-monotonic bays (after Lagriffoul et al. P4): two dead-end bays through the north wall; the
 # green boxes must swap bays while red and blue end on their front spots again, so boxes already in
 # place must be moved away and brought back. One F1.
-# Spec: ../../../shared/benchmarks/README.md "B4"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B4"; format: ../../docs/scene-format.md.
 # The room 12 x 8 and the bays (x in [3, 4.5] and [7.5, 9], y in [8, 12]) are interior: walls are
 # centred 0.1 m outside them.
 format: 1

@@ -1,6 +1,6 @@
 # B5 — locked door (the paper's purely symbolic actions): B1's two rooms without beam or alcove; the
 # door is a panel that is an obstacle until the symbolic fact (door-open d1) holds.
-# Spec: ../../../shared/benchmarks/README.md "B5"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B5"; format: ../../docs/scene-format.md.
 format: 1
 name: b5-locked-door
 bounds: {x: [0, 20], y: [0, 10]}

@@ -3,7 +3,7 @@
 # (`asymov bench-octomap problems/b1/scene.yaml -o problems/b7/b1-environment.bt`), instead of the
 # primitives. Same robots, boxes, grasps, regions and goal; domain/problem are B1's. `asymov bench`
 # also re-validates every B7 plan against the exact primitives of problems/b1/scene.yaml.
-# Spec: ../../../shared/benchmarks/README.md "B7"; format: ../../docs/scene-format.md.
+# Spec: ../../docs/benchmarks.md "B7"; format: ../../docs/scene-format.md.
 format: 1
 name: b7-two-rooms-relay-octomap
 bounds: {x: [0, 20], y: [0, 10]}

@@ -2,7 +2,6 @@
 #include "roadmap_cli.h"
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <climits>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/core/version.h"
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/roadmap/path_processing.h"
@@ -105,8 +105,8 @@ int run(const Options& o, bool query, std::ostream& out, std::ostream& err) {
 
   out << std::fixed << std::setprecision(1);
   out << "roadmap " << world->bodyName(body) << " " << roadmap::roadmapTypeName(type) << " ("
-      << (settings.steering == geometry::Steering::kReedsShepp ? "reeds-shepp" : "holonomic") << ", seed " << o.seed
-      << ")\n";
+      << (settings.steering == geometry::Steering::kReedsShepp ? "reeds-shepp" : "holonomic") << ", seed "
+      << o.seed << ")\n";
   out << "  nodes:            " << rm->numNodes() << " (+" << added << ")\n";
   out << "  edges:            " << rm->numEdges() << " (+" << static_cast<long>(edges_added) << ")\n";
   out << "  components:       " << rm->numComponents() << "\n";
@@ -136,7 +136,8 @@ int run(const Options& o, bool query, std::ostream& out, std::ostream& err) {
     }
     const roadmap::NodeId targets[] = {*b};
     roadmap::QueryStats stats;
-    const auto path = rm->shortestPathToAny(*a, targets, {}, Deadline::in(std::chrono::duration<double>(o.time)), &stats);
+    const auto path =
+        rm->shortestPathToAny(*a, targets, {}, Deadline::in(std::chrono::duration<double>(o.time)), &stats);
     if (!path) {
       out << "no path (" << (stats.deadline_hit ? "time limit" : "not connected") << ")\n";
       code = stats.deadline_hit ? kExitTimeLimit : kExitGeometricFailure;
@@ -144,8 +145,8 @@ int run(const Options& o, bool query, std::ostream& out, std::ostream& err) {
       const auto smooth = roadmap::shortcut(*rm, *path, {}, o.shortcut_iterations, o.seed);
       const auto timed = roadmap::timeParameterize(smooth, robot->max_speed, robot->max_yaw_rate, 0.0);
       out << std::setprecision(3) << "path: " << path->nodes.size() << " nodes, length " << path->length
-          << " m; after shortcut " << smooth.length << " m, " << smooth.waypoints.size() << " waypoints, duration "
-          << (timed.empty() ? 0.0 : timed.back().t) << " s\n";
+          << " m; after shortcut " << smooth.length << " m, " << smooth.waypoints.size()
+          << " waypoints, duration " << (timed.empty() ? 0.0 : timed.back().t) << " s\n";
       svg_options.paths.push_back(smooth);
     }
   }
@@ -179,7 +180,8 @@ void addCommon(CLI::App* cmd, Options& o) {
   cmd->add_option("--time", o.time, "time limit in seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o.seed, "random seed");
   cmd->add_option("--radius", o.radius, "connection radius (m)")->check(CLI::PositiveNumber);
-  cmd->add_option("--cycle-factor", o.cycle_factor, "useful-cycle factor (>= 1; large = sparse visibility roadmap)")
+  cmd->add_option("--cycle-factor", o.cycle_factor,
+                  "useful-cycle factor (>= 1; large = sparse visibility roadmap)")
       ->check(CLI::Range(1.0, 1e9));
   cmd->add_option("--svg", o.svg, "write a top-view SVG");
   cmd->add_option("--save", o.save, "save the roadmap");
@@ -190,6 +192,7 @@ void addCommon(CLI::App* cmd, Options& o) {
 
 int runRoadmapCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"asymov-roadmap: build, inspect and query aSyMov roadmaps"};
+  app.set_version_flag("--version", std::string("asymov-roadmap ") + kVersion);
   app.require_subcommand(1);
   Options o;
   CLI::App* build = app.add_subcommand("build", "grow a roadmap and print statistics");
@@ -198,7 +201,8 @@ int runRoadmapCli(int argc, const char* const* argv, std::ostream& out, std::ost
   addCommon(query, o);
   query->add_option("--from", o.from, "start x y yaw")->expected(3)->required();
   query->add_option("--to", o.to, "goal x y yaw")->expected(3)->required();
-  query->add_option("--shortcut", o.shortcut_iterations, "shortcut iterations")->check(CLI::NonNegativeNumber);
+  query->add_option("--shortcut", o.shortcut_iterations, "shortcut iterations")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

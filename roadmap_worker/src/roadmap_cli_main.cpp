@@ -3,4 +3,6 @@
 
 #include "roadmap_cli.h"
 
-int main(int argc, char** argv) { return asymov::roadmap_cli::runRoadmapCli(argc, argv, std::cout, std::cerr); }
+int main(int argc, char** argv) {
+  return asymov::roadmap_cli::runRoadmapCli(argc, argv, std::cout, std::cerr);
+}

@@ -93,17 +93,19 @@ bool footprintInside(const geometry::ObjectModel& object, const Pose2& pose, con
   return true;
 }
 
-int firstInvalidWaypoint(const geometry::CollisionWorld& world, BodyId body, const std::vector<Pose2>& waypoints,
-                         const std::vector<PlacedBody>& others, bool allow_grasp_overlap) {
-  constexpr double kStep = 0.02;                // m
-  constexpr double kYawStep = M_PI / 180.0;     // 1 degree
+int firstInvalidWaypoint(const geometry::CollisionWorld& world, BodyId body,
+                         const std::vector<Pose2>& waypoints, const std::vector<PlacedBody>& others,
+                         bool allow_grasp_overlap) {
+  constexpr double kStep = 0.02;             // m
+  constexpr double kYawStep = M_PI / 180.0;  // 1 degree
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     if (!world.isValid(body, waypoints[i], others, allow_grasp_overlap)) return static_cast<int>(i);
     if (i == 0) continue;
     const Pose2& a = waypoints[i - 1];
     const Pose2& b = waypoints[i];
     const double dyaw = geometry::normalizeAngle(b.yaw - a.yaw);
-    const int steps = static_cast<int>(std::ceil(std::max(geometry::distance(a, b) / kStep, std::fabs(dyaw) / kYawStep)));
+    const int steps =
+        static_cast<int>(std::ceil(std::max(geometry::distance(a, b) / kStep, std::fabs(dyaw) / kYawStep)));
     for (int k = 1; k < steps; ++k) {
       const double t = static_cast<double>(k) / steps;
       Pose2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), geometry::normalizeAngle(a.yaw + t * dyaw)};
@@ -113,8 +115,8 @@ int firstInvalidWaypoint(const geometry::CollisionWorld& world, BodyId body, con
   return -1;
 }
 
-StatusOr<std::unique_ptr<RoadmapWorkerApp>> RoadmapWorkerApp::create(std::shared_ptr<transport::Participant> participant,
-                                                                     RoadmapWorkerOptions options) {
+StatusOr<std::unique_ptr<RoadmapWorkerApp>> RoadmapWorkerApp::create(
+    std::shared_ptr<transport::Participant> participant, RoadmapWorkerOptions options) {
   auto app = std::make_unique<RoadmapWorkerApp>(options);
   transport::RpcServerOptions server_options;
   server_options.server_id = options.worker_id;
@@ -154,10 +156,9 @@ std::size_t RoadmapWorkerApp::roadmapCount() const {
   return world->roadmaps.size() + world->live.size();
 }
 
-StatusOr<std::shared_ptr<RoadmapWorkerApp::Entry>> RoadmapWorkerApp::roadmapFor(World& world, const std::string& robot,
-                                                                              const std::string& object,
-                                                                              bool reversed, std::uint64_t seed,
-                                                                              bool create) {
+StatusOr<std::shared_ptr<RoadmapWorkerApp::Entry>> RoadmapWorkerApp::roadmapFor(
+    World& world, const std::string& robot, const std::string& object, bool reversed, std::uint64_t seed,
+    bool create) {
   const geometry::RobotModel* model = world.scene.robot(robot);
   if (!model) return notFound(world.file_name + ": no robot named '" + robot + "'");
   BodyId body = world.collision->robotBody(robot);
@@ -166,8 +167,8 @@ StatusOr<std::shared_ptr<RoadmapWorkerApp::Entry>> RoadmapWorkerApp::roadmapFor(
     if (!world.scene.object(object)) return notFound(world.file_name + ": no object named '" + object + "'");
     body = world.collision->composedBody(robot, object, reversed);
     if (body == kNoBody) {
-      return invalidArgument(world.file_name + ": robot '" + robot + "' has no grasp for object '" + object + "'" +
-                             (reversed ? " from the other end" : ""));
+      return invalidArgument(world.file_name + ": robot '" + robot + "' has no grasp for object '" + object +
+                             "'" + (reversed ? " from the other end" : ""));
     }
     type = roadmap::RoadmapType::kTransfer;
   }
@@ -175,7 +176,8 @@ StatusOr<std::shared_ptr<RoadmapWorkerApp::Entry>> RoadmapWorkerApp::roadmapFor(
   auto it = world.roadmaps.find(body);
   if (it != world.roadmaps.end()) return it->second;
   if (!create) {
-    return failedPrecondition("no roadmap for '" + world.collision->bodyName(body) + "' yet (call extend first)");
+    return failedPrecondition("no roadmap for '" + world.collision->bodyName(body) +
+                              "' yet (call extend first)");
   }
   auto entry = std::make_shared<Entry>();
   entry->roadmap = std::make_unique<roadmap::Roadmap>(world.collision, body, type, settingsFor(*model, seed));
@@ -199,7 +201,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handleLoadScene(const RequestContext& /*contex
   Diagnostics diagnostics;
   auto scene = geometry::loadSceneFromString(request->yaml_text(), request->file_name(), diagnostics);
   if (!scene.isOk()) {
-    return Status(scene.status().code(), diagnostics.empty() ? scene.status().message() : diagnostics.toString());
+    return Status(scene.status().code(),
+                  diagnostics.empty() ? scene.status().message() : diagnostics.toString());
   }
   auto collision = geometry::CollisionWorld::create(*scene);
   if (!collision.isOk()) {
@@ -227,14 +230,16 @@ StatusOr<Bytes> RoadmapWorkerApp::handleExtend(const RequestContext& context, co
   if (!request.isOk()) return request.status();
   auto world = currentWorld();
   if (!world) return noScene();
-  auto entry = roadmapFor(*world, request->robot(), request->object(), request->reversed(), request->seed(), true);
+  auto entry =
+      roadmapFor(*world, request->robot(), request->object(), request->reversed(), request->seed(), true);
   if (!entry.isOk()) return entry.status();
   wire::ExtendReply reply;
   reply.protocol_version(transport::protocolVersion());
   {
     std::lock_guard<std::mutex> lock((*entry)->mutex);
     auto& rm = *(*entry)->roadmap;
-    const int added = rm.extend(static_cast<int>(std::min<std::uint32_t>(request->n_nodes(), 1000000)), context.deadline);
+    const int added =
+        rm.extend(static_cast<int>(std::min<std::uint32_t>(request->n_nodes(), 1000000)), context.deadline);
     reply.nodes_added(static_cast<std::uint32_t>(added));
     reply.num_nodes(static_cast<std::uint32_t>(rm.numNodes()));
     reply.num_edges(static_cast<std::uint32_t>(rm.numEdges()));
@@ -255,7 +260,8 @@ void RoadmapWorkerApp::storeState(std::uint64_t hash, StoredState state) {
     const std::string path = statePath(hash);
     const std::string tmp = path + ".tmp";
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(state.snapshot.data()), static_cast<std::streamsize>(state.snapshot.size()));
+    out.write(reinterpret_cast<const char*>(state.snapshot.data()),
+              static_cast<std::streamsize>(state.snapshot.size()));
     out.close();
     std::error_code error;
     if (out) std::filesystem::rename(tmp, path, error);
@@ -292,7 +298,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
   inserted.reserve(request->inserted().size());
   for (std::size_t i = 0; i < request->inserted().size(); ++i) {
     inserted.push_back(fromWire(request->inserted()[i]));
-    if (!finite(inserted.back())) return invalidArgument("grow: inserted[" + std::to_string(i) + "] is not finite");
+    if (!finite(inserted.back()))
+      return invalidArgument("grow: inserted[" + std::to_string(i) + "] is not finite");
   }
   const auto n_nodes = std::min<std::uint32_t>(request->n_nodes(), 1000000);
 
@@ -314,7 +321,9 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
     reply.snapshot(state.snapshot);
     return encodeMessage(reply);
   };
-  auto load = [&](const Bytes& bytes) { return roadmap_rpc::roadmapFromSnapshot(bytes, world->collision, body, type, settings); };
+  auto load = [&](const Bytes& bytes) {
+    return roadmap_rpc::roadmapFromSnapshot(bytes, world->collision, body, type, settings);
+  };
   auto read_file = [](const std::string& path) -> std::optional<Bytes> {
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
@@ -334,8 +343,10 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
         if (auto base_state = storedState(request->base_hash())) {
           state.nodes_added = state.num_nodes - std::min(state.num_nodes, base_state->num_nodes);
         } else {
-          state.nodes_added = state.num_nodes - std::min<std::uint32_t>(state.num_nodes, request->base_nodes() +
-                                                                            static_cast<std::uint32_t>(inserted.size()));
+          state.nodes_added =
+              state.num_nodes -
+              std::min<std::uint32_t>(state.num_nodes,
+                                      request->base_nodes() + static_cast<std::uint32_t>(inserted.size()));
         }
         ++grow_reused_;
         ++grow_loaded_;
@@ -346,7 +357,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
         storeState(hash, state);
         return reply_with(state, "file");
       }
-      spdlog::warn("roadmap worker: ignoring persisted roadmap {}: {}", statePath(hash), loaded.status().toString());
+      spdlog::warn("roadmap worker: ignoring persisted roadmap {}: {}", statePath(hash),
+                   loaded.status().toString());
     }
   }
   // 2. The base state: live here, stored here, persisted, or sent along.
@@ -362,8 +374,10 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
     }
     std::optional<Bytes> bytes;
     if (!map) {
-      if (auto state = storedState(base)) bytes = state->snapshot;
-      else if (!options_.roadmap_dir.empty()) bytes = read_file(statePath(base));
+      if (auto state = storedState(base))
+        bytes = state->snapshot;
+      else if (!options_.roadmap_dir.empty())
+        bytes = read_file(statePath(base));
       if (!bytes && !request->base_snapshot().empty()) {
         bytes = Bytes(request->base_snapshot().begin(), request->base_snapshot().end());
         source = "snapshot";
@@ -373,7 +387,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
                         "' is unknown to this worker (send base_snapshot)");
       }
       auto loaded = load(*bytes);
-      if (!loaded.isOk()) return Status(loaded.status().code(), "grow: base roadmap: " + loaded.status().message());
+      if (!loaded.isOk())
+        return Status(loaded.status().code(), "grow: base roadmap: " + loaded.status().message());
       map = std::move(*loaded);
       ++grow_loaded_;
     }
@@ -383,14 +398,16 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
                                 std::to_string(request->base_nodes()));
     }
   }
-  if (options_.grow_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(options_.grow_delay_ms));
+  if (options_.grow_delay_ms > 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(options_.grow_delay_ms));
   // 3. Replay the coordinator's insertions, then grow.
   for (const auto& q : inserted) map->addNode(q);
   const std::size_t before = map->numNodes();
   map->extend(static_cast<int>(n_nodes), context.deadline);
   if (context.deadline.expired()) {
     // A partial growth is not the state the hash names: never keep or serve it.
-    return context.deadline.cancelled() ? cancelled("grow cancelled") : deadlineExceeded("grow: deadline expired");
+    return context.deadline.cancelled() ? cancelled("grow cancelled")
+                                        : deadlineExceeded("grow: deadline expired");
   }
   auto snapshot = roadmap_rpc::snapshotBytes(*map);
   if (!snapshot.isOk()) return snapshot.status();
@@ -434,7 +451,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handlePath(const RequestContext& context, cons
     roadmap::QueryStats stats;
     auto path = rm.shortestPathToAny(*start, targets, *others, context.deadline, &stats);
     if (stats.deadline_hit) {
-      return context.deadline.cancelled() ? cancelled("path cancelled") : deadlineExceeded("path: deadline expired");
+      return context.deadline.cancelled() ? cancelled("path cancelled")
+                                          : deadlineExceeded("path: deadline expired");
     }
     if (path) {
       reply.found(true);
@@ -447,7 +465,8 @@ StatusOr<Bytes> RoadmapWorkerApp::handlePath(const RequestContext& context, cons
   return encodeMessage(reply);
 }
 
-StatusOr<Bytes> RoadmapWorkerApp::handleValidatePath(const RequestContext& /*context*/, const Bytes& payload) {
+StatusOr<Bytes> RoadmapWorkerApp::handleValidatePath(const RequestContext& /*context*/,
+                                                     const Bytes& payload) {
   auto request = decodeMessage<wire::ValidatePathRequest>(payload, "validate_path");
   if (!request.isOk()) return request.status();
   ++validations_;

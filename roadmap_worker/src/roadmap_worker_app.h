@@ -1,30 +1,29 @@
 // RoadmapWorkerApp: the roadmap worker process's core — one scene (CollisionWorld) and the roadmaps
 // of the robots (TI) and robot+object compositions (TA) learned on it, served over DDS by an
 // RpcServer (role "roadmap") with the methods of idl/roadmap.idl: load_scene, extend, grow, path,
-// validate_path, status, grasp_set, placement_set. The handlers are plain functions too (payload in, payload or status out).
-// "grow" serves the coordinator's distributed roadmaps: every roadmap state it produced is kept by
-// history hash (in memory, and with a roadmap directory also on disk, in the persistence format), so
+// validate_path, status, grasp_set, placement_set. The handlers are plain functions too (payload in, payload
+// or status out). "grow" serves the coordinator's distributed roadmaps: every roadmap state it produced is
+// kept by history hash (in memory, and with a roadmap directory also on disk, in the persistence format), so
 // a restarted coordinator (or this worker restarted with the same --roadmap-dir) gets them back
 // without regrowing.
 #pragma once
 
-
 #include <atomic>
 #include <map>
-#include <optional>
-#include <vector>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <shared_mutex>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "asymov/core/status.h"
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/scene.h"
 #include "asymov/roadmap/roadmap.h"
-#include "asymov/transport/participant.h"
 #include "asymov/transport/cdr_codec.h"
+#include "asymov/transport/participant.h"
 #include "asymov/transport/rpc_server.h"
 #include "asymov/transport/rpc_types.h"
 
@@ -37,7 +36,7 @@ using transport::encodeMessage;
 struct RoadmapWorkerOptions {
   std::string worker_id = "roadmap-worker";
   std::size_t threads = 2;
-  std::string roadmap_dir;            // non-empty: persist every grown state there (<hash>.asyrm)
+  std::string roadmap_dir;               // non-empty: persist every grown state there (<hash>.asyrm)
   std::size_t max_stored_states = 4096;  // in-memory states kept for reuse (oldest dropped first)
   int grow_delay_ms = 0;  // fault tests and benchmarks: each grow first waits this long (a slow host)
 };
@@ -48,22 +47,28 @@ class RoadmapWorkerApp {
   RoadmapWorkerApp() = default;
   explicit RoadmapWorkerApp(RoadmapWorkerOptions options) : options_(std::move(options)) {}
   // Creates the RpcServer on `participant` and registers the handlers.
-  static StatusOr<std::unique_ptr<RoadmapWorkerApp>> create(std::shared_ptr<transport::Participant> participant,
-                                                            RoadmapWorkerOptions options);
+  static StatusOr<std::unique_ptr<RoadmapWorkerApp>> create(
+      std::shared_ptr<transport::Participant> participant, RoadmapWorkerOptions options);
   RoadmapWorkerApp(const RoadmapWorkerApp&) = delete;
   RoadmapWorkerApp& operator=(const RoadmapWorkerApp&) = delete;
   ~RoadmapWorkerApp();
 
-  StatusOr<transport::Bytes> handleLoadScene(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleExtend(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleGrow(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handlePath(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleLoadScene(const transport::RequestContext& context,
+                                             const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleExtend(const transport::RequestContext& context,
+                                          const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleGrow(const transport::RequestContext& context,
+                                        const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handlePath(const transport::RequestContext& context,
+                                        const transport::Bytes& payload);
   StatusOr<transport::Bytes> handleValidatePath(const transport::RequestContext& context,
                                                 const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleGraspSet(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleGraspSet(const transport::RequestContext& context,
+                                            const transport::Bytes& payload);
   StatusOr<transport::Bytes> handlePlacementSet(const transport::RequestContext& context,
                                                 const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleStatus(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleStatus(const transport::RequestContext& context,
+                                          const transport::Bytes& payload);
 
   std::size_t roadmapCount() const;
 
@@ -96,8 +101,9 @@ class RoadmapWorkerApp {
   std::shared_ptr<World> currentWorld() const;
   // The roadmap of robot[+object] (created with `seed` when `create`); NOT_FOUND / INVALID_ARGUMENT
   // for unknown names, FAILED_PRECONDITION when there is no scene or (create == false) no roadmap.
-  StatusOr<std::shared_ptr<Entry>> roadmapFor(World& world, const std::string& robot, const std::string& object,
-                                               bool reversed, std::uint64_t seed, bool create);
+  StatusOr<std::shared_ptr<Entry>> roadmapFor(World& world, const std::string& robot,
+                                              const std::string& object, bool reversed, std::uint64_t seed,
+                                              bool create);
 
   RoadmapWorkerOptions options_;
   std::mutex states_mutex_;
@@ -118,7 +124,8 @@ roadmap::RoadmapSettings settingsFor(const geometry::RobotModel& robot, std::uin
 // (every <= 2 cm and <= 1 degree): -1 when valid, else the index of the first invalid waypoint (or
 // of the end of the first invalid segment).
 // Is the object's xy footprint (every shape's corners; circles by their bounding square) inside r?
-bool footprintInside(const geometry::ObjectModel& object, const geometry::Pose2& pose, const geometry::Region& r);
+bool footprintInside(const geometry::ObjectModel& object, const geometry::Pose2& pose,
+                     const geometry::Region& r);
 int firstInvalidWaypoint(const geometry::CollisionWorld& world, geometry::BodyId body,
                          const std::vector<geometry::Pose2>& waypoints,
                          const std::vector<geometry::PlacedBody>& others, bool allow_grasp_overlap);

@@ -1,5 +1,7 @@
 // Tests of the asymov-roadmap CLI: statistics, SVG, save/load, query, and input errors (in process),
 // plus one run of the real binary.
+#include "roadmap_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,7 +10,6 @@
 #include <sstream>
 
 #include "asymov/core/exit_codes.h"
-#include "roadmap_cli.h"
 
 namespace asymov::roadmap_cli {
 namespace {
@@ -30,7 +31,8 @@ Result runCli(std::vector<std::string> args) {
 }
 
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("asymov_cli_" + std::to_string(::getpid()) + "_" + name)).string();
+  return (std::filesystem::temp_directory_path() / ("asymov_cli_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 std::string readFile(const std::string& path) {
@@ -57,14 +59,17 @@ TEST(RoadmapCliTest, BuildPrintsStatisticsAndWritesSvg) {
 
 TEST(RoadmapCliTest, SaveThenLoadExtendsTheSavedRoadmap) {
   const std::string file = tempPath("saved.rm");
-  const auto first = runCli({"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "40", "--save", file});
+  const auto first =
+      runCli({"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "40", "--save", file});
   ASSERT_EQ(first.code, kExitSolved) << first.err;
   EXPECT_NE(first.out.find("r-o TA"), std::string::npos) << first.out;
-  const auto second = runCli({"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "10", "--load", file});
+  const auto second =
+      runCli({"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "10", "--load", file});
   ASSERT_EQ(second.code, kExitSolved) << second.err;
   EXPECT_NE(second.out.find("loaded " + file), std::string::npos) << second.out;
   // Another seed: the file is stale, ignored with a warning, and a fresh roadmap is built.
-  const auto stale = runCli({"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "10", "--seed", "2", "--load", file});
+  const auto stale = runCli(
+      {"build", kScene, "--robot", "r", "--carry", "o", "--nodes", "10", "--seed", "2", "--load", file});
   ASSERT_EQ(stale.code, kExitSolved) << stale.err;
   EXPECT_NE(stale.err.find("stale"), std::string::npos) << stale.err;
   EXPECT_EQ(stale.out.find("loaded"), std::string::npos);
@@ -72,8 +77,8 @@ TEST(RoadmapCliTest, SaveThenLoadExtendsTheSavedRoadmap) {
 }
 
 TEST(RoadmapCliTest, QueryThroughTheDoor) {
-  const auto r = runCli({"query", kScene, "--robot", "r", "--nodes", "200", "--from", "1", "3", "0", "--to", "11", "3",
-                         "1.57"});
+  const auto r = runCli({"query", kScene, "--robot", "r", "--nodes", "200", "--from", "1", "3", "0", "--to",
+                         "11", "3", "1.57"});
   ASSERT_EQ(r.code, kExitSolved) << r.out << r.err;
   EXPECT_NE(r.out.find("path:"), std::string::npos) << r.out;
 }
@@ -105,7 +110,8 @@ TEST(RoadmapCliTest, InputErrorsAreReportedWithExitCode30) {
 
 TEST(RoadmapCliTest, RealBinaryRuns) {
   const std::string out = tempPath("binary.txt");
-  const std::string cmd = std::string(ASYMOV_ROADMAP_CLI) + " build " + kScene + " --robot car --nodes 30 > " + out + " 2>&1";
+  const std::string cmd =
+      std::string(ASYMOV_ROADMAP_CLI) + " build " + kScene + " --robot car --nodes 30 > " + out + " 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_EQ(WEXITSTATUS(status), 0) << readFile(out);
   EXPECT_NE(readFile(out).find("reeds-shepp"), std::string::npos) << readFile(out);

@@ -43,7 +43,7 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-std::string sceneFile() { return std::string(PROBLEMS_DIR) + "/b1/scene.yaml"; }
+std::string sceneFile() { return std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml"; }
 
 wire::Pose pose(double x, double y, double yaw) {
   wire::Pose p;
@@ -73,7 +73,8 @@ class RoadmapWorkerDdsTest : public ::testing::Test {
   void startWorker() {
     worker_ = std::make_unique<ChildProcess>(
         ROADMAP_WORKER_BIN,
-        std::vector<std::string>{"--id", worker_id_, "--threads", "2", "--domain", std::to_string(options_.domain_id)},
+        std::vector<std::string>{"--id", worker_id_, "--threads", "2", "--domain",
+                                 std::to_string(options_.domain_id)},
         (log_dir_ / "worker.log").string());
     ASSERT_GT(worker_->pid(), 0);
     ASSERT_TRUE(worker_->waitForLog("READY " + worker_id_, kDiscovery)) << worker_->log();
@@ -168,8 +169,8 @@ TEST_F(RoadmapWorkerDdsTest, ExtendAndPathMatchTheLibrary) {
   EXPECT_EQ(remote->num_nodes(), local.numNodes());
   EXPECT_EQ(remote->num_edges(), local.numEdges());
   std::printf("f2 TI seed %llu: %u nodes, %u edges after extend; path length %.4f m, %zu waypoints\n",
-              static_cast<unsigned long long>(kSeed), extended->num_nodes(), extended->num_edges(), remote->length(),
-              remote->waypoints().size());
+              static_cast<unsigned long long>(kSeed), extended->num_nodes(), extended->num_edges(),
+              remote->length(), remote->waypoints().size());
 
   // The path found is valid for validate_path; blocked by F1 standing in the door, it is not.
   wire::ValidatePathRequest validate;
@@ -234,9 +235,10 @@ TEST_F(RoadmapWorkerDdsTest, BadInputGivesClearStatus) {
   auto early = extend("f2", 10, 1);
   EXPECT_EQ(early.status().code(), StatusCode::kFailedPrecondition) << early.status().toString();
   // A scene with a negative box size: INVALID_ARGUMENT with file:line.
-  auto bad = loadScene("format: 1\nbounds: {x: [0, 5], y: [0, 5]}\nobstacles:\n  - name: b\n"
-                       "    shapes:\n      - {box: [-1, 1, 1], at: [1, 1]}\n",
-                       "bad.yaml");
+  auto bad = loadScene(
+      "format: 1\nbounds: {x: [0, 5], y: [0, 5]}\nobstacles:\n  - name: b\n"
+      "    shapes:\n      - {box: [-1, 1, 1], at: [1, 1]}\n",
+      "bad.yaml");
   EXPECT_EQ(bad.status().code(), StatusCode::kInvalidArgument) << bad.status().toString();
   EXPECT_NE(bad.status().message().find("bad.yaml:"), std::string::npos) << bad.status().toString();
   ASSERT_TRUE(loadScene(readFile(sceneFile()), sceneFile()).isOk());

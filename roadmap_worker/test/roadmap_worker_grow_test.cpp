@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <sstream>
 
 #include "asymov/core/diagnostics.h"
@@ -22,7 +22,7 @@ namespace {
 namespace wire = asymov::roadmap_rpc;
 namespace fs = std::filesystem;
 
-std::string sceneFile() { return std::string(PROBLEMS_DIR) + "/b1/scene.yaml"; }
+std::string sceneFile() { return std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml"; }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -228,7 +228,8 @@ TEST_F(GrowTest, GraspAndPlacementSets) {
     EXPECT_TRUE((*world)->isStaticValid((*world)->objectBody("fb"), wire::poseFromWire(pose)));
   }
   p.max_nodes(2);
-  auto few = decodeMessage<wire::PlacementSetReply>(*worker->handlePlacementSet(context, encodeMessage(p)), "reply");
+  auto few =
+      decodeMessage<wire::PlacementSetReply>(*worker->handlePlacementSet(context, encodeMessage(p)), "reply");
   ASSERT_TRUE(few.isOk());
   EXPECT_LE(few->nodes().size(), 2u);
 }

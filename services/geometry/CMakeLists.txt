@@ -14,7 +14,8 @@ add_library(asymov_geometry
   src/octomap_builder.cpp
 )
 add_library(asymov::geometry ALIAS asymov_geometry)
-target_include_directories(asymov_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(asymov_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+asymov_install_library(asymov_geometry geometry ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_geometry
   PUBLIC asymov::core fcl octomap octomath
   PRIVATE asymov::warnings yaml-cpp)
@@ -30,6 +31,7 @@ if(assimp_FOUND)
 else()
   message(STATUS "asymov geometry: assimp not found, meshes read by the built-in STL/OBJ reader")
 endif()
+set(ASYMOV_WITH_ASSIMP ${assimp_FOUND} CACHE INTERNAL "asymov::geometry links assimp")
 find_package(urdfdom QUIET)
 if(urdfdom_FOUND)
   target_link_libraries(asymov_geometry PRIVATE urdfdom::urdfdom_model)
@@ -37,11 +39,13 @@ if(urdfdom_FOUND)
 else()
   message(STATUS "asymov geometry: urdfdom not found, URDF robots are not available")
 endif()
+set(ASYMOV_WITH_URDFDOM ${urdfdom_FOUND} CACHE INTERNAL "asymov::geometry links urdfdom")
 
 # asymov-scene-octomap: writes the OctoMap of a scene's obstacles (for benchmark B7).
 add_executable(asymov_scene_octomap tools/scene_octomap_main.cpp)
 set_target_properties(asymov_scene_octomap PROPERTIES OUTPUT_NAME asymov-scene-octomap)
 target_link_libraries(asymov_scene_octomap PRIVATE asymov::geometry asymov::warnings CLI11::CLI11)
+install(TARGETS asymov_scene_octomap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(geometry_test

@@ -15,7 +15,8 @@ add_library(asymov_hybrid
   src/heuristic_service.cpp
 )
 add_library(asymov::hybrid ALIAS asymov_hybrid)
-target_include_directories(asymov_hybrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(asymov_hybrid PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+asymov_install_library(asymov_hybrid hybrid ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_hybrid
   PUBLIC asymov::core asymov::symbolic asymov::geometry asymov::roadmap asymov::plan
   PRIVATE asymov::warnings)

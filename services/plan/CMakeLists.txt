@@ -12,19 +12,20 @@ add_library(asymov_plan
   src/plan_builder.cpp
 )
 add_library(asymov::plan ALIAS asymov_plan)
-target_include_directories(asymov_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(asymov_plan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_plan
   PUBLIC asymov::core nlohmann_json::nlohmann_json
   PRIVATE asymov::warnings fcl octomap)
 # Pose2/Shape are header-only parts of asymov::geometry; the validator deliberately does not use its
 # CollisionWorld (it builds its own FCL objects), so only the headers are needed, not the library.
-target_include_directories(asymov_plan PUBLIC ${PROJECT_SOURCE_DIR}/services/geometry/include)
+target_include_directories(asymov_plan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/services/geometry/include>)
 # Symbolic validity and the facts behind conditional obstacles come from asymov::symbolic.
 if(TARGET asymov::symbolic)
   target_link_libraries(asymov_plan PRIVATE asymov::symbolic)
   target_compile_definitions(asymov_plan PRIVATE ASYMOV_PLAN_HAVE_SYMBOLIC=1)
 endif()
+asymov_install_library(asymov_plan plan ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(plan_test

@@ -19,7 +19,8 @@ add_library(asymov_roadmap
   src/svg.cpp
 )
 add_library(asymov::roadmap ALIAS asymov_roadmap)
-target_include_directories(asymov_roadmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(asymov_roadmap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+asymov_install_library(asymov_roadmap roadmap ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_roadmap
   PUBLIC asymov::core asymov::geometry asymov::ompl
   PRIVATE asymov::warnings)

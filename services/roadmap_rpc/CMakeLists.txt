@@ -9,7 +9,8 @@ add_library(asymov_roadmap_rpc
   src/distributed_backend.cpp
 )
 add_library(asymov::roadmap_rpc ALIAS asymov_roadmap_rpc)
-target_include_directories(asymov_roadmap_rpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(asymov_roadmap_rpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+asymov_install_library(asymov_roadmap_rpc roadmap_rpc ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_roadmap_rpc
   PUBLIC asymov::hybrid asymov::roadmap asymov::geometry asymov::plan asymov::transport asymov::idl asymov::core
          nlohmann_json::nlohmann_json
@@ -18,6 +19,6 @@ target_link_libraries(asymov_roadmap_rpc
 if(ASYMOV_BUILD_TESTS)
   add_executable(roadmap_rpc_test test/roadmap_codec_test.cpp)
   target_link_libraries(roadmap_rpc_test PRIVATE asymov::roadmap_rpc asymov::warnings GTest::gtest_main)
-  target_compile_definitions(roadmap_rpc_test PRIVATE PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+  target_compile_definitions(roadmap_rpc_test PRIVATE ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
   gtest_discover_tests(roadmap_rpc_test)
 endif()

@@ -9,11 +9,12 @@ add_library(asymov_ros2
   src/ros2_bridge.cpp
 )
 add_library(asymov::ros2 ALIAS asymov_ros2)
-target_include_directories(asymov_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(asymov_ros2 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_ros2
   PUBLIC asymov::core asymov::geometry asymov::plan asymov::transport
   PRIVATE asymov::ros2_idl spdlog::spdlog asymov::warnings)
+asymov_install_library(asymov_ros2 ros2 ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(ros2_bridge_test test/robot_paths_test.cpp test/markers_test.cpp test/wire_layout_test.cpp
@@ -25,6 +26,9 @@ if(ASYMOV_BUILD_TESTS)
 endif()
 
 # Conversion + serialisation cost of plans of growing size (not a ctest).
-add_executable(ros2_bridge_benchmark bench/ros2_bridge_benchmark.cpp)
-target_include_directories(ros2_bridge_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ros2_bridge_benchmark PRIVATE asymov::ros2 asymov::ros2_idl benchmark::benchmark asymov::warnings)
+if(ASYMOV_BUILD_BENCHMARKS)
+  add_executable(ros2_bridge_benchmark bench/ros2_bridge_benchmark.cpp)
+  target_include_directories(ros2_bridge_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(ros2_bridge_benchmark PRIVATE asymov::ros2 asymov::ros2_idl benchmark::benchmark
+                                                      asymov::warnings)
+endif()

@@ -14,9 +14,10 @@ add_library(asymov_symbolic
 )
 add_library(asymov::symbolic ALIAS asymov_symbolic)
 target_include_directories(asymov_symbolic
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_symbolic PUBLIC asymov::core PRIVATE asymov::warnings)
+asymov_install_library(asymov_symbolic symbolic ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(symbolic_test
@@ -29,7 +30,7 @@ if(ASYMOV_BUILD_TESTS)
   )
   target_include_directories(symbolic_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(symbolic_test PRIVATE
-    ASYMOV_IPC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/benchmarks/ipc")
+    ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
   target_link_libraries(symbolic_test PRIVATE asymov::symbolic asymov::warnings GTest::gtest_main Threads::Threads)
   gtest_discover_tests(symbolic_test DISCOVERY_TIMEOUT 30)
 endif()

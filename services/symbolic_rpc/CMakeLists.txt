@@ -5,7 +5,8 @@ add_library(asymov_symbolic_rpc
   src/task_client.cpp
 )
 add_library(asymov::symbolic_rpc ALIAS asymov_symbolic_rpc)
-target_include_directories(asymov_symbolic_rpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(asymov_symbolic_rpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+asymov_install_library(asymov_symbolic_rpc symbolic_rpc ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_symbolic_rpc
   PUBLIC asymov::symbolic asymov::transport asymov::idl asymov::core
   PRIVATE asymov::warnings)

@@ -11,12 +11,13 @@ add_library(asymov_transport
   src/service_main.cpp
 )
 add_library(asymov::transport ALIAS asymov_transport)
-target_include_directories(asymov_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(asymov_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_transport
   PUBLIC asymov::core asymov::idl fastrtps fastcdr spdlog::spdlog Threads::Threads
   PRIVATE CLI11::CLI11 asymov::warnings)
 target_compile_definitions(asymov_transport PRIVATE ASYMOV_PROFILES_DIR="${ASYMOV_PROFILES_DIR}")
+asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(transport_options_test test/transport_options_test.cpp test/shm_cleanup_test.cpp

@@ -78,9 +78,10 @@ int runBench(const BenchOptions& options) {
       po.print_plan = false;
       SolveReport r = solve(po);
       char buf[512];
-      int n = std::snprintf(buf, sizeof buf, "%d %zu %.17g %llu %llu %.17g %.17g\n", r.exit_code, r.length, r.cost,
-                            static_cast<unsigned long long>(r.expansions),
-                            static_cast<unsigned long long>(r.evaluations), r.search_seconds, r.total_seconds);
+      int n =
+          std::snprintf(buf, sizeof buf, "%d %zu %.17g %llu %llu %.17g %.17g\n", r.exit_code, r.length,
+                        r.cost, static_cast<unsigned long long>(r.expansions),
+                        static_cast<unsigned long long>(r.evaluations), r.search_seconds, r.total_seconds);
       ssize_t written = write(fds[1], buf, static_cast<std::size_t>(n));
       (void)written;
       close(fds[1]);
@@ -100,8 +101,8 @@ int runBench(const BenchOptions& options) {
     std::size_t length = 0;
     double cost = 0, search_s = 0, total_s = 0;
     unsigned long long exp = 0, evals = 0;
-    bool parsed = std::sscanf(line.c_str(), "%d %zu %lg %llu %llu %lg %lg", &code, &length, &cost, &exp, &evals,
-                              &search_s, &total_s) == 7;
+    bool parsed = std::sscanf(line.c_str(), "%d %zu %lg %llu %llu %lg %lg", &code, &length, &cost, &exp,
+                              &evals, &search_s, &total_s) == 7;
     const char* verdict = !parsed                   ? "crash"
                           : code == kExitSolved     ? "yes"
                           : code == kExitTimeLimit  ? "timeout"
@@ -111,8 +112,8 @@ int runBench(const BenchOptions& options) {
     total_time += total_s;
     total_evals += evals;
     total_search += search_s;
-    std::printf("%-44s %-7s %6zu %8.0f %10llu %10.0f %9.2f %9.1f\n", p.name.c_str(), verdict, length, cost, exp,
-                search_s > 0 ? static_cast<double>(evals) / search_s : 0.0, total_s,
+    std::printf("%-44s %-7s %6zu %8.0f %10llu %10.0f %9.2f %9.1f\n", p.name.c_str(), verdict, length, cost,
+                exp, search_s > 0 ? static_cast<double>(evals) / search_s : 0.0, total_s,
                 static_cast<double>(usage.ru_maxrss) / 1024.0);
     std::fflush(stdout);
   }

@@ -51,9 +51,11 @@ SolveReport solve(const PlanOptions& options) {
   rep.bytes_per_state = t.bytesPerState();
   rep.ground_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (options.print_plan)
-    std::fprintf(stderr, "; task %s/%s: %zu facts, %zu static facts, %zu actions, %zu bytes/state, grounded in %.3f s\n",
-                 t.domainName().c_str(), t.problemName().c_str(), rep.facts, rep.static_facts, rep.actions,
-                 rep.bytes_per_state, rep.ground_seconds);
+    std::fprintf(
+        stderr,
+        "; task %s/%s: %zu facts, %zu static facts, %zu actions, %zu bytes/state, grounded in %.3f s\n",
+        t.domainName().c_str(), t.problemName().c_str(), rep.facts, rep.static_facts, rep.actions,
+        rep.bytes_per_state, rep.ground_seconds);
   SearchOptions so;
   so.algorithm = *algorithm;
   auto result = symbolic::search(*task, so, deadline);
@@ -62,24 +64,33 @@ SolveReport solve(const PlanOptions& options) {
   rep.search_seconds = result.seconds;
   auto printStats = [&]() {
     if (!options.print_plan) return;
-    std::fprintf(stderr,
-                 "; search %s%s: %llu expansions, %llu evaluations, %.0f evaluations/s, %zu states, %.3f s search, "
-                 "%.3f s total\n",
-                 options.search.c_str(), result.used_fallback ? " (EHC failed, GBFS fallback)" : "",
-                 static_cast<unsigned long long>(result.expansions), static_cast<unsigned long long>(result.evaluations),
-                 result.seconds > 0 ? static_cast<double>(result.evaluations) / result.seconds : 0.0,
-                 result.states_stored, result.seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+    std::fprintf(
+        stderr,
+        "; search %s%s: %llu expansions, %llu evaluations, %.0f evaluations/s, %zu states, %.3f s search, "
+        "%.3f s total\n",
+        options.search.c_str(), result.used_fallback ? " (EHC failed, GBFS fallback)" : "",
+        static_cast<unsigned long long>(result.expansions),
+        static_cast<unsigned long long>(result.evaluations),
+        result.seconds > 0 ? static_cast<double>(result.evaluations) / result.seconds : 0.0,
+        result.states_stored, result.seconds, std::chrono::duration<double>(Clock::now() - t0).count());
   };
   if (!result.status.isOk()) {
     printStats();
     rep.message = result.status.toString();
     if (options.print_plan) std::fprintf(stderr, "; %s\n", rep.message.c_str());
     switch (result.status.code()) {
-      case StatusCode::kNotFound: rep.exit_code = kExitUnsolvable; break;
+      case StatusCode::kNotFound:
+        rep.exit_code = kExitUnsolvable;
+        break;
       case StatusCode::kDeadlineExceeded:
-      case StatusCode::kCancelled: rep.exit_code = kExitTimeLimit; break;
-      case StatusCode::kInvalidArgument: rep.exit_code = kExitInputError; break;
-      default: rep.exit_code = kExitInternalError;
+      case StatusCode::kCancelled:
+        rep.exit_code = kExitTimeLimit;
+        break;
+      case StatusCode::kInvalidArgument:
+        rep.exit_code = kExitInputError;
+        break;
+      default:
+        rep.exit_code = kExitInternalError;
     }
     rep.total_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return rep;
@@ -104,7 +115,8 @@ SolveReport solve(const PlanOptions& options) {
   printStats();
   std::string text;
   for (const auto& s : steps) text += s + "\n";
-  text += "; cost = " + formatCost(check.cost) + (t.usesActionCosts() ? " (general cost)" : " (unit cost)") + "\n";
+  text += "; cost = " + formatCost(check.cost) + (t.usesActionCosts() ? " (general cost)" : " (unit cost)") +
+          "\n";
   if (options.print_plan) std::fputs(text.c_str(), stdout);
   if (!options.plan_file.empty()) {
     std::ofstream out(options.plan_file);

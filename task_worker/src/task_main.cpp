@@ -1,12 +1,15 @@
 // asymov-task: plan / validate / bench over PDDL files with the asymov symbolic engine.
 #include <CLI/CLI.hpp>
 
+#include "asymov/core/data_paths.h"
 #include "asymov/core/exit_codes.h"
+#include "asymov/core/version.h"
 #include "bench_command.h"
 #include "plan_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"asymov-task: PDDL planning with the asymov symbolic engine"};
+  app.set_version_flag("--version", std::string("asymov-task ") + asymov::kVersion);
   app.require_subcommand(1);
 
   asymov::task::PlanOptions plan;
@@ -24,7 +27,7 @@ int main(int argc, char** argv) {
   val_cmd->add_option("plan", v_plan, "plan file")->required();
 
   asymov::task::BenchOptions bench;
-  bench.directory = ASYMOV_DEFAULT_IPC_DIR;
+  bench.directory = asymov::installedDataDirectory("problems/ipc", ASYMOV_PROBLEMS_DIR "/ipc");
   auto* bench_cmd = app.add_subcommand("bench", "run every problem of an IPC benchmark tree, print a table");
   bench_cmd->add_option("directory", bench.directory, "benchmark root (one folder per domain)");
   bench_cmd->add_option("--search", bench.search, "ehc | gbfs | wastar")->default_val("ehc");

@@ -21,9 +21,12 @@ constexpr std::size_t kMaxBatchStates = 1'000'000;
 std::unique_ptr<symbolic::RelaxedHeuristic> makeHeuristic(std::shared_ptr<const symbolic::GroundTask> task,
                                                           HeuristicKind kind) {
   switch (kind) {
-    case HeuristicKind::kAdd: return std::make_unique<symbolic::HAddHeuristic>(std::move(task));
-    case HeuristicKind::kMax: return std::make_unique<symbolic::HMaxHeuristic>(std::move(task));
-    case HeuristicKind::kFF: break;
+    case HeuristicKind::kAdd:
+      return std::make_unique<symbolic::HAddHeuristic>(std::move(task));
+    case HeuristicKind::kMax:
+      return std::make_unique<symbolic::HMaxHeuristic>(std::move(task));
+    case HeuristicKind::kFF:
+      break;
   }
   return std::make_unique<symbolic::FFHeuristic>(std::move(task));
 }
@@ -53,8 +56,8 @@ void LoadedProblem::release(HeuristicKind kind, std::unique_ptr<symbolic::Relaxe
   pool_[kind].push_back(std::move(heuristic));
 }
 
-StatusOr<std::unique_ptr<TaskWorkerApp>> TaskWorkerApp::create(std::shared_ptr<transport::Participant> participant,
-                                                              TaskWorkerOptions options) {
+StatusOr<std::unique_ptr<TaskWorkerApp>> TaskWorkerApp::create(
+    std::shared_ptr<transport::Participant> participant, TaskWorkerOptions options) {
   if (options.worker_id.empty()) return invalidArgument("--id must not be empty");
   if (options.threads == 0) return invalidArgument("--threads must be at least 1");
   std::unique_ptr<TaskWorkerApp> app(new TaskWorkerApp(options));
@@ -88,7 +91,8 @@ std::size_t TaskWorkerApp::problemCount() const {
 StatusOr<std::shared_ptr<LoadedProblem>> TaskWorkerApp::find(const std::string& problem_id) const {
   std::shared_lock lock(mutex_);
   auto it = problems_.find(problem_id);
-  if (it == problems_.end()) return notFound("problem '" + problem_id + "' is not loaded on " + options_.worker_id);
+  if (it == problems_.end())
+    return notFound("problem '" + problem_id + "' is not loaded on " + options_.worker_id);
   return it->second;
 }
 
@@ -138,13 +142,14 @@ StatusOr<Bytes> TaskWorkerApp::handleEvaluate(const RequestContext& context, con
   }
   const std::size_t words_per_state = ground.initialState().numWords();
   if (request->state_words().size() != num_states * words_per_state) {
-    return invalidArgument("evaluate: " + std::to_string(request->state_words().size()) + " state words for " +
-                           std::to_string(num_states) + " states of " + std::to_string(words_per_state) + " words");
+    return invalidArgument("evaluate: " + std::to_string(request->state_words().size()) +
+                           " state words for " + std::to_string(num_states) + " states of " +
+                           std::to_string(words_per_state) + " words");
   }
   const auto& costs = request->cost_override();
   if (!costs.empty() && costs.size() != ground.numActions()) {
-    return invalidArgument("evaluate: cost override has " + std::to_string(costs.size()) + " entries, the problem has " +
-                           std::to_string(ground.numActions()) + " actions");
+    return invalidArgument("evaluate: cost override has " + std::to_string(costs.size()) +
+                           " entries, the problem has " + std::to_string(ground.numActions()) + " actions");
   }
   for (double c : costs) {
     if (!(c >= 0)) return invalidArgument("evaluate: cost override entries must be >= 0 (or +inf)");
@@ -159,8 +164,10 @@ StatusOr<Bytes> TaskWorkerApp::handleEvaluate(const RequestContext& context, con
   states.reserve(num_states);
   std::span<const std::uint64_t> words(request->state_words());
   for (std::size_t i = 0; i < num_states; ++i) {
-    auto s = symbolic_rpc::stateFromWords(words.subspan(i * words_per_state, words_per_state), ground.numFacts());
-    if (!s.isOk()) return invalidArgument("evaluate: state " + std::to_string(i) + ": " + s.status().message());
+    auto s =
+        symbolic_rpc::stateFromWords(words.subspan(i * words_per_state, words_per_state), ground.numFacts());
+    if (!s.isOk())
+      return invalidArgument("evaluate: state " + std::to_string(i) + ": " + s.status().message());
     states.push_back(std::move(*s));
   }
   task::EvaluateReply reply;
@@ -197,8 +204,9 @@ struct StateQuery {
 
 }  // namespace
 
-static StatusOr<StateQuery> stateQuery(const Bytes& payload, const char* what,
-                                       const std::function<StatusOr<std::shared_ptr<LoadedProblem>>(const std::string&)>& find) {
+static StatusOr<StateQuery> stateQuery(
+    const Bytes& payload, const char* what,
+    const std::function<StatusOr<std::shared_ptr<LoadedProblem>>(const std::string&)>& find) {
   auto request = decodeMessage<task::StateRequest>(payload, std::string(what) + " request");
   if (!request.isOk()) return request.status();
   auto problem = find(request->problem_id());
@@ -224,8 +232,8 @@ StatusOr<Bytes> TaskWorkerApp::handleSuccessor(const RequestContext&, const Byte
   if (!query.isOk()) return query.status();
   const symbolic::GroundTask& ground = query->problem->task();
   if (query->action < 0 || static_cast<std::size_t>(query->action) >= ground.numActions()) {
-    return invalidArgument("successor: action " + std::to_string(query->action) + " out of range (problem has " +
-                           std::to_string(ground.numActions()) + " actions)");
+    return invalidArgument("successor: action " + std::to_string(query->action) +
+                           " out of range (problem has " + std::to_string(ground.numActions()) + " actions)");
   }
   if (!ground.isApplicable(query->state, query->action)) {
     return failedPrecondition("successor: action " + std::to_string(query->action) + " " +

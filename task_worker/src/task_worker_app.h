@@ -45,18 +45,24 @@ class TaskWorkerApp {
  public:
   // Creates the RpcServer on `participant` and registers the handlers.
   static StatusOr<std::unique_ptr<TaskWorkerApp>> create(std::shared_ptr<transport::Participant> participant,
-                                                        TaskWorkerOptions options);
+                                                         TaskWorkerOptions options);
   TaskWorkerApp(const TaskWorkerApp&) = delete;
   TaskWorkerApp& operator=(const TaskWorkerApp&) = delete;
   ~TaskWorkerApp();
 
   // Handlers (also callable without DDS): payload in, payload or status out.
-  StatusOr<transport::Bytes> handleLoad(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleEvaluate(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleApplicable(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleSuccessor(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleGoal(const transport::RequestContext& context, const transport::Bytes& payload);
-  StatusOr<transport::Bytes> handleUnload(const transport::RequestContext& context, const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleLoad(const transport::RequestContext& context,
+                                        const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleEvaluate(const transport::RequestContext& context,
+                                            const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleApplicable(const transport::RequestContext& context,
+                                              const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleSuccessor(const transport::RequestContext& context,
+                                             const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleGoal(const transport::RequestContext& context,
+                                        const transport::Bytes& payload);
+  StatusOr<transport::Bytes> handleUnload(const transport::RequestContext& context,
+                                          const transport::Bytes& payload);
 
   std::size_t problemCount() const;
   const std::string& workerId() const { return options_.worker_id; }
@@ -68,7 +74,8 @@ class TaskWorkerApp {
   TaskWorkerOptions options_;
   mutable std::shared_mutex mutex_;
   std::map<std::string, std::shared_ptr<LoadedProblem>> problems_;
-  std::unique_ptr<transport::RpcServer> server_;  // last: destroyed first, so no handler outlives the registry
+  std::unique_ptr<transport::RpcServer>
+      server_;  // last: destroyed first, so no handler outlives the registry
 };
 
 }  // namespace asymov::task_worker

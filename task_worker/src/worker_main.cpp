@@ -25,10 +25,10 @@ int main(int argc, char** argv) {
     if (!worker.isOk()) return worker.status();
     std::shared_ptr<task_worker::TaskWorkerApp> app(std::move(*worker));
     const std::size_t threads = options.threads;
-    return transport::RunningService{
-        app, [app, threads] {
-          return std::to_string(threads) + " threads, " + std::to_string(app->problemCount()) + " problems loaded";
-        }};
+    return transport::RunningService{app, [app, threads] {
+                                       return std::to_string(threads) + " threads, " +
+                                              std::to_string(app->problemCount()) + " problems loaded";
+                                     }};
   };
   return transport::serviceMain(argc, argv, spec);
 }

@@ -54,8 +54,8 @@ double rate(double seconds, std::size_t per_round, Round round) {
 
 int main(int argc, char** argv) {
   CLI::App app{"h_FF evaluations/s: in process vs over DDS (asymov-task-worker)"};
-  std::string domain_file = std::string(IPC_DIR) + "/logistics00/domain.pddl";
-  std::string problem_file = std::string(IPC_DIR) + "/logistics00/problogistics-8-0.pddl";
+  std::string domain_file = std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/logistics00/domain.pddl";
+  std::string problem_file = std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/logistics00/problogistics-8-0.pddl";
   std::size_t batch = 100;
   double seconds = 2;
   std::uint32_t domain_id = 220 + static_cast<std::uint32_t>(::getpid() % 10);
@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
   const std::string worker_id = "task-bench-" + std::to_string(::getpid());
   auto log = std::filesystem::temp_directory_path() / (worker_id + ".log");
   asymov::transport::testing::ChildProcess worker(
-      TASK_WORKER_BIN, {"--id", worker_id, "--threads", "1", "--domain", std::to_string(domain_id)}, log.string());
+      TASK_WORKER_BIN, {"--id", worker_id, "--threads", "1", "--domain", std::to_string(domain_id)},
+      log.string());
   if (!worker.waitForLog("READY " + worker_id, std::chrono::seconds(20))) {
     std::fprintf(stderr, "worker did not start:\n%s\n", worker.log().c_str());
     return 40;
@@ -94,24 +95,28 @@ int main(int argc, char** argv) {
   if (!participant.isOk()) return 40;
   auto client = symbolic_rpc::TaskServiceClient::create(*participant, worker_id);
   if (!client.isOk() || !(*client)->waitForWorker(Deadline::in(std::chrono::seconds(20))).isOk()) return 40;
-  auto info = (*client)->loadFiles("p", domain_file, problem_file, Deadline::in(std::chrono::seconds(30))).get();
+  auto info =
+      (*client)->loadFiles("p", domain_file, problem_file, Deadline::in(std::chrono::seconds(30))).get();
   if (!info.isOk()) {
     std::fprintf(stderr, "%s\n", info.status().toString().c_str());
     return 30;
   }
   using symbolic_rpc::HeuristicKind;
   double over_dds = rate(seconds, batch, [&] {
-    auto r = (*client)->evaluate("p", HeuristicKind::kFF, states, {}, Deadline::in(std::chrono::seconds(30))).get();
+    auto r = (*client)
+                 ->evaluate("p", HeuristicKind::kFF, states, {}, Deadline::in(std::chrono::seconds(30)))
+                 .get();
     return r.isOk() && r->size() == batch;
   });
   double single = rate(seconds, 1, [&] {
     auto r = (*client)
-                 ->evaluate("p", HeuristicKind::kFF, std::span(states.data(), 1), {}, Deadline::in(std::chrono::seconds(30)))
+                 ->evaluate("p", HeuristicKind::kFF, std::span(states.data(), 1), {},
+                            Deadline::in(std::chrono::seconds(30)))
                  .get();
     return r.isOk();
   });
-  std::printf("problem %s: %zu facts, %zu actions, %zu bytes/state\n", problem_file.c_str(), (*task)->numFacts(),
-              (*task)->numActions(), (*task)->bytesPerState());
+  std::printf("problem %s: %zu facts, %zu actions, %zu bytes/state\n", problem_file.c_str(),
+              (*task)->numFacts(), (*task)->numActions(), (*task)->bytesPerState());
   std::printf("%-34s %14s\n", "mode", "evaluations/s");
   std::printf("%-34s %14.0f\n", "in process (evaluateBatch)", in_process);
   std::printf("%-34s %14.0f\n", ("over DDS, batch of " + std::to_string(batch)).c_str(), over_dds);

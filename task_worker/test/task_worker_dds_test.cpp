@@ -38,12 +38,12 @@ struct ProblemFiles {
 };
 
 std::vector<ProblemFiles> problemFiles() {
-  const std::string ipc = IPC_DIR;
+  const std::string ipc = std::string(ASYMOV_PROBLEMS_DIR) + "/ipc";
   return {
       {"gripper01", ipc + "/gripper/domain.pddl", ipc + "/gripper/prob01.pddl"},
       {"logistics4", ipc + "/logistics00/domain.pddl", ipc + "/logistics00/problogistics-4-0.pddl"},
       {"briefcase1", ipc + "/briefcaseworld/domain.pddl", ipc + "/briefcaseworld/pfile1.pddl"},
-      {"b1", std::string(PROBLEMS_DIR) + "/b1/domain.pddl", std::string(PROBLEMS_DIR) + "/b1/problem.pddl"},
+      {"b1", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/domain.pddl", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/problem.pddl"},
   };
 }
 
@@ -78,17 +78,21 @@ std::vector<State> sampleStates(const GroundTask& task, std::size_t count, unsig
   return states;
 }
 
-std::unique_ptr<symbolic::RelaxedHeuristic> localHeuristic(std::shared_ptr<const GroundTask> task, HeuristicKind kind) {
+std::unique_ptr<symbolic::RelaxedHeuristic> localHeuristic(std::shared_ptr<const GroundTask> task,
+                                                           HeuristicKind kind) {
   switch (kind) {
-    case HeuristicKind::kAdd: return std::make_unique<symbolic::HAddHeuristic>(std::move(task));
-    case HeuristicKind::kMax: return std::make_unique<symbolic::HMaxHeuristic>(std::move(task));
-    case HeuristicKind::kFF: break;
+    case HeuristicKind::kAdd:
+      return std::make_unique<symbolic::HAddHeuristic>(std::move(task));
+    case HeuristicKind::kMax:
+      return std::make_unique<symbolic::HMaxHeuristic>(std::move(task));
+    case HeuristicKind::kFF:
+      break;
   }
   return std::make_unique<symbolic::FFHeuristic>(std::move(task));
 }
 
-void expectSameResults(const std::vector<HeuristicResult>& expected, const std::vector<HeuristicResult>& actual,
-                       const std::string& what) {
+void expectSameResults(const std::vector<HeuristicResult>& expected,
+                       const std::vector<HeuristicResult>& actual, const std::string& what) {
   ASSERT_EQ(expected.size(), actual.size()) << what;
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(expected[i].h, actual[i].h) << what << " state " << i;
@@ -119,7 +123,8 @@ class TaskWorkerDdsTest : public ::testing::Test {
   void startWorker() {
     worker_ = std::make_unique<ChildProcess>(
         TASK_WORKER_BIN,
-        std::vector<std::string>{"--id", worker_id_, "--threads", "2", "--domain", std::to_string(options_.domain_id)},
+        std::vector<std::string>{"--id", worker_id_, "--threads", "2", "--domain",
+                                 std::to_string(options_.domain_id)},
         (log_dir_ / "worker.log").string());
     ASSERT_GT(worker_->pid(), 0);
     ASSERT_TRUE(worker_->waitForLog("READY " + worker_id_, kDiscovery)) << worker_->log();
@@ -216,8 +221,9 @@ TEST_F(TaskWorkerDdsTest, FactCostsMatchTheLibrary) {
     std::vector<symbolic::FactId> facts;
     for (std::size_t i = 0; i < task->numFacts(); i += 3) facts.push_back(static_cast<symbolic::FactId>(i));
     std::vector<double> costs(task->numActions(), 2.0);
-    auto remote = client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, costs, facts,
-                                                 Deadline::in(kLong)).get();
+    auto remote =
+        client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, costs, facts, Deadline::in(kLong))
+            .get();
     ASSERT_TRUE(remote.isOk()) << remote.status().toString();
     ASSERT_EQ(remote->size(), states.size());
     symbolic::FFHeuristic local(task);
@@ -225,12 +231,15 @@ TEST_F(TaskWorkerDdsTest, FactCostsMatchTheLibrary) {
       EXPECT_EQ(local.value(states[i], costs), (*remote)[i].result.h) << "state " << i;
       ASSERT_EQ((*remote)[i].fact_costs.size(), facts.size());
       for (std::size_t k = 0; k < facts.size(); ++k) {
-        EXPECT_EQ(local.factCost(facts[k]), (*remote)[i].fact_costs[k]) << "state " << i << " fact " << facts[k];
+        EXPECT_EQ(local.factCost(facts[k]), (*remote)[i].fact_costs[k])
+            << "state " << i << " fact " << facts[k];
       }
     }
     // A fact id out of range is a clear INVALID_ARGUMENT, not a crash.
     std::vector<symbolic::FactId> bad{static_cast<symbolic::FactId>(task->numFacts())};
-    auto refused = client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, {}, bad, Deadline::in(kLong)).get();
+    auto refused =
+        client_->evaluateWithFactCosts(f.name, HeuristicKind::kFF, states, {}, bad, Deadline::in(kLong))
+            .get();
     ASSERT_FALSE(refused.isOk());
     EXPECT_EQ(refused.status().code(), StatusCode::kInvalidArgument);
   }
@@ -265,7 +274,9 @@ TEST_F(TaskWorkerDdsTest, TwoProblemsLoadedAtOnce) {
   expectSameResults(ff_a.evaluateBatch(states_a), *ra, "a");
   expectSameResults(ff_b.evaluateBatch(states_b), *rb, "b");
   // A state of the wrong size and an inapplicable successor are refused with clear statuses.
-  auto wrong = client_->evaluate("a", HeuristicKind::kFF, std::vector<State>{State(4096)}, {}, Deadline::in(kLong)).get();
+  auto wrong =
+      client_->evaluate("a", HeuristicKind::kFF, std::vector<State>{State(4096)}, {}, Deadline::in(kLong))
+          .get();
   EXPECT_EQ(wrong.status().code(), StatusCode::kInvalidArgument) << wrong.status().toString();
   EXPECT_NE(wrong.status().message().find("words"), std::string::npos) << wrong.status().toString();
   std::vector<symbolic::ActionId> applicable;
@@ -294,23 +305,27 @@ TEST_F(TaskWorkerDdsTest, TwoProblemsLoadedAtOnce) {
 TEST_F(TaskWorkerDdsTest, BadPddlGivesInvalidArgumentWithFileLine) {
   ASSERT_NO_FATAL_FAILURE(startWorker());
   const std::string domain = readFile(std::string(FIXTURES_DIR) + "/bad_domain.pddl");
-  const std::string problem = readFile(std::string(IPC_DIR) + "/gripper/prob01.pddl");
+  const std::string problem = readFile(std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/gripper/prob01.pddl");
   ASSERT_FALSE(domain.empty());
-  auto info = client_->load("bad", "bad_domain.pddl", domain, "prob01.pddl", problem, Deadline::in(kLong)).get();
+  auto info =
+      client_->load("bad", "bad_domain.pddl", domain, "prob01.pddl", problem, Deadline::in(kLong)).get();
   ASSERT_FALSE(info.isOk());
   EXPECT_EQ(info.status().code(), StatusCode::kInvalidArgument) << info.status().toString();
   // All errors of the file, each as file:line:col.
   EXPECT_NE(info.status().message().find("bad_domain.pddl:7:48: wrong arity for predicate 'at-robby'"),
             std::string::npos)
       << info.status().toString();
-  EXPECT_NE(info.status().message().find("bad_domain.pddl:8:19: undefined predicate 'at-robbie'"), std::string::npos)
+  EXPECT_NE(info.status().message().find("bad_domain.pddl:8:19: undefined predicate 'at-robbie'"),
+            std::string::npos)
       << info.status().toString();
   // Unbalanced parentheses in the problem text.
-  auto truncated = client_->load("bad2", "domain.pddl", readFile(std::string(IPC_DIR) + "/gripper/domain.pddl"),
-                                 "cut.pddl", problem.substr(0, problem.size() / 2), Deadline::in(kLong))
+  auto truncated = client_
+                       ->load("bad2", "domain.pddl", readFile(std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/gripper/domain.pddl"),
+                              "cut.pddl", problem.substr(0, problem.size() / 2), Deadline::in(kLong))
                        .get();
   EXPECT_EQ(truncated.status().code(), StatusCode::kInvalidArgument) << truncated.status().toString();
-  EXPECT_NE(truncated.status().message().find("cut.pddl:"), std::string::npos) << truncated.status().toString();
+  EXPECT_NE(truncated.status().message().find("cut.pddl:"), std::string::npos)
+      << truncated.status().toString();
   // Nothing was registered under the failed ids.
   auto none = client_->goal("bad", State(), Deadline::in(kLong)).get();
   EXPECT_EQ(none.status().code(), StatusCode::kNotFound) << none.status().toString();

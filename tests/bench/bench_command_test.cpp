@@ -1,12 +1,12 @@
 // Bench figures: path length from plan waypoints, medians over solved runs, the table and the B6 SVG;
 // `asymov bench` on B5 over 2 seeds (real subprocesses) prints a table with 2/2; bad names refused.
+#include "bench_command.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <string>
-
-#include "bench_command.h"
 
 namespace asymov::coordinator {
 namespace {
@@ -50,7 +50,9 @@ TEST(BenchFigures, GrowthInBoxesIsTheLogLogSlopeOfMedianTime) {
   BenchRow m32{"b6-4-32-9", 2, 3, 8.0, 9, 160, 0, 0, 0, 0, 0, 0};  // x2 boxes, x4 time
   BenchRow other{"b6-2-4-2", 1, 1, 1.0, 1, 10, 0, 0, 0, 0, 0, 0};  // alone in its group: no line
   const std::string g = formatGrowth({m8, other, m16, m32});
-  EXPECT_NE(g.find("(4 robots, 9 rooms): median time ~ M^2.00 over M = 8..32 (1 runs unsolved)"), std::string::npos) << g;
+  EXPECT_NE(g.find("(4 robots, 9 rooms): median time ~ M^2.00 over M = 8..32 (1 runs unsolved)"),
+            std::string::npos)
+      << g;
   EXPECT_EQ(g.find("2 robots"), std::string::npos) << g;
   BenchRow never{"b6-4-64-9", 0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_NE(formatGrowth({m8, never}).find("never solved"), std::string::npos);
@@ -80,8 +82,9 @@ std::pair<int, std::string> capture(const std::string& command) {
 }
 
 TEST(BenchCli, B5OverTwoSeedsIsSolvedTwice) {
-  const auto [rc, out] = capture(std::string(ASYMOV_BIN) + " bench --problems b5 --seeds 2 --time-limit 40 --problems-dir " +
-                                 ASYMOV_SOURCE_DIR + "/problems --quiet 2>&1");
+  const auto [rc, out] =
+      capture(std::string(ASYMOV_BIN) + " bench --problems b5 --seeds 2 --time-limit 40 --problems-dir " +
+              ASYMOV_SOURCE_DIR + "/problems --quiet 2>&1");
   ASSERT_EQ(rc, 0) << out;
   const auto line = out.find("\nb5 ");
   ASSERT_NE(line, std::string::npos) << out;
@@ -90,8 +93,9 @@ TEST(BenchCli, B5OverTwoSeedsIsSolvedTwice) {
 }
 
 TEST(BenchCli, AblationsGiveOneRowPerVariantOnTheSameSeeds) {
-  const auto [rc, out] = capture(std::string(ASYMOV_BIN) + " bench --problems b5 --seeds 1 --time-limit 40 --ablations --problems-dir " +
-                                 ASYMOV_SOURCE_DIR + "/problems --quiet 2>&1");
+  const auto [rc, out] = capture(
+      std::string(ASYMOV_BIN) + " bench --problems b5 --seeds 1 --time-limit 40 --ablations --problems-dir " +
+      ASYMOV_SOURCE_DIR + "/problems --quiet 2>&1");
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("\nb5 "), std::string::npos) << out;
   for (const auto& flag : kAblations) {
@@ -103,8 +107,9 @@ TEST(BenchCli, AblationsGiveOneRowPerVariantOnTheSameSeeds) {
 }
 
 TEST(BenchCli, UnknownProblemIsAnInputError) {
-  const auto [rc, out] = capture(std::string(ASYMOV_BIN) + " bench --problems nosuch --seeds 1 --problems-dir " +
-                                 ASYMOV_SOURCE_DIR + "/problems 2>&1");
+  const auto [rc, out] =
+      capture(std::string(ASYMOV_BIN) + " bench --problems nosuch --seeds 1 --problems-dir " +
+              ASYMOV_SOURCE_DIR + "/problems 2>&1");
   EXPECT_EQ(rc, 30) << out;
   EXPECT_NE(out.find("nosuch"), std::string::npos) << out;
 }

@@ -1,6 +1,8 @@
 // B6 generator: same seed -> same files, different seed -> different, every size of the series loads,
 // bad sizes are refused; the generated instance goes through `asymov plan` (not an input error); the
 // B7 OctoMap maker marks the walls and leaves the rooms free.
+#include "bench_gen.h"
+
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 #include <sys/wait.h>
@@ -12,7 +14,6 @@
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_loader.h"
-#include "bench_gen.h"
 
 namespace asymov::coordinator {
 namespace {
@@ -25,7 +26,8 @@ std::string slurp(const std::string& path) {
 }
 
 std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("asymov-bench-test-" + name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("asymov-bench-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
@@ -69,7 +71,8 @@ TEST(BenchGen, EverySizeOfTheSeriesLoadsWithItsBodiesAndGoals) {
       EXPECT_DOUBLE_EQ(scene->robots[1].shapes[0].size_y, 1.3);
     }
     // Each box has a goal (on bJ p_goal-bJ_bJ).
-    EXPECT_NE(instance->problem.find("(on b" + std::to_string(s[1]) + " p_goal-b" + std::to_string(s[1])), std::string::npos);
+    EXPECT_NE(instance->problem.find("(on b" + std::to_string(s[1]) + " p_goal-b" + std::to_string(s[1])),
+              std::string::npos);
   }
 }
 
@@ -89,8 +92,8 @@ TEST(BenchGenCli, ReproducibleFilesAndTheInstancePlans) {
     EXPECT_FALSE(text.empty()) << f;
     EXPECT_EQ(text, slurp(b + f)) << f;
   }
-  const int rc = run(std::string(ASYMOV_BIN) + " plan " + a + "/scene.yaml " + a + "/domain.pddl " + a + "/problem.pddl -o " + a +
-                     "/plan.json --time-limit 1 --quiet > /dev/null 2>&1");
+  const int rc = run(std::string(ASYMOV_BIN) + " plan " + a + "/scene.yaml " + a + "/domain.pddl " + a +
+                     "/problem.pddl -o " + a + "/plan.json --time-limit 1 --quiet > /dev/null 2>&1");
   EXPECT_TRUE(rc == 0 || rc == 20 || rc == 11) << "exit code " << rc;
   EXPECT_EQ(run(std::string(ASYMOV_BIN) + " bench-gen --rooms 0 -o " + a + " 2> /dev/null"), 30);
   std::filesystem::remove_all(a);
@@ -111,11 +114,11 @@ TEST(BenchOctomap, WallsOccupiedRoomsFree) {
     return n != nullptr && tree.isNodeOccupied(n);
   };
   EXPECT_DOUBLE_EQ(tree.getResolution(), 0.05);
-  EXPECT_TRUE(occupied(9.925, 2.0, 1.0));    // face of the middle wall
-  EXPECT_TRUE(occupied(3.0, 8.5, 1.825));    // underside of the beam
-  EXPECT_TRUE(occupied(16.075, 0.5, 0.5));   // alcove wall
-  EXPECT_FALSE(occupied(5.0, 5.0, 1.0));   // middle of room A
-  EXPECT_FALSE(occupied(10.0, 5.0, 1.0));  // the door opening
+  EXPECT_TRUE(occupied(9.925, 2.0, 1.0));   // face of the middle wall
+  EXPECT_TRUE(occupied(3.0, 8.5, 1.825));   // underside of the beam
+  EXPECT_TRUE(occupied(16.075, 0.5, 0.5));  // alcove wall
+  EXPECT_FALSE(occupied(5.0, 5.0, 1.0));    // middle of room A
+  EXPECT_FALSE(occupied(10.0, 5.0, 1.0));   // the door opening
   EXPECT_FALSE(writeSceneOctomap(dir + "/missing.yaml", bt, 0.05).isOk());
   std::filesystem::remove_all(dir);
 }

@@ -11,7 +11,7 @@ target_compile_definitions(distributed_test PRIVATE
   ASYMOV_BIN="$<TARGET_FILE:asymov>"
   # Built by tests/ros2_interop when Cyclone DDS is there; the ROS 2 test skips itself otherwise.
   CYCLONE_ROS2_NODE="${CMAKE_BINARY_DIR}/bin/cyclone_ros2_node"
-  PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+  ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
 add_dependencies(distributed_test asymov-roadmap-worker asymov-task-worker asymov-coordinator asymov)
 # RUN_SERIAL: these start 3-5 DDS processes each and SIGKILL/SIGSTOP some; run next to each other
 # they were seen to hang at start-up (children printing nothing within 30 s) on the 2-core machine.
@@ -29,6 +29,6 @@ if(ASYMOV_BUILD_BENCHMARKS)
   target_link_libraries(distributed_growth_bench PRIVATE asymov::roadmap_rpc asymov::transport CLI11::CLI11
                         asymov::warnings)
   target_compile_definitions(distributed_growth_bench PRIVATE
-    ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+    ROADMAP_WORKER_BIN="$<TARGET_FILE:asymov-roadmap-worker>" ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
   add_dependencies(distributed_growth_bench asymov-roadmap-worker)
 endif()

@@ -1,8 +1,9 @@
 // Unit tests of the coordinator service's input checks, without DDS: client file names (a request
 // must not write outside its private folder) and the defaults of a ROS 2 request.
+#include "coordinator_service.h"
+
 #include <gtest/gtest.h>
 
-#include "coordinator_service.h"
 #include "ros2_frontend.h"
 
 namespace asymov::coordinator {

@@ -79,9 +79,9 @@ class DistributedTest : public ::testing::Test {
   // `asymov plan PROBLEM... -o OUT [--distributed ...]`, started (not waited for).
   ChildProcess& startPlan(const std::string& name, const std::string& problem, bool distributed,
                           std::vector<std::string> extra = {}) {
-    const std::string p = std::string(PROBLEMS_DIR) + "/" + problem;
+    const std::string p = std::string(ASYMOV_PROBLEMS_DIR) + "/" + problem;
     std::vector<std::string> args{"plan", p + "/scene.yaml", p + "/domain.pddl", p + "/problem.pddl",
-                                  "-o", planPath(name), "--seed", "3"};
+                                  "-o",   planPath(name),    "--seed",           "3"};
     if (distributed) {
       args.push_back("--distributed");
       for (auto& a : domainFlags()) args.push_back(a);
@@ -282,7 +282,8 @@ TEST_F(DistributedTest, LateWorkerReceivesWork) {
   startWorker("w1");
   auto& coordinator = startCoordinator("c", {"--min-workers", "1"});
   startWorker("late");
-  ASSERT_TRUE(coordinator.waitForLog("roadmap worker " + id("late") + " joined", kStart)) << coordinator.log();
+  ASSERT_TRUE(coordinator.waitForLog("roadmap worker " + id("late") + " joined", kStart))
+      << coordinator.log();
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_EQ(finish(plan), 0) << plan.log();
   auto s = status("late");
@@ -394,15 +395,15 @@ TEST_F(DistributedTest, EmbeddedRoadmapsCoordinator) {
 TEST_F(DistributedTest, InputErrorNamesTheClientsFile) {
   const fs::path bad = dir_ / "bad";
   fs::create_directories(bad);
-  fs::copy_file(std::string(PROBLEMS_DIR) + "/b5/scene.yaml", bad / "scene.yaml");
-  fs::copy_file(std::string(PROBLEMS_DIR) + "/b5/domain.pddl", bad / "domain.pddl");
+  fs::copy_file(std::string(ASYMOV_PROBLEMS_DIR) + "/b5/scene.yaml", bad / "scene.yaml");
+  fs::copy_file(std::string(ASYMOV_PROBLEMS_DIR) + "/b5/domain.pddl", bad / "domain.pddl");
   std::ofstream(bad / "problem.pddl") << "(define (problem p) (:domain\n";
   startCoordinator("c", {"--embedded-roadmaps"});
-  auto& plan = spawn(ASYMOV_BIN,
-                     {"plan", (bad / "scene.yaml").string(), (bad / "domain.pddl").string(),
-                      (bad / "problem.pddl").string(), "-o", planPath("bad"), "--distributed", "--domain",
-                      std::to_string(domain_)},
-                     "bad");
+  auto& plan = spawn(
+      ASYMOV_BIN,
+      {"plan", (bad / "scene.yaml").string(), (bad / "domain.pddl").string(), (bad / "problem.pddl").string(),
+       "-o", planPath("bad"), "--distributed", "--domain", std::to_string(domain_)},
+      "bad");
   EXPECT_EQ(finish(plan), 30) << plan.log();
   EXPECT_NE(plan.log().find("problem.pddl:"), std::string::npos) << plan.log();
   EXPECT_EQ(plan.log().find("asymov-coordinator-"), std::string::npos) << plan.log();
@@ -411,10 +412,12 @@ TEST_F(DistributedTest, InputErrorNamesTheClientsFile) {
 // asymov-coordinator --ros2 against a ROS 2 node of another DDS vendor (tests/ros2_interop's Cyclone
 // DDS program): a broken request answered with exit 30, then a plan with its path and markers.
 TEST_F(DistributedTest, Ros2NodeGetsItsPlanFromTheCoordinator) {
-  if (!fs::exists(CYCLONE_ROS2_NODE)) GTEST_SKIP() << CYCLONE_ROS2_NODE << " not built (Cyclone DDS missing?)";
+  if (!fs::exists(CYCLONE_ROS2_NODE))
+    GTEST_SKIP() << CYCLONE_ROS2_NODE << " not built (Cyclone DDS missing?)";
   startCoordinator("c", {"--ros2", "--embedded-roadmaps", "--transport", "udp-only"});
   ::unsetenv("CYCLONEDDS_URI");
-  auto& node = spawn(CYCLONE_ROS2_NODE, {std::to_string(domain_), std::string(PROBLEMS_DIR) + "/b5", "f1", "90"}, "node");
+  auto& node = spawn(CYCLONE_ROS2_NODE,
+                     {std::to_string(domain_), std::string(ASYMOV_PROBLEMS_DIR) + "/b5", "f1", "90"}, "node");
   EXPECT_EQ(finish(node), 0) << node.log();
   EXPECT_NE(node.log().find("broken request -> exit 30"), std::string::npos) << node.log();
 }

@@ -6,12 +6,12 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <thread>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_loader.h"
@@ -32,20 +32,25 @@ std::string readFile(const std::string& path) {
 }
 
 // Seconds to grow every body on `workers` workers; nodes grown in *nodes.
-double run(int workers, const std::string& scene_path, const std::vector<std::pair<std::string, bool>>& bodies,
-           int n_nodes, std::uint32_t domain, std::uint64_t* nodes) {
+double run(int workers, const std::string& scene_path,
+           const std::vector<std::pair<std::string, bool>>& bodies, int n_nodes, std::uint32_t domain,
+           std::uint64_t* nodes) {
   using transport::testing::ChildProcess;
-  const auto dir = std::filesystem::temp_directory_path() / ("asymov_growth_bench_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("asymov_growth_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::vector<std::unique_ptr<ChildProcess>> children;
   std::vector<std::string> ids;
   for (int i = 0; i < workers; ++i) {
-    const std::string id = "bench-w" + std::to_string(i) + "-" + std::to_string(::getpid()) + "-" + std::to_string(workers);
+    const std::string id =
+        "bench-w" + std::to_string(i) + "-" + std::to_string(::getpid()) + "-" + std::to_string(workers);
     ids.push_back(id);
     children.push_back(std::make_unique<ChildProcess>(
-        ROADMAP_WORKER_BIN, std::vector<std::string>{"--id", id, "--threads", "1", "--domain", std::to_string(domain)},
+        ROADMAP_WORKER_BIN,
+        std::vector<std::string>{"--id", id, "--threads", "1", "--domain", std::to_string(domain)},
         (dir / (id + ".log")).string()));
-    if (!children.back()->waitForLog("READY", std::chrono::seconds(30))) std::fprintf(stderr, "worker did not start\n");
+    if (!children.back()->waitForLog("READY", std::chrono::seconds(30)))
+      std::fprintf(stderr, "worker did not start\n");
   }
   transport::TransportOptions options;
   options.domain_id = domain;
@@ -94,7 +99,8 @@ double run(int workers, const std::string& scene_path, const std::vector<std::pa
     if (reply.isOk()) *nodes += reply->nodes_added();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("  %d worker(s): requests per worker %s\n", workers, (*pool)->statistics()["workers"].dump().c_str());
+  std::printf("  %d worker(s): requests per worker %s\n", workers,
+              (*pool)->statistics()["workers"].dump().c_str());
   pool->reset();
   children.clear();
   std::filesystem::remove_all(dir);
@@ -105,7 +111,7 @@ double run(int workers, const std::string& scene_path, const std::vector<std::pa
 
 int main(int argc, char** argv) {
   CLI::App app{"distributed_growth_bench: roadmap growth with 1 vs N roadmap workers"};
-  std::string scene = std::string(PROBLEMS_DIR) + "/b1/scene.yaml";
+  std::string scene = std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml";
   int n_nodes = 400, workers = 2;
   std::uint32_t domain = 80 + static_cast<std::uint32_t>(::getpid() % 10);
   app.add_option("--scene", scene, "scene YAML (every robot and composed robot is grown)");
@@ -125,16 +131,18 @@ int main(int argc, char** argv) {
   for (const auto& r : loaded->robots) bodies.emplace_back(r.name, false);
   for (const auto& r : loaded->robots) {
     for (const auto& o : loaded->objects) {
-      if ((*world)->composedBody(r.name, o.name) != geometry::kNoBody) bodies.emplace_back(r.name + "-" + o.name, true);
+      if ((*world)->composedBody(r.name, o.name) != geometry::kNoBody)
+        bodies.emplace_back(r.name + "-" + o.name, true);
     }
   }
   std::printf("scene %s: %zu roadmaps x %d nodes\n", scene.c_str(), bodies.size(), n_nodes);
   std::uint64_t nodes1 = 0, nodesN = 0;
   const double t1 = run(1, scene, bodies, n_nodes, domain, &nodes1);
   const double tN = run(workers, scene, bodies, n_nodes, domain, &nodesN);
-  std::printf("1 worker : %.2f s, %llu nodes, %.0f nodes/s\n", t1, static_cast<unsigned long long>(nodes1), nodes1 / t1);
-  std::printf("%d workers: %.2f s, %llu nodes, %.0f nodes/s\n", workers, tN, static_cast<unsigned long long>(nodesN),
-              nodesN / tN);
+  std::printf("1 worker : %.2f s, %llu nodes, %.0f nodes/s\n", t1, static_cast<unsigned long long>(nodes1),
+              nodes1 / t1);
+  std::printf("%d workers: %.2f s, %llu nodes, %.0f nodes/s\n", workers, tN,
+              static_cast<unsigned long long>(nodesN), nodesN / tN);
   std::printf("speed-up %.2fx (goal >= 1.8x with 2 workers on 2 cores)\n", (nodesN / tN) / (nodes1 / t1));
   return 0;
 }

@@ -1,7 +1,6 @@
 // The `asymov` command line as a user runs it: plan → validate, exit codes for bad input, and the
 // independent validator rejecting hand-broken plans (a collision, a teleported body, a wrong grasp).
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <array>
@@ -81,8 +80,9 @@ long roadmapsIn(const std::string& output) {
 
 TEST(AsymovCliRoadmaps, IdenticalCompositesShareARoadmapUnlessAblated) {
   // B3: two forklifts, twelve identical boxes. Shared: f1, f2 and one transfer roadmap per robot.
-  const std::string args = "plan " + src("problems/b3/scene.yaml") + " " + src("problems/b3/domain.pddl") + " " +
-                           src("problems/b3/problem.pddl") + " --seed 1 --quiet --json-stats --time-limit 120";
+  const std::string args = "plan " + src("problems/b3/scene.yaml") + " " + src("problems/b3/domain.pddl") +
+                           " " + src("problems/b3/problem.pddl") +
+                           " --seed 1 --quiet --json-stats --time-limit 120";
   auto shared = run(args);
   ASSERT_EQ(shared.code, asymov::kExitSolved) << shared.output;
   EXPECT_NE(shared.output.find("\"validated\":true"), std::string::npos) << shared.output;
@@ -126,21 +126,24 @@ TEST_F(AsymovCli, ValidateRejectsATeleport) {
 
 TEST_F(AsymovCli, ValidateRejectsAWrongGrasp) {
   ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
-  auto path = broken("grasp.json", [](asymov::plan::PlanFile& p) { p.grasps.at(0).object_in_robot.x += 0.3; });
+  auto path =
+      broken("grasp.json", [](asymov::plan::PlanFile& p) { p.grasps.at(0).object_in_robot.x += 0.3; });
   auto v = run("validate " + path);
   EXPECT_EQ(v.code, asymov::kExitPlanInvalid) << v.output;
 }
 
 TEST_F(AsymovCli, SceneProblemMismatchIsAnInputError) {
   auto r = run("plan " + src("problems/b1/scene.yaml") + " " + src("problems/b1/domain.pddl") + " " +
-               std::string(ASYMOV_TEST_DATA) + "/b1-unknown-robot.pddl -o " + (dir_ / "x.json").string() + " --quiet");
+               std::string(ASYMOV_TEST_DATA) + "/b1-unknown-robot.pddl -o " + (dir_ / "x.json").string() +
+               " --quiet");
   EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
   EXPECT_NE(r.output.find("b1-unknown-robot.pddl"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("robot 'f3'"), std::string::npos) << r.output;
 }
 
 TEST_F(AsymovCli, MissingFileIsAnInputError) {
-  auto r = run("plan /nonexistent.yaml " + src("problems/b1/domain.pddl") + " " + src("problems/b1/problem.pddl"));
+  auto r =
+      run("plan /nonexistent.yaml " + src("problems/b1/domain.pddl") + " " + src("problems/b1/problem.pddl"));
   EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
 }
 
@@ -148,10 +151,13 @@ TEST_F(AsymovCli, PddlSyntaxErrorNamesFileAndLine) {
   const auto bad = dir_ / "bad-problem.pddl";
   FILE* f = std::fopen(bad.c_str(), "w");
   ASSERT_NE(f, nullptr);
-  std::fputs("(define (problem p)\n  (:domain asymov-locked-door)\n  (:objects f1 - robot\n  (:init (on f1 nowhere))\n", f);
+  std::fputs(
+      "(define (problem p)\n  (:domain asymov-locked-door)\n  (:objects f1 - robot\n  (:init (on f1 "
+      "nowhere))\n",
+      f);
   std::fclose(f);
-  auto r = run("plan " + src("problems/b5/scene.yaml") + " " + src("problems/b5/domain.pddl") + " " + bad.string() +
-               " --quiet");
+  auto r = run("plan " + src("problems/b5/scene.yaml") + " " + src("problems/b5/domain.pddl") + " " +
+               bad.string() + " --quiet");
   EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
   EXPECT_NE(r.output.find("bad-problem.pddl:"), std::string::npos) << r.output;
 }
@@ -163,13 +169,14 @@ namespace {
 // `asymov init` writes the basic problem of a scene; with the goal added on the command line the
 // generated files plan B1 as the hand-written ones do.
 TEST(AsymovInit, GeneratedBasicProblemPlansB1) {
-  const auto dir = std::filesystem::temp_directory_path() / ("asymov_init_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("asymov_init_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string d = (dir / "domain.pddl").string(), p = (dir / "problem.pddl").string();
   auto r = run("init " + src("problems/b1/scene.yaml") + " --goal fb:goal -d " + d + " -p " + p);
   ASSERT_EQ(r.code, asymov::kExitSolved) << r.output;
-  auto plan = run("plan " + src("problems/b1/scene.yaml") + " " + d + " " + p + " -o " + (dir / "plan.json").string() +
-                  " --quiet --time-limit 120");
+  auto plan = run("plan " + src("problems/b1/scene.yaml") + " " + d + " " + p + " -o " +
+                  (dir / "plan.json").string() + " --quiet --time-limit 120");
   EXPECT_EQ(plan.code, asymov::kExitSolved) << plan.output;
   auto v = run("validate " + (dir / "plan.json").string());
   EXPECT_EQ(v.code, asymov::kExitSolved) << v.output;
@@ -177,7 +184,8 @@ TEST(AsymovInit, GeneratedBasicProblemPlansB1) {
 }
 
 TEST(AsymovInit, UnknownObjectIsAnInputError) {
-  auto r = run("init " + src("problems/b1/scene.yaml") + " --goal nothing:goal -d /tmp/x.pddl -p /tmp/y.pddl");
+  auto r =
+      run("init " + src("problems/b1/scene.yaml") + " --goal nothing:goal -d /tmp/x.pddl -p /tmp/y.pddl");
   EXPECT_EQ(r.code, asymov::kExitInputError) << r.output;
   EXPECT_NE(r.output.find("no object 'nothing'"), std::string::npos) << r.output;
 }

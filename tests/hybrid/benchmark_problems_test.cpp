@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <filesystem>
 #include <set>
 
@@ -59,7 +58,8 @@ TEST(BenchmarkProblems, B3SortingWithDistractorsSolvedAndValid) {
   expectSolved(s, 6 * 3, 160);
   int delivered = 0;
   for (const auto& a : s.plan.actions) {
-    if (a.kind == "ungrasp" && (a.pddl.find("p_zone-e_") != std::string::npos || a.pddl.find("p_zone-w_") != std::string::npos))
+    if (a.kind == "ungrasp" &&
+        (a.pddl.find("p_zone-e_") != std::string::npos || a.pddl.find("p_zone-w_") != std::string::npos))
       ++delivered;
   }
   EXPECT_GE(delivered, 6);
@@ -77,9 +77,10 @@ TEST(BenchmarkProblems, B3DistractorsArePutDownOutsideTheDeliveryZones) {
     if (b.kind != "object" || b.name.rfind("red", 0) != 0) continue;
     ++reds;
     const double half = 0.4 * (std::abs(std::cos(b.final_pose.yaw)) + std::abs(std::sin(b.final_pose.yaw)));
-    for (const auto& [x0, x1] : {std::pair{12.5, 14.0}, std::pair{0.0, 1.5}}) {  // zone E, zone W (y 5.5..8.5)
-      const bool inside = b.final_pose.x + half > x0 && b.final_pose.x - half < x1 && b.final_pose.y + half > 5.5 &&
-                          b.final_pose.y - half < 8.5;
+    for (const auto& [x0, x1] :
+         {std::pair{12.5, 14.0}, std::pair{0.0, 1.5}}) {  // zone E, zone W (y 5.5..8.5)
+      const bool inside = b.final_pose.x + half > x0 && b.final_pose.x - half < x1 &&
+                          b.final_pose.y + half > 5.5 && b.final_pose.y - half < 8.5;
       EXPECT_FALSE(inside) << b.name << " at (" << b.final_pose.x << ", " << b.final_pose.y << ")";
     }
   }
@@ -115,8 +116,8 @@ struct Warehouse {
   Warehouse(int robots, int boxes, int rooms, std::uint64_t seed = 1)
       : seed(seed),
         dir(std::filesystem::temp_directory_path() /
-            ("asymov-b6-" + std::to_string(robots) + "-" + std::to_string(boxes) + "-" + std::to_string(rooms) + "-s" +
-             std::to_string(seed) + "-test")) {
+            ("asymov-b6-" + std::to_string(robots) + "-" + std::to_string(boxes) + "-" +
+             std::to_string(rooms) + "-s" + std::to_string(seed) + "-test")) {
     coordinator::WarehouseSpec spec;
     spec.robots = robots;
     spec.boxes = boxes;

@@ -8,19 +8,22 @@
 namespace asymov::hybrid::testing {
 namespace {
 
-bool footprintIn(const plan::PlanFile& p, const std::string& body, double xmin, double xmax, double ymin, double ymax) {
+bool footprintIn(const plan::PlanFile& p, const std::string& body, double xmin, double xmax, double ymin,
+                 double ymax) {
   const plan::BodyInfo* b = p.body(body);
   if (b == nullptr) return false;
   return b->final_pose.x > xmin && b->final_pose.x < xmax && b->final_pose.y > ymin && b->final_pose.y < ymax;
 }
 
 int count(const plan::PlanFile& p, const std::string& prefix) {
-  return static_cast<int>(std::count_if(p.actions.begin(), p.actions.end(),
-                                        [&](const plan::PlanAction& a) { return a.pddl.rfind(prefix, 0) == 0; }));
+  return static_cast<int>(std::count_if(p.actions.begin(), p.actions.end(), [&](const plan::PlanAction& a) {
+    return a.pddl.rfind(prefix, 0) == 0;
+  }));
 }
 
 TEST(HybridSearch, SolvesB1RelayHolonomic) {
-  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"));
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"),
+                 source("problems/b1/problem.pddl"));
   ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
   EXPECT_TRUE(s.report.valid) << s.report.toString();
   // FB ends in the goal alcove, brought there by F1 (F2 is too wide to enter it).
@@ -42,7 +45,8 @@ TEST(HybridSearch, SolvesB1RelayCarLike) {
 }
 
 TEST(HybridSearch, SolvesB5LockedDoorWithSymbolicActions) {
-  auto s = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"));
+  auto s = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"),
+                 source("problems/b5/problem.pddl"));
   ASSERT_TRUE(s.outcome.status.isOk()) << s.outcome.status.toString();
   EXPECT_TRUE(s.report.valid) << s.report.toString();
   // The door blocks every way into room B: the key must be taken and the door opened first.
@@ -57,18 +61,18 @@ TEST(HybridSearch, SolvesB5LockedDoorWithSymbolicActions) {
 
 TEST(HybridSearch, SameSeedGivesSamePlan) {
   SearchSettings settings;
-  auto a = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"),
-                 settings, 7);
-  auto b = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"), source("problems/b5/problem.pddl"),
-                 settings, 7);
+  auto a = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"),
+                 source("problems/b5/problem.pddl"), settings, 7);
+  auto b = solve(source("problems/b5/scene.yaml"), source("problems/b5/domain.pddl"),
+                 source("problems/b5/problem.pddl"), settings, 7);
   ASSERT_TRUE(a.outcome.status.isOk());
   ASSERT_TRUE(b.outcome.status.isOk());
   EXPECT_EQ(a.plan.actions, b.plan.actions);
 }
 
 TEST(HybridSearch, TimeLimitIsReported) {
-  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
-                 {}, 1, 0.2);
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"),
+                 source("problems/b1/problem.pddl"), {}, 1, 0.2);
   EXPECT_EQ(s.outcome.status.code(), StatusCode::kDeadlineExceeded) << s.outcome.status.toString();
 }
 
@@ -84,12 +88,12 @@ namespace {
 TEST(HybridSearch, B1NeedsBackPropagation) {
   SearchSettings off;
   off.back_propagation = false;
-  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
-                 off, 1, 25);
+  auto s = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"),
+                 source("problems/b1/problem.pddl"), off, 1, 25);
   EXPECT_FALSE(s.outcome.status.isOk());
   EXPECT_EQ(s.outcome.stats.back_propagations, 0u);
-  auto on = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"), source("problems/b1/problem.pddl"),
-                  {}, 1, 25);
+  auto on = solve(source("problems/b1/scene.yaml"), source("problems/b1/domain.pddl"),
+                  source("problems/b1/problem.pddl"), {}, 1, 25);
   ASSERT_TRUE(on.outcome.status.isOk()) << on.outcome.status.toString();
   EXPECT_GT(on.outcome.stats.backprop_successes, 0u);
 }
@@ -104,7 +108,8 @@ namespace {
 // where it stands, still under the beam, where F1 (too tall) has no grasp configuration. When F1's
 // approach then finds none, back-propagation re-instantiates F2's put-down only where F1 can grasp.
 TEST(HybridSearch, RelayPutDownIsReinstantiatedWhereTheNextRobotCanGrasp) {
-  const std::string scene_file = source("problems/b1/scene.yaml"), problem = source("problems/b1/problem.pddl");
+  const std::string scene_file = source("problems/b1/scene.yaml"),
+                    problem = source("problems/b1/problem.pddl");
   auto loaded = loadModel(scene_file, source("problems/b1/domain.pddl"), problem);
   ASSERT_NE(loaded, nullptr);
   WorldModel* model = loaded->model.get();

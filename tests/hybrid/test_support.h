@@ -14,7 +14,9 @@
 
 namespace asymov::hybrid::testing {
 
-inline std::string source(const std::string& relative) { return std::string(ASYMOV_SOURCE_DIR) + "/" + relative; }
+inline std::string source(const std::string& relative) {
+  return std::string(ASYMOV_SOURCE_DIR) + "/" + relative;
+}
 
 struct Solved {
   SearchOutcome outcome;
@@ -58,8 +60,9 @@ inline std::unique_ptr<Loaded> loadModel(const std::string& scene_file, const st
   return l;
 }
 
-inline Solved solve(const std::string& scene_file, const std::string& domain_file, const std::string& problem_file,
-                    SearchSettings settings = {}, std::uint64_t seed = 1, double time_limit = 120) {
+inline Solved solve(const std::string& scene_file, const std::string& domain_file,
+                    const std::string& problem_file, SearchSettings settings = {}, std::uint64_t seed = 1,
+                    double time_limit = 120) {
   Solved s;
   auto loaded = loadModel(scene_file, domain_file, problem_file, seed);
   if (loaded == nullptr) return s;

@@ -266,7 +266,8 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
 
 TEST_F(MultiProcessTest, ProtocolVersionMismatchIsRefused) {
   const std::string server_id = id("future");
-  auto server = startServer(server_id, {"--role", "echo", "--protocol-version", std::to_string(protocolVersion() + 1)});
+  auto server =
+      startServer(server_id, {"--role", "echo", "--protocol-version", std::to_string(protocolVersion() + 1)});
   auto p = participant();
   auto monitor = PresenceMonitor::create(p);
   ASSERT_TRUE(monitor.isOk());

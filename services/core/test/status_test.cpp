@@ -1,11 +1,12 @@
 // Tests of Status, StatusOr, Deadline and Diagnostics.
+#include "asymov/core/status.h"
+
 #include <gtest/gtest.h>
 
 #include <thread>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/diagnostics.h"
-#include "asymov/core/status.h"
 
 namespace asymov {
 namespace {

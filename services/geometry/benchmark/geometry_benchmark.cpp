@@ -32,14 +32,15 @@ struct Fixture {
     scene = *loaded;
     world = *CollisionWorld::create(scene);
     std::mt19937 rng(42);
-    std::uniform_real_distribution<double> ux(scene.bounds.xmin, scene.bounds.xmax), uy(scene.bounds.ymin, scene.bounds.ymax),
-        uyaw(-M_PI, M_PI);
+    std::uniform_real_distribution<double> ux(scene.bounds.xmin, scene.bounds.xmax),
+        uy(scene.bounds.ymin, scene.bounds.ymax), uyaw(-M_PI, M_PI);
     for (int i = 0; i < 4096; ++i) poses.push_back({ux(rng), uy(rng), uyaw(rng)});
     for (const auto& o : scene.obstacles) {
       if (!o.absent_when.empty()) continue;
       for (const auto& s : o.shapes) statics.emplace_back(*makeFclGeometry(s), offsetTransform(s.offset));
     }
-    for (const auto& s : scene.robot("f1")->shapes) robot.emplace_back(*makeFclGeometry(s), offsetTransform(s.offset));
+    for (const auto& s : scene.robot("f1")->shapes)
+      robot.emplace_back(*makeFclGeometry(s), offsetTransform(s.offset));
   }
 };
 
@@ -56,8 +57,8 @@ void BM_CollisionWorld_F1(benchmark::State& state) {
     valid += f.world->isStaticValid(f1, f.poses[i++ % f.poses.size()]);
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["valid_fraction"] =
-      benchmark::Counter(static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
+  state.counters["valid_fraction"] = benchmark::Counter(
+      static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
 }
 BENCHMARK(BM_CollisionWorld_F1);
 BENCHMARK(BM_CollisionWorld_F1)->Threads(2)->UseRealTime();
@@ -83,8 +84,8 @@ void BM_RawFcl_F1(benchmark::State& state) {
     valid += !hit;
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["valid_fraction"] =
-      benchmark::Counter(static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
+  state.counters["valid_fraction"] = benchmark::Counter(
+      static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
 }
 BENCHMARK(BM_RawFcl_F1);
 
@@ -123,8 +124,8 @@ void BM_RawFclManager_F1(benchmark::State& state) {
     valid += !hit;
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["valid_fraction"] =
-      benchmark::Counter(static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
+  state.counters["valid_fraction"] = benchmark::Counter(
+      static_cast<double>(valid) / static_cast<double>(state.iterations()), benchmark::Counter::kAvgThreads);
 }
 BENCHMARK(BM_RawFclManager_F1);
 
@@ -215,12 +216,17 @@ int main(int argc, char** argv) {
   const double ours = reporter.time("BM_CollisionWorld_F1"), raw = reporter.time("BM_RawFcl_F1"),
                raw_manager = reporter.time("BM_RawFclManager_F1");
   if (ours > 0 && raw > 0) {
-    std::printf("\nF1 in B1 (CPU time): CollisionWorld %.0f checks/s, raw FCL pair loop %.0f checks/s, cost ratio %.2f "
-                "(goal <= 1.3)\n", 1e9 / ours, 1e9 / raw, ours / raw);
+    std::printf(
+        "\nF1 in B1 (CPU time): CollisionWorld %.0f checks/s, raw FCL pair loop %.0f checks/s, cost ratio "
+        "%.2f "
+        "(goal <= 1.3)\n",
+        1e9 / ours, 1e9 / raw, ours / raw);
   }
   if (ours > 0 && raw_manager > 0) {
-    std::printf("F1 in B1 (CPU time): raw FCL broadphase manager %.0f checks/s, CollisionWorld / raw manager cost ratio %.2f\n",
-                1e9 / raw_manager, ours / raw_manager);
+    std::printf(
+        "F1 in B1 (CPU time): raw FCL broadphase manager %.0f checks/s, CollisionWorld / raw manager cost "
+        "ratio %.2f\n",
+        1e9 / raw_manager, ours / raw_manager);
   }
   benchmark::Shutdown();
   return 0;

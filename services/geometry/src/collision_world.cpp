@@ -87,7 +87,8 @@ Status CollisionWorld::buildBodies(const Scene& scene) {
       b.grasp = g.object_in_robot;
       if (reversed) b.grasp.yaw = normalizeAngle(b.grasp.yaw + M_PI);
       b.shapes = bodies_[static_cast<std::size_t>(robot)].shapes;
-      for (const auto& s : bodies_[static_cast<std::size_t>(object)].shapes) b.shapes.push_back(transformed(s, b.grasp));
+      for (const auto& s : bodies_[static_cast<std::size_t>(object)].shapes)
+        b.shapes.push_back(transformed(s, b.grasp));
       bodies_.push_back(std::move(b));
     }
   }

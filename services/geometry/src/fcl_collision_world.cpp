@@ -2,6 +2,8 @@
 // between bodies (with xy bounding-circle and AABB rejection first), distances through fcl::distance.
 #include "fcl_collision_world.h"
 
+#include <fcl/geometry/octree/octree.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -9,8 +11,6 @@
 #include <limits>
 #include <optional>
 #include <unordered_set>
-
-#include <fcl/geometry/octree/octree.h>
 
 #include "asymov/geometry/fcl_shapes.h"
 
@@ -20,7 +20,8 @@ namespace {
 std::atomic<std::uint64_t> next_world_uid{1};
 
 bool paddable(const Shape& shape) {
-  return shape.kind == Shape::Kind::kBox || shape.kind == Shape::Kind::kCylinder || shape.kind == Shape::Kind::kSphere;
+  return shape.kind == Shape::Kind::kBox || shape.kind == Shape::Kind::kCylinder ||
+         shape.kind == Shape::Kind::kSphere;
 }
 
 // The shape grown by CollisionWorld::kContactPadding in x and y (see there).
@@ -143,9 +144,9 @@ std::vector<std::array<double, 6>> mergedOccupiedBoxes(const fcl::OcTreed& tree)
     for (long zz = z; zz <= z1; ++zz)
       for (long yy = y; yy <= y1; ++yy)
         for (long xx = x; xx <= x1; ++xx) used.insert(key(xx, yy, zz));
-    out.push_back({ox + res * (x + x1 + 1) / 2.0, oy + res * (y + y1 + 1) / 2.0, oz + res * (z + z1 + 1) / 2.0,
-                   res * static_cast<double>(x1 - x + 1), res * static_cast<double>(y1 - y + 1),
-                   res * static_cast<double>(z1 - z + 1)});
+    out.push_back({ox + res * (x + x1 + 1) / 2.0, oy + res * (y + y1 + 1) / 2.0,
+                   oz + res * (z + z1 + 1) / 2.0, res * static_cast<double>(x1 - x + 1),
+                   res * static_cast<double>(y1 - y + 1), res * static_cast<double>(z1 - z + 1)});
   }
   return out;
 }
@@ -168,12 +169,15 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
   std::size_t owner = 0;
   std::vector<fcl::CollisionObjectd*> registered;
   bool all_boxes = true;
-  auto addPrism = [&](const Prism& p) { world->static_prisms_.push_back({p, p.xmin(), p.xmax(), p.ymin(), p.ymax()}); };
+  auto addPrism = [&](const Prism& p) {
+    world->static_prisms_.push_back({p, p.xmin(), p.xmax(), p.ymin(), p.ymax()});
+  };
   for (const auto& o : scene.obstacles) {
     if (!o.absent_when.empty()) continue;
     for (const auto& shape : o.shapes) {
       auto geometry = makeFclGeometry(shape);
-      if (!geometry.isOk()) return invalidArgument("obstacle '" + o.name + "': " + geometry.status().message());
+      if (!geometry.isOk())
+        return invalidArgument("obstacle '" + o.name + "': " + geometry.status().message());
       auto add = [&](std::shared_ptr<fcl::CollisionGeometryd> g, const fcl::Transform3d& tf) {
         auto object = std::make_unique<fcl::CollisionObjectd>(std::move(g), tf);
         object->computeAABB();
@@ -190,15 +194,15 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
           fcl::Transform3d local = fcl::Transform3d::Identity();
           local.translation() = fcl::Vector3d(b[0], b[1], b[2]);
           add(std::make_shared<fcl::Boxd>(b[3], b[4], b[5]), offsetTransform(shape.offset) * local);
-          addPrism(placePrism(shape.offset.x, shape.offset.y, shape.offset.yaw, b[0], b[1], shape.offset.z + b[2], 0.0,
-                              b[3] / 2, b[4] / 2, b[5] / 2));
+          addPrism(placePrism(shape.offset.x, shape.offset.y, shape.offset.yaw, b[0], b[1],
+                              shape.offset.z + b[2], 0.0, b[3] / 2, b[4] / 2, b[5] / 2));
         }
         continue;
       }
       add(*geometry, offsetTransform(shape.offset));
       if (shape.kind == Shape::Kind::kBox) {
-        addPrism(placePrism(0, 0, 0, shape.offset.x, shape.offset.y, shape.offset.z, shape.offset.yaw, shape.size_x / 2,
-                            shape.size_y / 2, shape.size_z / 2));
+        addPrism(placePrism(0, 0, 0, shape.offset.x, shape.offset.y, shape.offset.z, shape.offset.yaw,
+                            shape.size_x / 2, shape.size_y / 2, shape.size_z / 2));
       } else {
         all_boxes = false;
       }
@@ -224,12 +228,14 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
       // Composed bodies reuse the geometry of their parts (files are read once).
       if (info.kind == BodyKind::kComposed) {
         const auto& robot_shapes = world->bodies_[static_cast<std::size_t>(info.robot)].shapes;
-        sg.geometry = k < robot_shapes.size() ? base_geometry[static_cast<std::size_t>(info.robot)][k]
-                                              : base_geometry[static_cast<std::size_t>(info.object)][k - robot_shapes.size()];
+        sg.geometry = k < robot_shapes.size()
+                          ? base_geometry[static_cast<std::size_t>(info.robot)][k]
+                          : base_geometry[static_cast<std::size_t>(info.object)][k - robot_shapes.size()];
         sg.robot = k < robot_shapes.size() ? info.robot : kNoBody;
       } else {
         auto geometry = makeFclGeometry(info.kind == BodyKind::kObstacle ? shape : padded(shape));
-        if (!geometry.isOk()) return invalidArgument("body '" + info.name + "': " + geometry.status().message());
+        if (!geometry.isOk())
+          return invalidArgument("body '" + info.name + "': " + geometry.status().message());
         sg.geometry = *geometry;
         sg.robot = info.kind == BodyKind::kRobot ? static_cast<BodyId>(i) : kNoBody;
       }
@@ -272,7 +278,8 @@ StatusOr<std::shared_ptr<const CollisionWorld>> FclCollisionWorld::build(const S
       for (std::size_t k = 0; k < body.shapes.size(); ++k) {
         auto& sg = body.shapes[k];
         const auto& part = world->bodies_[i].shapes[k].part;
-        if (sg.robot == robot && std::find(g.overlap_parts.begin(), g.overlap_parts.end(), part) != g.overlap_parts.end()) {
+        if (sg.robot == robot &&
+            std::find(g.overlap_parts.begin(), g.overlap_parts.end(), part) != g.overlap_parts.end()) {
           sg.may_overlap.push_back(object);
         }
       }
@@ -291,14 +298,15 @@ FclCollisionWorld::Scratch& FclCollisionWorld::scratch() const {
   s->uid = uid_;
   s->objects.resize(geometries_.size());
   for (std::size_t i = 0; i < geometries_.size(); ++i) {
-    for (const auto& sg : geometries_[i].shapes) s->objects[i].push_back(std::make_unique<fcl::CollisionObjectd>(sg.geometry));
+    for (const auto& sg : geometries_[i].shapes)
+      s->objects[i].push_back(std::make_unique<fcl::CollisionObjectd>(sg.geometry));
   }
   cache.push_back(std::move(s));
   return *cache.back();
 }
 
-FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose,
-                                                        bool padded) {
+FclCollisionWorld::WorldBox FclCollisionWorld::worldBox(const ShapeGeometry& s, double c, double sn,
+                                                        const Pose2& pose, bool padded) {
   const double x = pose.x + c * s.cx - sn * s.cy, y = pose.y + sn * s.cx + c * s.cy;
   const double ac = std::fabs(c), as = std::fabs(sn);
   const double sx = padded ? s.hx : s.bx, sy = padded ? s.hy : s.by;
@@ -312,7 +320,8 @@ bool FclCollisionWorld::insideBounds(BodyId body, const Pose2& pose) const {
   for (const auto& sg : geometries_[static_cast<std::size_t>(body)].shapes) {
     // The shape itself must be inside (its contact padding may stick out: the bounds are no body).
     const WorldBox b = worldBox(sg, c, s, pose, /*padded=*/false);
-    if (b.xmin < bounds_.xmin || b.xmax > bounds_.xmax || b.ymin < bounds_.ymin || b.ymax > bounds_.ymax) return false;
+    if (b.xmin < bounds_.xmin || b.xmax > bounds_.xmax || b.ymin < bounds_.ymin || b.ymax > bounds_.ymax)
+      return false;
   }
   return true;
 }
@@ -354,7 +363,8 @@ std::vector<std::string> FclCollisionWorld::staticCollisions(BodyId body, const 
   return names;
 }
 
-bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb, bool allow_grasp_overlap) const {
+bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2& pb,
+                                bool allow_grasp_overlap) const {
   if (!validId(a) || !validId(b)) return false;
   if (!finite(pa) || !finite(pb)) return true;  // never call a non-finite pose free
   const auto& ga = geometries_[static_cast<std::size_t>(a)];
@@ -367,17 +377,19 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
   std::uint64_t checks = 0;
   bool collided = false;
   for (const auto& sa_geom : ga.shapes) {
-    const bool a_may = allow_grasp_overlap && kind_b == BodyKind::kObject &&
-                       std::find(sa_geom.may_overlap.begin(), sa_geom.may_overlap.end(), b) != sa_geom.may_overlap.end();
+    const bool a_may =
+        allow_grasp_overlap && kind_b == BodyKind::kObject &&
+        std::find(sa_geom.may_overlap.begin(), sa_geom.may_overlap.end(), b) != sa_geom.may_overlap.end();
     if (a_may) continue;
     const WorldBox box_a = worldBox(sa_geom, ca, sa, pa);
     for (const auto& sb_geom : gb.shapes) {
-      const bool b_may = allow_grasp_overlap && kind_a == BodyKind::kObject &&
-                         std::find(sb_geom.may_overlap.begin(), sb_geom.may_overlap.end(), a) != sb_geom.may_overlap.end();
+      const bool b_may =
+          allow_grasp_overlap && kind_a == BodyKind::kObject &&
+          std::find(sb_geom.may_overlap.begin(), sb_geom.may_overlap.end(), a) != sb_geom.may_overlap.end();
       if (b_may) continue;
       const WorldBox box_b = worldBox(sb_geom, cb, sb, pb);
-      if (box_a.xmax < box_b.xmin || box_b.xmax < box_a.xmin || box_a.ymax < box_b.ymin || box_b.ymax < box_a.ymin ||
-          box_a.zmax < box_b.zmin || box_b.zmax < box_a.zmin) {
+      if (box_a.xmax < box_b.xmin || box_b.xmax < box_a.xmin || box_a.ymax < box_b.ymin ||
+          box_b.ymax < box_a.ymin || box_a.zmax < box_b.zmin || box_b.zmax < box_a.zmin) {
         continue;
       }
       ++checks;
@@ -391,8 +403,8 @@ bool FclCollisionWorld::collide(BodyId a, const Pose2& pa, BodyId b, const Pose2
       if (!ta) ta = poseTransform(pa), tb = poseTransform(pb);
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
-      if (fcl::collide(sa_geom.geometry.get(), *ta * sa_geom.local, sb_geom.geometry.get(), *tb * sb_geom.local, request,
-                       result) > 0) {
+      if (fcl::collide(sa_geom.geometry.get(), *ta * sa_geom.local, sb_geom.geometry.get(),
+                       *tb * sb_geom.local, request, result) > 0) {
         collided = true;
         break;
       }
@@ -440,7 +452,8 @@ bool FclCollisionWorld::exactStaticCollides(const BodyGeometry& body, const Pose
     const Prism q = worldPrism(sg, pose, pc, ps);
     const double qx0 = q.xmin(), qx1 = q.xmax(), qy0 = q.ymin(), qy1 = q.ymax();
     for (const auto& p : static_prisms_) {
-      if (qx1 < p.xmin || p.xmax < qx0 || qy1 < p.ymin || p.ymax < qy0 || q.zmax < p.prism.zmin || p.prism.zmax < q.zmin)
+      if (qx1 < p.xmin || p.xmax < qx0 || qy1 < p.ymin || p.ymax < qy0 || q.zmax < p.prism.zmin ||
+          p.prism.zmax < q.zmin)
         continue;
       ++checks;
       if (prismsIntersect(q, p.prism)) {

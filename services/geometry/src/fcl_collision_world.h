@@ -3,10 +3,10 @@
 // query is const and thread safe.
 #pragma once
 
+#include <fcl/fcl.h>
+
 #include <memory>
 #include <vector>
-
-#include <fcl/fcl.h>
 
 #include "asymov/geometry/collision_world.h"
 #include "prism_distance.h"
@@ -27,12 +27,12 @@ class FclCollisionWorld final : public CollisionWorld {
  private:
   struct ShapeGeometry {
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    fcl::Transform3d local;     // shape frame in the body frame
-    double cx = 0, cy = 0;      // body-frame xy AABB centre
-    double hx = 0, hy = 0;      // body-frame xy AABB half extents
-    double bx = 0, by = 0;      // the same without the contact padding (the bounds test)
-    double zmin = 0, zmax = 0;  // z range
-    BodyId robot = kNoBody;     // the robot this shape belongs to (robots, robot part of composed)
+    fcl::Transform3d local;           // shape frame in the body frame
+    double cx = 0, cy = 0;            // body-frame xy AABB centre
+    double hx = 0, hy = 0;            // body-frame xy AABB half extents
+    double bx = 0, by = 0;            // the same without the contact padding (the bounds test)
+    double zmin = 0, zmax = 0;        // z range
+    BodyId robot = kNoBody;           // the robot this shape belongs to (robots, robot part of composed)
     std::vector<BodyId> may_overlap;  // objects this shape may overlap under allow_grasp_overlap
     // A box (padded): centre, yaw and half extents in the body frame (the exact clearance).
     bool box = false;
@@ -56,7 +56,8 @@ class FclCollisionWorld final : public CollisionWorld {
 
   FclCollisionWorld() = default;
   Scratch& scratch() const;
-  static WorldBox worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose, bool padded = true);
+  static WorldBox worldBox(const ShapeGeometry& s, double c, double sn, const Pose2& pose,
+                           bool padded = true);
   bool staticQuery(BodyId body, const Pose2& pose, std::vector<std::string>* names) const;
 
   std::vector<BodyGeometry> geometries_;

@@ -1,11 +1,11 @@
 // FCL geometry for asymov Shapes: primitives, OctoMap files (fcl::OcTreed) and triangle meshes.
 #include "asymov/geometry/fcl_shapes.h"
 
-#include <filesystem>
-#include <string>
-
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
+
+#include <filesystem>
+#include <string>
 
 #include "mesh_reader.h"
 
@@ -66,11 +66,13 @@ StatusOr<std::shared_ptr<fcl::CollisionGeometryd>> makeFclGeometry(const Shape& 
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   switch (shape.kind) {
     case Shape::Kind::kBox:
-      if (!(shape.size_x > 0 && shape.size_y > 0 && shape.size_z > 0)) return invalidArgument("box sizes must be > 0");
+      if (!(shape.size_x > 0 && shape.size_y > 0 && shape.size_z > 0))
+        return invalidArgument("box sizes must be > 0");
       geometry = std::make_shared<fcl::Boxd>(shape.size_x, shape.size_y, shape.size_z);
       break;
     case Shape::Kind::kCylinder:
-      if (!(shape.size_x > 0 && shape.size_z > 0)) return invalidArgument("cylinder radius and height must be > 0");
+      if (!(shape.size_x > 0 && shape.size_z > 0))
+        return invalidArgument("cylinder radius and height must be > 0");
       geometry = std::make_shared<fcl::Cylinderd>(shape.size_x, shape.size_z);
       break;
     case Shape::Kind::kSphere:

@@ -2,9 +2,10 @@
 #include "mesh_reader.h"
 
 #ifdef ASYMOV_HAVE_ASSIMP
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
 #endif
 
 #include <cstdint>
@@ -26,7 +27,8 @@ StatusOr<TriangleMesh> readBinaryStl(const std::string& path, const std::string&
   std::uint32_t count = 0;
   std::memcpy(&count, data.data() + 80, 4);
   if (data.size() < 84 + static_cast<std::size_t>(count) * 50) {
-    return invalidArgument(path + ": binary STL announces " + std::to_string(count) + " triangles but is truncated");
+    return invalidArgument(path + ": binary STL announces " + std::to_string(count) +
+                           " triangles but is truncated");
   }
   TriangleMesh mesh;
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -75,7 +77,8 @@ StatusOr<TriangleMesh> readObj(const std::string& path, const std::string& data)
     ls >> tag;
     if (tag == "v") {
       std::array<double, 3> v{};
-      if (!(ls >> v[0] >> v[1] >> v[2])) return invalidArgument(path + ":" + std::to_string(line_no) + ": bad vertex");
+      if (!(ls >> v[0] >> v[1] >> v[2]))
+        return invalidArgument(path + ":" + std::to_string(line_no) + ": bad vertex");
       mesh.vertices.push_back(v);
     } else if (tag == "f") {
       std::vector<int> idx;
@@ -93,7 +96,8 @@ StatusOr<TriangleMesh> readObj(const std::string& path, const std::string& data)
         }
         idx.push_back(i);
       }
-      if (idx.size() < 3) return invalidArgument(path + ":" + std::to_string(line_no) + ": face with < 3 vertices");
+      if (idx.size() < 3)
+        return invalidArgument(path + ":" + std::to_string(line_no) + ": face with < 3 vertices");
       for (std::size_t k = 1; k + 1 < idx.size(); ++k) mesh.triangles.push_back({idx[0], idx[k], idx[k + 1]});
     }
   }
@@ -106,13 +110,14 @@ StatusOr<TriangleMesh> readObj(const std::string& path, const std::string& data)
 // Any format assimp reads (STL, OBJ, DAE, PLY...), all meshes of the file with their node transforms.
 StatusOr<TriangleMesh> readWithAssimp(const std::string& path) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     return invalidArgument("cannot read mesh file '" + path + "': " + importer.GetErrorString());
   }
   TriangleMesh mesh;
-  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{{scene->mRootNode, scene->mRootNode->mTransformation}};
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{
+      {scene->mRootNode, scene->mRootNode->mTransformation}};
   while (!stack.empty()) {
     auto [node, transform] = stack.back();
     stack.pop_back();
@@ -126,7 +131,8 @@ StatusOr<TriangleMesh> readWithAssimp(const std::string& path) {
       for (unsigned f = 0; f < part->mNumFaces; ++f) {
         const aiFace& face = part->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines carry no volume
-        mesh.triangles.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+        mesh.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                  base + static_cast<int>(face.mIndices[1]),
                                   base + static_cast<int>(face.mIndices[2])});
       }
     }
@@ -157,7 +163,8 @@ StatusOr<TriangleMesh> readMesh(const std::string& path) {
     mesh = readObj(path, data);
   }
 #endif
-  if (mesh.isOk() && mesh->triangles.empty()) return invalidArgument("mesh file '" + path + "' has no triangles");
+  if (mesh.isOk() && mesh->triangles.empty())
+    return invalidArgument("mesh file '" + path + "' has no triangles");
   return mesh;
 }
 

@@ -60,7 +60,8 @@ void sampleSurface(const Shape& shape, double step, Add&& add) {
       break;
     }
     case Shape::Kind::kMesh:
-    case Shape::Kind::kOcTree: break;
+    case Shape::Kind::kOcTree:
+      break;
   }
 }
 
@@ -74,13 +75,15 @@ StatusOr<std::shared_ptr<octomap::OcTree>> buildOctoMap(const Scene& scene, cons
     if (!obstacle.absent_when.empty() && !options.include_conditional) continue;
     for (const auto& shape : obstacle.shapes) {
       if (shape.kind == Shape::Kind::kMesh || shape.kind == Shape::Kind::kOcTree) {
-        return invalidArgument("obstacle '" + obstacle.name + "': only box, cylinder and sphere obstacles can be sampled");
+        return invalidArgument("obstacle '" + obstacle.name +
+                               "': only box, cylinder and sphere obstacles can be sampled");
       }
       const fcl::Transform3d tf = offsetTransform(shape.offset);
       sampleSurface(shape, step, [&](double x, double y, double z) {
         const fcl::Vector3d p = tf * fcl::Vector3d(x, y, z);
-        tree->updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())),
-                         true, /*lazy_eval=*/true);
+        tree->updateNode(
+            octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())),
+            true, /*lazy_eval=*/true);
       });
     }
   }

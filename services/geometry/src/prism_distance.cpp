@@ -16,8 +16,8 @@ struct P {
 std::array<P, 4> corners(const Prism& r) {
   const double ax = r.c * r.hx, ay = r.s * r.hx;   // half x axis
   const double bx = -r.s * r.hy, by = r.c * r.hy;  // half y axis
-  return {P{r.cx + ax + bx, r.cy + ay + by}, P{r.cx - ax + bx, r.cy - ay + by}, P{r.cx - ax - bx, r.cy - ay - by},
-          P{r.cx + ax - bx, r.cy + ay - by}};
+  return {P{r.cx + ax + bx, r.cy + ay + by}, P{r.cx - ax + bx, r.cy - ay + by},
+          P{r.cx - ax - bx, r.cy - ay - by}, P{r.cx + ax - bx, r.cy + ay - by}};
 }
 
 // Do the projections of the two rectangles on axis (ux, uy) overlap (touching counts)?
@@ -54,9 +54,10 @@ double Prism::xmax() const { return cx + (std::fabs(c) * hx + std::fabs(s) * hy)
 double Prism::ymin() const { return cy - (std::fabs(s) * hx + std::fabs(c) * hy); }
 double Prism::ymax() const { return cy + (std::fabs(s) * hx + std::fabs(c) * hy); }
 
-Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx, double hy,
-                 double hz) {
-  return placePrism(fx, fy, std::cos(fyaw), std::sin(fyaw), x, y, z, std::cos(yaw), std::sin(yaw), hx, hy, hz);
+Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx,
+                 double hy, double hz) {
+  return placePrism(fx, fy, std::cos(fyaw), std::sin(fyaw), x, y, z, std::cos(yaw), std::sin(yaw), hx, hy,
+                    hz);
 }
 
 Prism placePrism(double fx, double fy, double fc, double fs, double x, double y, double z, double c, double s,
@@ -90,8 +91,8 @@ double prismBoundsDistance(const Prism& a, const Prism& b) {
 double prismDistance(const Prism& a, const Prism& b) {
   const auto ca = corners(a), cb = corners(b);
   const double dz = zGap(a, b);
-  const bool overlap = overlapOn(ca, cb, a.c, a.s) && overlapOn(ca, cb, -a.s, a.c) && overlapOn(ca, cb, b.c, b.s) &&
-                       overlapOn(ca, cb, -b.s, b.c);
+  const bool overlap = overlapOn(ca, cb, a.c, a.s) && overlapOn(ca, cb, -a.s, a.c) &&
+                       overlapOn(ca, cb, b.c, b.s) && overlapOn(ca, cb, -b.s, b.c);
   if (overlap) return dz;
   double d2 = 1e300;
   for (int i = 0; i < 4; ++i) {

@@ -22,8 +22,8 @@ struct Prism {
 
 // A box of half extents (hx, hy, hz) centred at (x, y, z) in a frame, yawed by `yaw` in that frame,
 // the frame at (fx, fy) yawed by `fyaw`.
-Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx, double hy,
-                 double hz);
+Prism placePrism(double fx, double fy, double fyaw, double x, double y, double z, double yaw, double hx,
+                 double hy, double hz);
 
 // The same with the frame's and the box's yaw given by their cosines and sines (no trigonometry).
 Prism placePrism(double fx, double fy, double fc, double fs, double x, double y, double z, double c, double s,

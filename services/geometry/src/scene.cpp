@@ -18,7 +18,8 @@ const ObstacleModel* Scene::obstacle(std::string_view name) const { return findN
 const Region* Scene::region(std::string_view name) const { return findNamed(regions, name); }
 
 const GraspModel* Scene::grasp(std::string_view r, std::string_view o) const {
-  auto it = std::find_if(grasps.begin(), grasps.end(), [&](const GraspModel& g) { return g.robot == r && g.object == o; });
+  auto it = std::find_if(grasps.begin(), grasps.end(),
+                         [&](const GraspModel& g) { return g.robot == r && g.object == o; });
   return it == grasps.end() ? nullptr : &*it;
 }
 

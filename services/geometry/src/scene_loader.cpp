@@ -34,21 +34,24 @@ class SceneParser {
   }
 
   Scene parse(const YAML::Node& root) {
-    if (!reader_.checkMap(root, {"format", "name", "description", "bounds", "defaults", "obstacles", "robots",
-                                 "objects", "grasps", "regions", "named_configurations"},
+    if (!reader_.checkMap(root,
+                          {"format", "name", "description", "bounds", "defaults", "obstacles", "robots",
+                           "objects", "grasps", "regions", "named_configurations"},
                           "the scene")) {
       return scene_;
     }
     if (const YAML::Node format = root["format"]; format) {
       auto v = reader_.number(format, "format");
-      if (v && *v != 1.0) reader_.error(format, "unsupported scene format " + format.Scalar() + " (this reader knows 1)");
+      if (v && *v != 1.0)
+        reader_.error(format, "unsupported scene format " + format.Scalar() + " (this reader knows 1)");
     }
     parseBounds(reader_.required(root, "bounds", "the scene"));
     if (const YAML::Node defaults = root["defaults"]; defaults) parseDefaults(defaults);
     if (const YAML::Node list = root["obstacles"]; list && reader_.isSequence(list, "obstacles")) {
       for (const auto& item : list) parseObstacle(item);
     }
-    if (const YAML::Node list = reader_.required(root, "robots", "the scene"); list && reader_.isSequence(list, "robots")) {
+    if (const YAML::Node list = reader_.required(root, "robots", "the scene");
+        list && reader_.isSequence(list, "robots")) {
       for (const auto& item : list) parseRobot(item);
     }
     if (const YAML::Node list = root["objects"]; list && reader_.isSequence(list, "objects")) {
@@ -72,22 +75,26 @@ class SceneParser {
     auto x = reader_.interval(reader_.required(node, "x", "bounds"), "bounds x");
     auto y = reader_.interval(reader_.required(node, "y", "bounds"), "bounds y");
     if (!x || !y) return;
-    if (x->first == x->second || y->first == y->second) reader_.error(node, "bounds must have a non-zero extent");
+    if (x->first == x->second || y->first == y->second)
+      reader_.error(node, "bounds must have a non-zero extent");
     scene_.bounds = {x->first, x->second, y->first, y->second};
     bounds_ok_ = true;
   }
 
   void parseDefaults(const YAML::Node& node) {
     if (!reader_.checkMap(node, {"wall_thickness", "wall_height"}, "defaults")) return;
-    if (node["wall_thickness"]) wall_thickness_ = reader_.positive(node["wall_thickness"], "wall_thickness").value_or(wall_thickness_);
-    if (node["wall_height"]) wall_height_ = reader_.positive(node["wall_height"], "wall_height").value_or(wall_height_);
+    if (node["wall_thickness"])
+      wall_thickness_ = reader_.positive(node["wall_thickness"], "wall_thickness").value_or(wall_thickness_);
+    if (node["wall_height"])
+      wall_height_ = reader_.positive(node["wall_height"], "wall_height").value_or(wall_height_);
   }
 
   // Declares a body/obstacle name; false (and an error) when it is a duplicate.
   bool declareName(const YAML::Node& at, const std::string& name, std::string_view kind) {
     auto [it, inserted] = names_.emplace(name, at.Mark());
     if (!inserted) {
-      reader_.error(at, std::string(kind) + " name '" + name + "' is already used (line " + std::to_string(it->second.line + 1) + ")");
+      reader_.error(at, std::string(kind) + " name '" + name + "' is already used (line " +
+                            std::to_string(it->second.line + 1) + ")");
     }
     return inserted;
   }
@@ -99,7 +106,8 @@ class SceneParser {
   }
 
   std::optional<Shape> parseShape(const YAML::Node& node, const std::string& what) {
-    if (!reader_.checkMap(node, {"part", "box", "cylinder", "sphere", "mesh", "octomap", "at", "yaw", "scale"}, what)) {
+    if (!reader_.checkMap(
+            node, {"part", "box", "cylinder", "sphere", "mesh", "octomap", "at", "yaw", "scale"}, what)) {
       return std::nullopt;
     }
     Shape shape;
@@ -130,8 +138,10 @@ class SceneParser {
       ++kinds;
       shape.kind = Shape::Kind::kCylinder;
       if (reader_.checkMap(n, {"radius", "height"}, what + " cylinder")) {
-        auto r = reader_.positive(reader_.required(n, "radius", what + " cylinder"), what + " cylinder radius");
-        auto h = reader_.positive(reader_.required(n, "height", what + " cylinder"), what + " cylinder height");
+        auto r =
+            reader_.positive(reader_.required(n, "radius", what + " cylinder"), what + " cylinder radius");
+        auto h =
+            reader_.positive(reader_.required(n, "height", what + " cylinder"), what + " cylinder height");
         ok = ok && r && h;
         shape.size_x = shape.size_y = r.value_or(0);
         shape.size_z = h.value_or(0);
@@ -164,7 +174,8 @@ class SceneParser {
       }
       shape.file = resolve(*file);
       if (!std::filesystem::exists(shape.file)) {
-        reader_.error(n, what + ": " + key + " file '" + *file + "' not found (looked for " + shape.file + ")");
+        reader_.error(n,
+                      what + ": " + key + " file '" + *file + "' not found (looked for " + shape.file + ")");
         ok = false;
         continue;
       }
@@ -211,12 +222,16 @@ class SceneParser {
       }
     }
     if (const YAML::Node n = node["yaw"]; n) {
-      if (auto v = reader_.number(n, what + " yaw")) shape.offset.yaw = normalizeAngle(*v);
-      else ok = false;
+      if (auto v = reader_.number(n, what + " yaw"))
+        shape.offset.yaw = normalizeAngle(*v);
+      else
+        ok = false;
     }
     if (const YAML::Node n = node["part"]; n) {
-      if (auto v = reader_.string(n, what + " part")) shape.part = *v;
-      else ok = false;
+      if (auto v = reader_.string(n, what + " part"))
+        shape.part = *v;
+      else
+        ok = false;
     }
     if (!ok) return std::nullopt;
     return shape;
@@ -236,15 +251,18 @@ class SceneParser {
     int index = 0;
     for (const auto& item : list) {
       auto shape = parseShape(item, what + " shape " + std::to_string(index++));
-      if (shape) shapes.push_back(*shape);
-      else ok = false;
+      if (shape)
+        shapes.push_back(*shape);
+      else
+        ok = false;
     }
     return shapes;
   }
 
   // A wall centred on the line x = a (or y = a) from `from` to `to`, minus openings.
   void parseWall(const YAML::Node& node, const std::string& what, std::vector<Shape>& shapes, bool& ok) {
-    if (!reader_.checkMap(node, {"along_x", "along_y", "from", "to", "openings", "thickness", "height"}, what + " wall")) {
+    if (!reader_.checkMap(node, {"along_x", "along_y", "from", "to", "openings", "thickness", "height"},
+                          what + " wall")) {
       ok = false;
       return;
     }
@@ -258,7 +276,8 @@ class SceneParser {
     auto from = reader_.number(reader_.required(node, "from", what + " wall"), what + " wall from");
     auto to = reader_.number(reader_.required(node, "to", what + " wall"), what + " wall to");
     double thickness = wall_thickness_, height = wall_height_;
-    if (node["thickness"]) thickness = reader_.positive(node["thickness"], what + " wall thickness").value_or(-1);
+    if (node["thickness"])
+      thickness = reader_.positive(node["thickness"], what + " wall thickness").value_or(-1);
     if (node["height"]) height = reader_.positive(node["height"], what + " wall height").value_or(-1);
     if (!line || !from || !to || thickness <= 0 || height <= 0) {
       ok = false;
@@ -327,7 +346,8 @@ class SceneParser {
     if (const YAML::Node n = node["absent_when"]; n) {
       auto fact = reader_.string(n, what + " absent_when");
       if (fact && (fact->front() != '(' || fact->back() != ')')) {
-        reader_.error(n, what + " absent_when must be a ground fact like \"(door-open d1)\", got '" + *fact + "'");
+        reader_.error(
+            n, what + " absent_when must be a ground fact like \"(door-open d1)\", got '" + *fact + "'");
         ok = false;
       } else if (fact) {
         obstacle.absent_when = *fact;
@@ -339,8 +359,10 @@ class SceneParser {
   }
 
   void parseRobot(const YAML::Node& node) {
-    if (!reader_.checkMap(node, {"name", "steering", "turning_radius", "max_speed", "max_yaw_rate", "initial", "shapes", "urdf"},
-                          "a robot")) {
+    if (!reader_.checkMap(
+            node,
+            {"name", "steering", "turning_radius", "max_speed", "max_yaw_rate", "initial", "shapes", "urdf"},
+            "a robot")) {
       return;
     }
     auto name = reader_.string(reader_.required(node, "name", "a robot"), "robot name");
@@ -477,7 +499,9 @@ class SceneParser {
   }
 
   void parseGrasp(const YAML::Node& node) {
-    if (!reader_.checkMap(node, {"robot", "object", "object_in_robot", "both_ends", "overlap_parts"}, "a grasp")) return;
+    if (!reader_.checkMap(node, {"robot", "object", "object_in_robot", "both_ends", "overlap_parts"},
+                          "a grasp"))
+      return;
     auto robot = reader_.string(reader_.required(node, "robot", "a grasp"), "grasp robot");
     auto object = reader_.string(reader_.required(node, "object", "a grasp"), "grasp object");
     const std::string what = "grasp " + robot.value_or("?") + "/" + object.value_or("?");
@@ -490,7 +514,8 @@ class SceneParser {
       ok = false;
     }
     if (object && !scene_.object(*object)) {
-      if (!broken_.contains(*object)) reader_.error(node["object"], what + ": unknown object '" + *object + "'");
+      if (!broken_.contains(*object))
+        reader_.error(node["object"], what + ": unknown object '" + *object + "'");
       ok = false;
     }
     if (robot && object && scene_.grasp(*robot, *object)) {
@@ -534,7 +559,8 @@ class SceneParser {
       auto pose = reader_.pose(it->second, "named configuration '" + name + "'");
       if (!pose) continue;
       if (bounds_ok_ && !scene_.bounds.contains(pose->x, pose->y)) {
-        reader_.error(it->second, "named configuration '" + name + "' " + formatPose(*pose) + " is outside the bounds");
+        reader_.error(it->second,
+                      "named configuration '" + name + "' " + formatPose(*pose) + " is outside the bounds");
         continue;
       }
       scene_.named_configurations[name] = *pose;
@@ -545,7 +571,8 @@ class SceneParser {
     for (const auto& object : scene_.objects) {
       for (const auto& region : object.placement_regions) {
         if (!scene_.region(region) && !broken_regions_.contains(region)) {
-          reader_.error(placement_marks_[object.name], "object '" + object.name + "': unknown placement region '" + region + "'");
+          reader_.error(placement_marks_[object.name],
+                        "object '" + object.name + "': unknown placement region '" + region + "'");
         }
       }
     }
@@ -567,21 +594,26 @@ class SceneParser {
       Pose2 pose;
     };
     std::vector<Placed> placed;
-    for (const auto& r : scene_.robots) placed.push_back({"robot", r.name, world.robotBody(r.name), r.initial});
-    for (const auto& o : scene_.objects) placed.push_back({"object", o.name, world.objectBody(o.name), o.initial});
+    for (const auto& r : scene_.robots)
+      placed.push_back({"robot", r.name, world.robotBody(r.name), r.initial});
+    for (const auto& o : scene_.objects)
+      placed.push_back({"object", o.name, world.objectBody(o.name), o.initial});
     for (std::size_t i = 0; i < placed.size(); ++i) {
       const auto& p = placed[i];
       const YAML::Mark mark = initial_marks_[p.name];
       if (!world.insideBounds(p.body, p.pose)) {
-        reader_.error(mark, p.kind + " '" + p.name + "' at its initial pose " + formatPose(p.pose) + " is not inside the bounds");
+        reader_.error(mark, p.kind + " '" + p.name + "' at its initial pose " + formatPose(p.pose) +
+                                " is not inside the bounds");
       }
       for (const auto& obstacle : world.staticCollisions(p.body, p.pose)) {
-        reader_.error(mark, p.kind + " '" + p.name + "' starts in collision with obstacle '" + obstacle + "'");
+        reader_.error(mark,
+                      p.kind + " '" + p.name + "' starts in collision with obstacle '" + obstacle + "'");
       }
       for (std::size_t j = 0; j < i; ++j) {
         const auto& q = placed[j];
         if (world.collide(q.body, q.pose, p.body, p.pose, /*allow_grasp_overlap=*/true)) {
-          reader_.error(mark, p.kind + " '" + p.name + "' starts in collision with " + q.kind + " '" + q.name + "'");
+          reader_.error(
+              mark, p.kind + " '" + p.name + "' starts in collision with " + q.kind + " '" + q.name + "'");
         }
       }
     }
@@ -594,8 +626,8 @@ class SceneParser {
           std::string parts;
           for (const auto& part : g.overlap_parts) parts += (parts.empty() ? "" : ", ") + part;
           reader_.error(grasp_marks_[g.robot + "/" + g.object],
-                        "grasp " + g.robot + "/" + g.object + (reversed ? " (reversed)" : "") + ": object '" + g.object +
-                            "' at " + formatPose(grasp) + " collides with robot '" + g.robot +
+                        "grasp " + g.robot + "/" + g.object + (reversed ? " (reversed)" : "") + ": object '" +
+                            g.object + "' at " + formatPose(grasp) + " collides with robot '" + g.robot +
                             "' outside its overlap parts (" + (parts.empty() ? "none" : parts) + ")");
         }
       }
@@ -614,7 +646,8 @@ class SceneParser {
 
 }  // namespace
 
-StatusOr<Scene> loadSceneFromString(const std::string& yaml_text, const std::string& file_name, Diagnostics& diagnostics) {
+StatusOr<Scene> loadSceneFromString(const std::string& yaml_text, const std::string& file_name,
+                                    Diagnostics& diagnostics) {
   const std::size_t before = diagnostics.size();
   YAML::Node root;
   try {
@@ -630,7 +663,8 @@ StatusOr<Scene> loadSceneFromString(const std::string& yaml_text, const std::str
     diagnostics.error(file_name, e.mark.line + 1, e.mark.column + 1, "cannot read the scene: " + e.msg);
   }
   if (diagnostics.size() > before) {
-    return invalidArgument(file_name + ": " + std::to_string(diagnostics.size() - before) + " error(s) in the scene");
+    return invalidArgument(file_name + ": " + std::to_string(diagnostics.size() - before) +
+                           " error(s) in the scene");
   }
   return scene;
 }

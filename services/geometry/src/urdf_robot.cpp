@@ -1,13 +1,12 @@
 // URDF collision geometry -> asymov Shapes (planar-base robots).
 #include "urdf_robot.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <Eigen/Geometry>
 #ifdef ASYMOV_HAVE_URDFDOM
 #include <urdf_parser/urdf_parser.h>
 #endif
@@ -53,7 +52,8 @@ class Converter {
       const auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
                                       [&](const auto& l) { return l && l->name == joint->child_link_name; });
       if (child == link.child_links.end()) continue;
-      if (Status s = addLink(**child, link_pose * toIsometry(joint->parent_to_joint_origin_transform), out); !s.isOk()) {
+      if (Status s = addLink(**child, link_pose * toIsometry(joint->parent_to_joint_origin_transform), out);
+          !s.isOk()) {
         return s;
       }
     }
@@ -65,7 +65,8 @@ class Converter {
     return invalidArgument(path_ + ": link '" + link + "': " + message);
   }
 
-  StatusOr<Shape> convert(const std::string& link, const urdf::Geometry& geometry, const Eigen::Isometry3d& pose) const {
+  StatusOr<Shape> convert(const std::string& link, const urdf::Geometry& geometry,
+                          const Eigen::Isometry3d& pose) const {
     Shape shape;
     shape.part = link;
     const Eigen::Matrix3d r = pose.rotation();
@@ -85,7 +86,8 @@ class Converter {
         const auto& box = static_cast<const urdf::Box&>(geometry);
         const double dims[3] = {box.dim.x, box.dim.y, box.dim.z};
         if (!(dims[0] > 0 && dims[1] > 0 && dims[2] > 0)) return error(link, "box sizes must be > 0");
-        if (vertical < 0) return error(link, "box is tilted: only rotations keeping an axis vertical are supported");
+        if (vertical < 0)
+          return error(link, "box is tilted: only rotations keeping an axis vertical are supported");
         // The two horizontal local axes; the first gives the yaw.
         const int first = vertical == 0 ? 1 : 0, second = 3 - vertical - first;
         shape.kind = Shape::Kind::kBox;
@@ -97,8 +99,10 @@ class Converter {
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
-        if (!(cylinder.radius > 0 && cylinder.length > 0)) return error(link, "cylinder radius and length must be > 0");
-        if (vertical != 2) return error(link, "cylinder axis is not vertical (only vertical cylinders are supported)");
+        if (!(cylinder.radius > 0 && cylinder.length > 0))
+          return error(link, "cylinder radius and length must be > 0");
+        if (vertical != 2)
+          return error(link, "cylinder axis is not vertical (only vertical cylinders are supported)");
         shape.kind = Shape::Kind::kCylinder;
         shape.size_x = shape.size_y = cylinder.radius;
         shape.size_z = cylinder.length;
@@ -142,15 +146,17 @@ StatusOr<std::vector<Shape>> urdfCollisionShapes(const std::string& path) {
   if (!model || !model->getRoot()) return invalidArgument(path + ": not a valid URDF robot");
   std::vector<Shape> shapes;
   Converter converter(path);
-  if (Status s = converter.addLink(*model->getRoot(), Eigen::Isometry3d::Identity(), shapes); !s.isOk()) return s;
+  if (Status s = converter.addLink(*model->getRoot(), Eigen::Isometry3d::Identity(), shapes); !s.isOk())
+    return s;
   if (shapes.empty()) return invalidArgument(path + ": the URDF robot has no collision geometry");
   return shapes;
 }
 
 #else
 StatusOr<std::vector<Shape>> urdfCollisionShapes(const std::string& path) {
-  return Status(StatusCode::kUnimplemented, "cannot read URDF file '" + path +
-                                                "': asymov was built without urdfdom (install liburdfdom-dev)");
+  return Status(
+      StatusCode::kUnimplemented,
+      "cannot read URDF file '" + path + "': asymov was built without urdfdom (install liburdfdom-dev)");
 }
 #endif
 

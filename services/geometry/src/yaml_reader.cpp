@@ -26,11 +26,16 @@ std::optional<double> plainNumber(std::string_view s) {
 
 std::string kindName(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "undefined";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Null:
+      return "nothing";
+    default:
+      return "undefined";
   }
 }
 
@@ -66,7 +71,8 @@ void YamlReader::error(const YAML::Mark& mark, std::string message) {
   diagnostics_.error(file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, std::move(message));
 }
 
-bool YamlReader::checkMap(const YAML::Node& map, std::initializer_list<std::string_view> allowed, std::string_view what) {
+bool YamlReader::checkMap(const YAML::Node& map, std::initializer_list<std::string_view> allowed,
+                          std::string_view what) {
   if (!map.IsMap()) {
     error(map, std::string(what) + " must be a map, got " + kindName(map));
     return false;
@@ -147,8 +153,9 @@ std::optional<std::vector<double>> YamlReader::numbers(const YAML::Node& node, s
                                                        std::size_t max_count, std::string_view what) {
   if (!node.IsDefined()) return std::nullopt;
   if (!node.IsSequence() || node.size() < min_count || node.size() > max_count) {
-    const std::string count = min_count == max_count ? std::to_string(min_count)
-                                                     : std::to_string(min_count) + " to " + std::to_string(max_count);
+    const std::string count = min_count == max_count
+                                  ? std::to_string(min_count)
+                                  : std::to_string(min_count) + " to " + std::to_string(max_count);
     error(node, std::string(what) + " must be a list of " + count + " numbers, got " + kindName(node) +
                     (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
     return std::nullopt;

@@ -2,13 +2,13 @@
 // file, line and column of the offending node, instead of throwing.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/pose2.h"
@@ -20,7 +20,8 @@ std::optional<double> parseNumber(std::string_view text);
 
 class YamlReader {
  public:
-  YamlReader(std::string file, Diagnostics& diagnostics) : file_(std::move(file)), diagnostics_(diagnostics) {}
+  YamlReader(std::string file, Diagnostics& diagnostics)
+      : file_(std::move(file)), diagnostics_(diagnostics) {}
 
   const std::string& file() const { return file_; }
   void error(const YAML::Mark& mark, std::string message);
@@ -30,7 +31,8 @@ class YamlReader {
   std::size_t errorCount() const { return diagnostics_.size(); }
 
   // Reports keys of `map` not in `allowed` ("unknown key 'x' in <what>"); false if `map` is not a map.
-  bool checkMap(const YAML::Node& map, std::initializer_list<std::string_view> allowed, std::string_view what);
+  bool checkMap(const YAML::Node& map, std::initializer_list<std::string_view> allowed,
+                std::string_view what);
   bool isSequence(const YAML::Node& node, std::string_view what);
   // map[key]; reports "missing field 'key' in <what>" and returns an undefined node when absent.
   YAML::Node required(const YAML::Node& map, std::string_view key, std::string_view what);
@@ -41,8 +43,8 @@ class YamlReader {
   std::optional<std::string> string(const YAML::Node& node, std::string_view what);
   std::optional<bool> boolean(const YAML::Node& node, std::string_view what);
   // A sequence of [min_count, max_count] numbers.
-  std::optional<std::vector<double>> numbers(const YAML::Node& node, std::size_t min_count, std::size_t max_count,
-                                             std::string_view what);
+  std::optional<std::vector<double>> numbers(const YAML::Node& node, std::size_t min_count,
+                                             std::size_t max_count, std::string_view what);
   // [min, max] with min <= max.
   std::optional<std::pair<double, double>> interval(const YAML::Node& node, std::string_view what);
   std::optional<std::vector<std::string>> strings(const YAML::Node& node, std::string_view what);

@@ -67,7 +67,8 @@ TEST_P(B1Scene, NothingStartsInCollision) {
   std::vector<PlacedBody> placed;
   for (const auto& r : scene_.robots) placed.push_back({world_->robotBody(r.name), r.initial});
   for (const auto& o : scene_.objects) placed.push_back({world_->objectBody(o.name), o.initial});
-  for (const auto& p : placed) EXPECT_TRUE(world_->isValid(p.body, p.pose, placed)) << world_->bodyName(p.body);
+  for (const auto& p : placed)
+    EXPECT_TRUE(world_->isValid(p.body, p.pose, placed)) << world_->bodyName(p.body);
 }
 
 TEST_P(B1Scene, BeamStopsF1ButNotF2) {
@@ -102,7 +103,9 @@ TEST_P(B1Scene, AlcoveAdmitsF1AndF1CarryingFbButNotF2) {
 
   const GridWindow room_b{10.2, 19.9, 0.2, 9.8, 0.1, 8};
   const std::array<PlacedBody, 0> none{};
-  auto fb_goal = [&](BodyId composed) { return [&, composed](const Pose2& p) { return fbInGoal(composed, p); }; };
+  auto fb_goal = [&](BodyId composed) {
+    return [&, composed](const Pose2& p) { return fbInGoal(composed, p); };
+  };
   EXPECT_TRUE(reachable(*world_, f1fb, {13, 5, 0}, room_b, none, fb_goal(f1fb)));
   EXPECT_TRUE(reachable(*world_, world_->composedBody("f1", "fb", true), {13, 5, 0}, room_b, none,
                         fb_goal(world_->composedBody("f1", "fb", true))));
@@ -141,9 +144,11 @@ TEST_P(B1Scene, GraspsAsTheBenchmarkSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, B1Scene, ::testing::Values("scene.yaml", "scene-carlike.yaml"),
-                         [](const auto& info) { return std::string(info.param).find("carlike") != std::string::npos
-                                                           ? std::string("CarLike")
-                                                           : std::string("Holonomic"); });
+                         [](const auto& info) {
+                           return std::string(info.param).find("carlike") != std::string::npos
+                                      ? std::string("CarLike")
+                                      : std::string("Holonomic");
+                         });
 
 }  // namespace
 }  // namespace asymov::geometry

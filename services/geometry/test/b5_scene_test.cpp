@@ -40,8 +40,10 @@ TEST(B5Scene, LockedDoor) {
     ASSERT_NE(p, nullptr) << name;
     EXPECT_TRUE(world.isValid(f1, *p, closed)) << name;
   }
-  EXPECT_TRUE(key->contains(scene->namedConfiguration("key-station")->x, scene->namedConfiguration("key-station")->y));
-  EXPECT_TRUE(area->contains(scene->namedConfiguration("door-front")->x, scene->namedConfiguration("door-front")->y));
+  EXPECT_TRUE(key->contains(scene->namedConfiguration("key-station")->x,
+                            scene->namedConfiguration("key-station")->y));
+  EXPECT_TRUE(
+      area->contains(scene->namedConfiguration("door-front")->x, scene->namedConfiguration("door-front")->y));
 
   const testing::GridWindow door_zone{6.0, 14.0, 0.2, 9.8, 0.1, 8};
   const std::array<PlacedBody, 0> open{};

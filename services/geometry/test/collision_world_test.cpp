@@ -1,11 +1,12 @@
 // CollisionWorld (FCL backend) against hand-computed cases: box/box, cylinder, sphere, rotated boxes,
 // composed bodies, grasp overlap, conditional obstacles, distances, hashes and thread safety.
+#include "asymov/geometry/collision_world.h"
+
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <thread>
 
-#include "asymov/geometry/collision_world.h"
 #include "test_scenes.h"
 
 namespace asymov::geometry {
@@ -45,16 +46,17 @@ TEST(CollisionWorld, BoxBoxTouchingCollidesSeparatedByOneCentimetreDoesNot) {
   auto world = make(unitBoxes());
   const BodyId cube = world->robotBody("cube");
   ASSERT_NE(cube, kNoBody);
-  EXPECT_FALSE(world->isStaticValid(cube, {4.0, 5.0, 0}));   // faces touch at x = 4.5
-  EXPECT_TRUE(world->isStaticValid(cube, {3.99, 5.0, 0}));   // 1 cm gap
-  EXPECT_FALSE(world->isStaticValid(cube, {4.2, 5.3, 0}));   // overlapping
-  EXPECT_TRUE(world->isStaticValid(cube, {5.0, 6.01, 0}));   // above, 1 cm gap
+  EXPECT_FALSE(world->isStaticValid(cube, {4.0, 5.0, 0}));  // faces touch at x = 4.5
+  EXPECT_TRUE(world->isStaticValid(cube, {3.99, 5.0, 0}));  // 1 cm gap
+  EXPECT_FALSE(world->isStaticValid(cube, {4.2, 5.3, 0}));  // overlapping
+  EXPECT_TRUE(world->isStaticValid(cube, {5.0, 6.01, 0}));  // above, 1 cm gap
   EXPECT_EQ(world->staticCollisions(cube, {4.0, 5.0, 0}), std::vector<std::string>{"block"});
   const BodyId a = world->objectBody("a"), b = world->objectBody("b");
   EXPECT_TRUE(world->collide(a, {1, 1, 0}, b, {2.0, 1, 0}));
   EXPECT_FALSE(world->collide(a, {1, 1, 0}, b, {2.01, 1, 0}));
   // Distances are those of the shapes grown by the contact padding (1 mm each).
-  EXPECT_NEAR(world->bodyDistance(a, {1, 1, 0}, b, {2.01, 1, 0}), 0.01 - 2 * CollisionWorld::kContactPadding, 1e-6);
+  EXPECT_NEAR(world->bodyDistance(a, {1, 1, 0}, b, {2.01, 1, 0}), 0.01 - 2 * CollisionWorld::kContactPadding,
+              1e-6);
 }
 
 TEST(CollisionWorld, GapsNarrowerThanTheContactPaddingCountAsContact) {
@@ -194,7 +196,8 @@ TEST(CollisionWorld, ForksMayOverlapTheirObjectOnlyWithTheFlag) {
   Scene s = corridor();
   s.robots.push_back(forklift("other"));
   auto world2 = make(s);
-  EXPECT_TRUE(world2->collide(world2->robotBody("other"), robot_pose, world2->objectBody("c"), at_grasp, true));
+  EXPECT_TRUE(
+      world2->collide(world2->robotBody("other"), robot_pose, world2->objectBody("c"), at_grasp, true));
   // isValid combines both.
   const PlacedBody others[] = {{c, at_grasp}};
   EXPECT_FALSE(world->isValid(robot, robot_pose, others));
@@ -275,8 +278,11 @@ TEST(CollisionWorld, ConcurrentQueriesAgreeWithSequentialOnes) {
   auto world = make(corridor());
   const BodyId robot = world->robotBody("r"), carrying = world->composedBody("r", "wide");
   std::vector<Pose2> poses;
-  for (int i = 0; i < 400; ++i) poses.push_back({1 + 0.02 * i, 1.5 + 0.3 * std::sin(0.1 * i), 0.3 * std::sin(0.37 * i)});
-  auto classify = [&](const Pose2& p) { return static_cast<char>(2 * world->isStaticValid(robot, p) + world->isStaticValid(carrying, p)); };
+  for (int i = 0; i < 400; ++i)
+    poses.push_back({1 + 0.02 * i, 1.5 + 0.3 * std::sin(0.1 * i), 0.3 * std::sin(0.37 * i)});
+  auto classify = [&](const Pose2& p) {
+    return static_cast<char>(2 * world->isStaticValid(robot, p) + world->isStaticValid(carrying, p));
+  };
   std::vector<char> expected;
   for (const auto& p : poses) expected.push_back(classify(p));
   std::vector<char> got[2];

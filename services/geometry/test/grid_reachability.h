@@ -28,7 +28,8 @@ inline bool reachable(const CollisionWorld& world, BodyId body, const Pose2& sta
     return Pose2{w.xmin + i * w.step, w.ymin + j * w.step, normalizeAngle(2 * M_PI * k / nt)};
   };
   auto index = [&](int i, int j, int k) { return (static_cast<std::size_t>(i) * ny + j) * nt + k; };
-  std::vector<signed char> state(static_cast<std::size_t>(nx) * ny * nt, -1);  // -1 unknown, 0 blocked, 1 seen
+  std::vector<signed char> state(static_cast<std::size_t>(nx) * ny * nt,
+                                 -1);  // -1 unknown, 0 blocked, 1 seen
   auto valid = [&](int i, int j, int k) {
     signed char& s = state[index(i, j, k)];
     if (s == -1) s = world.isValid(body, pose(i, j, k), others) ? 2 : 0;

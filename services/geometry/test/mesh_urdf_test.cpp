@@ -22,8 +22,10 @@ std::vector<std::array<std::array<float, 3>, 3>> cubeTriangles() {
   const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                         {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   std::vector<std::array<std::array<float, 3>, 3>> out;
-  for (const auto& t : f) out.push_back({{{v[t[0]][0], v[t[0]][1], v[t[0]][2]}, {v[t[1]][0], v[t[1]][1], v[t[1]][2]},
-                                          {v[t[2]][0], v[t[2]][1], v[t[2]][2]}}});
+  for (const auto& t : f)
+    out.push_back({{{v[t[0]][0], v[t[0]][1], v[t[0]][2]},
+                    {v[t[1]][0], v[t[1]][1], v[t[1]][2]},
+                    {v[t[2]][0], v[t[2]][1], v[t[2]][2]}}});
   return out;
 }
 
@@ -74,9 +76,13 @@ class MeshUrdfTest : public ::testing::Test {
 
   std::shared_ptr<const CollisionWorld> meshWorld(const std::string& mesh_line) {
     Diagnostics d;
-    auto scene = loadText("bounds: {x: [0, 10], y: [0, 10]}\n"
-                          "obstacles:\n  - name: cube\n    shapes: [" + mesh_line + "]\n"
-                          "robots:\n  - name: r\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n", d);
+    auto scene = loadText(
+        "bounds: {x: [0, 10], y: [0, 10]}\n"
+        "obstacles:\n  - name: cube\n    shapes: [" +
+            mesh_line +
+            "]\n"
+            "robots:\n  - name: r\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n",
+        d);
     EXPECT_TRUE(scene.isOk()) << d.toString();
     if (!scene.isOk()) return nullptr;
     return *CollisionWorld::create(*scene);
@@ -113,8 +119,10 @@ TEST_F(MeshUrdfTest, MeshScaleAndYaw) {
 TEST_F(MeshUrdfTest, UnreadableMeshIsReportedWithItsLine) {
   std::ofstream(dir_ / "broken.obj") << "v 0 0 0\nf 1 2 3\n";
   Diagnostics d;
-  auto scene = loadText("bounds: {x: [0, 10], y: [0, 10]}\nobstacles:\n  - name: junk\n    shapes: [{mesh: broken.obj}]\n"
-                        "robots:\n  - name: r\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n", d);
+  auto scene = loadText(
+      "bounds: {x: [0, 10], y: [0, 10]}\nobstacles:\n  - name: junk\n    shapes: [{mesh: broken.obj}]\n"
+      "robots:\n  - name: r\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n",
+      d);
   ASSERT_FALSE(scene.isOk());
   ASSERT_EQ(d.size(), 1u) << d.toString();
   EXPECT_EQ(d.items()[0].line, 4);
@@ -149,12 +157,14 @@ const char* kUrdf = R"(<?xml version="1.0"?>
 TEST_F(MeshUrdfTest, UrdfRobotShapesFollowTheKinematicTree) {
   std::ofstream(dir_ / "lifter.urdf") << kUrdf;
   Diagnostics d;
-  auto scene = loadText("bounds: {x: [0, 10], y: [0, 10]}\n"
-                        "robots:\n  - name: r\n    urdf: lifter.urdf\n    initial: [2, 2, 0]\n"
-                        "objects:\n  - {name: crate, initial: [6, 6, 0], shapes: [{box: [0.6, 0.6, 0.5]}]}\n"
-                        "grasps:\n  - {robot: r, object: crate, object_in_robot: [0.85, 0, 0], overlap_parts: [forks]}\n",
-                        d);
-  if (!scene.isOk() && d.toString().find("built without urdfdom") != std::string::npos) GTEST_SKIP() << d.toString();
+  auto scene = loadText(
+      "bounds: {x: [0, 10], y: [0, 10]}\n"
+      "robots:\n  - name: r\n    urdf: lifter.urdf\n    initial: [2, 2, 0]\n"
+      "objects:\n  - {name: crate, initial: [6, 6, 0], shapes: [{box: [0.6, 0.6, 0.5]}]}\n"
+      "grasps:\n  - {robot: r, object: crate, object_in_robot: [0.85, 0, 0], overlap_parts: [forks]}\n",
+      d);
+  if (!scene.isOk() && d.toString().find("built without urdfdom") != std::string::npos)
+    GTEST_SKIP() << d.toString();
   ASSERT_TRUE(scene.isOk()) << d.toString();
   const auto& shapes = scene->robot("r")->shapes;
   ASSERT_EQ(shapes.size(), 5u);
@@ -183,7 +193,8 @@ TEST_F(MeshUrdfTest, UrdfRobotShapesFollowTheKinematicTree) {
   const Pose2 at{2, 2, 0};
   EXPECT_FALSE(world->collide(r, at, crate, at.compose({0.85, 0, 0}), true));  // forks may go under
   EXPECT_TRUE(world->collide(r, at, crate, at.compose({0.85, 0, 0}), false));
-  EXPECT_TRUE(world->collide(r, at, crate, at.compose({0, 0.75, 0})));   // the side mesh (y 0.3..0.5) reaches it
+  EXPECT_TRUE(
+      world->collide(r, at, crate, at.compose({0, 0.75, 0})));  // the side mesh (y 0.3..0.5) reaches it
   EXPECT_FALSE(world->collide(r, at, crate, at.compose({0, 0.82, 0})));
 }
 
@@ -195,13 +206,14 @@ TEST_F(MeshUrdfTest, UrdfErrorsNameTheLink) {
   package.replace(package.find("filename=\"cube.stl\""), 19, "filename=\"package://lifter/cube.stl\"");
   std::ofstream(dir_ / "package.urdf") << package;
   std::ofstream(dir_ / "junk.urdf") << "<robot name='x'><link name='a'>";
-  for (auto [file, fragment] : {std::pair{"tilted.urdf", "link 'mast': cylinder axis is not vertical"},
-                                {"package.urdf", "link 'side': mesh 'package://lifter/cube.stl': package:// URLs"},
-                                {"junk.urdf", "not a valid URDF robot"},
-                                {"none.urdf", "cannot be read"}}) {
+  for (auto [file, fragment] :
+       {std::pair{"tilted.urdf", "link 'mast': cylinder axis is not vertical"},
+        {"package.urdf", "link 'side': mesh 'package://lifter/cube.stl': package:// URLs"},
+        {"junk.urdf", "not a valid URDF robot"},
+        {"none.urdf", "cannot be read"}}) {
     Diagnostics d;
-    auto scene = loadText(std::string("bounds: {x: [0, 10], y: [0, 10]}\nrobots:\n  - name: r\n    urdf: ") + file +
-                              "\n    initial: [2, 2, 0]\n",
+    auto scene = loadText(std::string("bounds: {x: [0, 10], y: [0, 10]}\nrobots:\n  - name: r\n    urdf: ") +
+                              file + "\n    initial: [2, 2, 0]\n",
                           d);
     ASSERT_FALSE(scene.isOk()) << file;
     if (d.toString().find("built without urdfdom") != std::string::npos) GTEST_SKIP() << d.toString();

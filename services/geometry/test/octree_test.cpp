@@ -1,12 +1,10 @@
 // OctoMap obstacles through fcl::OcTree: a small octomap built in the test (a 1 m voxel block),
 // written as .bt and .ot, loaded through the scene file and checked against boxes.
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <octomap/OcTree.h>
-
 #include <random>
 
 #include "asymov/geometry/collision_world.h"
@@ -40,14 +38,17 @@ class OcTreeTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   std::shared_ptr<const CollisionWorld> loadWith(const std::string& file) {
-    const std::string yaml = "bounds: {x: [0, 6], y: [0, 6]}\n"
-                             "obstacles:\n"
-                             "  - name: map\n"
-                             "    shapes: [{octomap: " + file + "}]\n"
-                             "robots:\n"
-                             "  - name: cube\n"
-                             "    initial: [1, 1, 0]\n"
-                             "    shapes: [{box: [1, 1, 1]}]\n";
+    const std::string yaml =
+        "bounds: {x: [0, 6], y: [0, 6]}\n"
+        "obstacles:\n"
+        "  - name: map\n"
+        "    shapes: [{octomap: " +
+        file +
+        "}]\n"
+        "robots:\n"
+        "  - name: cube\n"
+        "    initial: [1, 1, 0]\n"
+        "    shapes: [{box: [1, 1, 1]}]\n";
     const fs::path scene_file = dir_ / "scene.yaml";
     std::ofstream(scene_file) << yaml;
     Diagnostics d;
@@ -112,8 +113,9 @@ TEST_F(OcTreeTest, OctomapAsAConditionalObstacleBody) {
 
 TEST_F(OcTreeTest, CorruptOctomapIsReported) {
   std::ofstream(dir_ / "bad.bt") << "not an octomap";
-  const std::string yaml = "bounds: {x: [0, 6], y: [0, 6]}\nobstacles:\n  - name: map\n    shapes: [{octomap: bad.bt}]\n"
-                           "robots:\n  - name: cube\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n";
+  const std::string yaml =
+      "bounds: {x: [0, 6], y: [0, 6]}\nobstacles:\n  - name: map\n    shapes: [{octomap: bad.bt}]\n"
+      "robots:\n  - name: cube\n    initial: [1, 1, 0]\n    shapes: [{box: [1, 1, 1]}]\n";
   Diagnostics d;
   auto scene = loadSceneFromString(yaml, (dir_ / "scene.yaml").string(), d);
   ASSERT_FALSE(scene.isOk());

@@ -2,11 +2,11 @@
 // worlds' static clearance (which uses it for all-box scenes) against the minimum over obstacles.
 #include "prism_distance.h"
 
-#include <cmath>
-#include <random>
-
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
 
 namespace asymov::geometry::internal {
 namespace {
@@ -38,11 +38,12 @@ bool fclCollide(const Prism& a, const Prism& b) {
 }
 
 TEST(PrismDistance, AxisAlignedCases) {
-  const Prism a = placePrism(0, 0, 0, 0, 0, 1, 0, 1, 0.5, 1);      // x [-1, 1], y [-0.5, 0.5], z [0, 2]
-  EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 3, 0, 1, 0, 1, 1, 1)), 1.0);   // side by side
-  EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 2, 0, 1, 0, 1, 1, 1)), 0.0);   // touching
+  const Prism a = placePrism(0, 0, 0, 0, 0, 1, 0, 1, 0.5, 1);  // x [-1, 1], y [-0.5, 0.5], z [0, 2]
+  EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 3, 0, 1, 0, 1, 1, 1)), 1.0);      // side by side
+  EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 2, 0, 1, 0, 1, 1, 1)), 0.0);      // touching
   EXPECT_DOUBLE_EQ(prismDistance(a, placePrism(0, 0, 0, 0, 0, 1, 0, 0.2, 0.2, 1)), 0.0);  // inside
-  EXPECT_NEAR(prismDistance(a, placePrism(0, 0, 0, 4, 4.5, 1, 0, 1, 1, 1)), std::hypot(2.0, 3.0), 1e-12);  // corners
+  EXPECT_NEAR(prismDistance(a, placePrism(0, 0, 0, 4, 4.5, 1, 0, 1, 1, 1)), std::hypot(2.0, 3.0),
+              1e-12);                                                                     // corners
   EXPECT_NEAR(prismDistance(a, placePrism(0, 0, 0, 0, 0, 4, 0, 1, 1, 0.5)), 1.5, 1e-12);  // above (z gap)
   EXPECT_NEAR(prismDistance(a, placePrism(0, 0, 0, 3, 0, 4, 0, 1, 1, 0.5)), std::hypot(1.0, 1.5), 1e-12);
   // Rotated by 45 degrees, a corner pointing at a's side.
@@ -55,9 +56,10 @@ TEST(PrismDistance, AgreesWithFclOnRandomBoxPairs) {
   std::uniform_real_distribution<double> pos(-3, 3), half(0.05, 1.5), yaw(-M_PI, M_PI), z(0, 2);
   int separated = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Prism a = placePrism(pos(rng), pos(rng), yaw(rng), pos(rng) / 3, pos(rng) / 3, z(rng), yaw(rng), half(rng),
-                               half(rng), half(rng));
-    const Prism b = placePrism(0, 0, 0, pos(rng), pos(rng), z(rng), yaw(rng), half(rng), half(rng), half(rng));
+    const Prism a = placePrism(pos(rng), pos(rng), yaw(rng), pos(rng) / 3, pos(rng) / 3, z(rng), yaw(rng),
+                               half(rng), half(rng), half(rng));
+    const Prism b =
+        placePrism(0, 0, 0, pos(rng), pos(rng), z(rng), yaw(rng), half(rng), half(rng), half(rng));
     const double exact = prismDistance(a, b), reference = fclDistance(a, b);
     EXPECT_NEAR(exact, reference, 1e-6) << i;
     EXPECT_EQ(prismsIntersect(a, b), fclCollide(a, b)) << i;

@@ -1,13 +1,13 @@
 // Scene loading: the valid format, and every kind of error reported as file:line:col with all of
 // them collected at once.
+#include "asymov/geometry/scene_loader.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include "asymov/geometry/scene_loader.h"
 
 namespace asymov::geometry {
 namespace {
@@ -62,7 +62,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 bool hasDiagnostic(const Diagnostics& d, int line, const std::string& fragment) {
   for (const auto& item : d.items()) {
-    if (item.file == "test.yaml" && item.line == line && item.message.find(fragment) != std::string::npos) return true;
+    if (item.file == "test.yaml" && item.line == line && item.message.find(fragment) != std::string::npos)
+      return true;
   }
   return false;
 }
@@ -100,11 +101,13 @@ TEST(SceneLoader, LoadsTheValidScene) {
 }
 
 TEST(SceneLoader, UnknownKeyNamesFileLineAndColumn) {
-  auto r = load(replaced(kBase, "    steering: reeds_shepp\n", "    steering: reeds_shepp\n    colour: red\n"));
+  auto r =
+      load(replaced(kBase, "    steering: reeds_shepp\n", "    steering: reeds_shepp\n    colour: red\n"));
   ASSERT_FALSE(r.scene.isOk());
   EXPECT_EQ(r.scene.status().code(), StatusCode::kInvalidArgument);
   ASSERT_EQ(r.diagnostics.size(), 1u) << r.text();
-  EXPECT_EQ(r.diagnostics.items()[0].toString().substr(0, 46), "test.yaml:9:5: unknown key 'colour' in a robot");
+  EXPECT_EQ(r.diagnostics.items()[0].toString().substr(0, 46),
+            "test.yaml:9:5: unknown key 'colour' in a robot");
 }
 
 TEST(SceneLoader, MissingField) {
@@ -120,9 +123,11 @@ TEST(SceneLoader, NegativeSize) {
 }
 
 TEST(SceneLoader, NegativeTurningRadiusAndBadSteering) {
-  auto r = load(replaced(replaced(kBase, "turning_radius: 1.5", "turning_radius: -2"), "reeds_shepp", "tank"));
+  auto r =
+      load(replaced(replaced(kBase, "turning_radius: 1.5", "turning_radius: -2"), "reeds_shepp", "tank"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 8, "steering must be 'holonomic' or 'reeds_shepp', got 'tank'")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 8, "steering must be 'holonomic' or 'reeds_shepp', got 'tank'"))
+      << r.text();
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 9, "turning_radius must be > 0, got -2")) << r.text();
 }
 
@@ -140,7 +145,8 @@ TEST(SceneLoader, UnknownReferences) {
   ASSERT_FALSE(r.scene.isOk());
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 21, "grasp r1/barrel: unknown object 'barrel'")) << r.text();
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 21, "robot 'r1' has no part 'mast'")) << r.text();
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 17, "object 'crate': unknown placement region 'harbour'")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 17, "object 'crate': unknown placement region 'harbour'"))
+      << r.text();
   EXPECT_EQ(r.diagnostics.size(), 3u) << r.text();
 }
 
@@ -153,13 +159,15 @@ TEST(SceneLoader, UnknownGraspRobot) {
 TEST(SceneLoader, RobotStartingInCollisionWithObjectNamesBoth) {
   auto r = load(replaced(kBase, "initial: [8, 3, 0]", "initial: [1.2, 1.2, 0]"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' starts in collision with robot 'r1'")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' starts in collision with robot 'r1'"))
+      << r.text();
 }
 
 TEST(SceneLoader, BodyStartingInCollisionWithObstacleNamesBoth) {
   auto r = load(replaced(kBase, "initial: [1, 1, pi/2]", "initial: [5, 1, pi/2]"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 10, "robot 'r1' starts in collision with obstacle 'wall'")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 10, "robot 'r1' starts in collision with obstacle 'wall'"))
+      << r.text();
 }
 
 TEST(SceneLoader, ForksUnderTheirObjectAtStartAreAllowed) {
@@ -171,15 +179,17 @@ TEST(SceneLoader, ForksUnderTheirObjectAtStartAreAllowed) {
 TEST(SceneLoader, BodyOutsideTheBounds) {
   auto r = load(replaced(kBase, "initial: [8, 3, 0]", "initial: [9.9, 3, 0]"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' at its initial pose (9.9, 3, 0) is not inside the bounds"))
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16,
+                            "object 'crate' at its initial pose (9.9, 3, 0) is not inside the bounds"))
       << r.text();
 }
 
 TEST(SceneLoader, GraspOverlappingTheRobotBody) {
   auto r = load(replaced(kBase, "object_in_robot: [0.85, 0, 0]", "object_in_robot: [0.7, 0, 0]"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 21, "grasp r1/crate: object 'crate' at (0.7, 0, 0) collides with robot 'r1' "
-                                               "outside its overlap parts (forks)"))
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 21,
+                            "grasp r1/crate: object 'crate' at (0.7, 0, 0) collides with robot 'r1' "
+                            "outside its overlap parts (forks)"))
       << r.text();
 }
 
@@ -191,11 +201,14 @@ TEST(SceneLoader, DuplicateNames) {
 
 TEST(SceneLoader, WrongTypesAndShapeKinds) {
   std::string text = replaced(kBase, "initial: [8, 3, 0]", "initial: [8, three, 0]");
-  text = replaced(text, "{part: body, box: [1.0, 0.6, 1.0], at: [0, 0]}", "{part: body, box: [1.0, 0.6, 1.0], sphere: {radius: 1}}");
+  text = replaced(text, "{part: body, box: [1.0, 0.6, 1.0], at: [0, 0]}",
+                  "{part: body, box: [1.0, 0.6, 1.0], sphere: {radius: 1}}");
   auto r = load(text);
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' initial must be a number, got 'three'")) << r.text();
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 12, "must have exactly one of box, cylinder, sphere, mesh, octomap (has 2)"))
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' initial must be a number, got 'three'"))
+      << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 12,
+                            "must have exactly one of box, cylinder, sphere, mesh, octomap (has 2)"))
       << r.text();
 }
 
@@ -208,8 +221,10 @@ TEST(SceneLoader, ReportsAllErrorsAtOnce) {
   ASSERT_FALSE(r.scene.isOk());
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 2, "unknown key 'extra' in the scene")) << r.text();
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 10, "turning_radius must be > 0")) << r.text();
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 20, "box [length, width, height] must be a list of 3 numbers")) << r.text();
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 24, "region 'dock' x must be [min, max] with min <= max")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 20, "box [length, width, height] must be a list of 3 numbers"))
+      << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 24, "region 'dock' x must be [min, max] with min <= max"))
+      << r.text();
   EXPECT_GE(r.diagnostics.size(), 4u);
 }
 
@@ -221,7 +236,8 @@ TEST(SceneLoader, BadSettingCausesNoFollowUpErrors) {
   auto r = load(text);
   ASSERT_FALSE(r.scene.isOk());
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 8, "steering must be")) << r.text();
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' starts in collision with robot 'r1'")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 16, "object 'crate' starts in collision with robot 'r1'"))
+      << r.text();
   EXPECT_EQ(r.diagnostics.size(), 2u) << r.text();
   // A robot whose shapes are bad is left out of the checks, and grasps naming it stay quiet.
   auto bad_shape = load(replaced(kBase, "box: [1.0, 0.6, 1.0]", "box: [1.0, 0.6, 0]"));
@@ -249,7 +265,8 @@ TEST(SceneLoader, MissingOctomapFile) {
   auto r = load(replaced(kBase, "    wall: {along_x: 5, from: 0, to: 6, openings: [[2, 4]]}\n",
                          "    shapes: [{octomap: missing.bt}]\n"));
   ASSERT_FALSE(r.scene.isOk());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 5, "obstacle 'wall' shape 0: octomap file 'missing.bt' not found")) << r.text();
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 5, "obstacle 'wall' shape 0: octomap file 'missing.bt' not found"))
+      << r.text();
 }
 
 TEST(SceneLoader, AbsentWhenMustBeAFact) {
@@ -281,13 +298,17 @@ TEST(SceneLoader, MutatedScenesNeverThrowAndAlwaysNameALine) {
       const std::size_t at = rng() % mutated.size();
       std::string& line = mutated[at];
       switch (rng() % 3) {
-        case 0: mutated.erase(mutated.begin() + static_cast<long>(at)); break;
+        case 0:
+          mutated.erase(mutated.begin() + static_cast<long>(at));
+          break;
         case 1: {  // replace the value after some ':' or ',' with junk
           const std::size_t colon = line.find_first_of(":,", rng() % (line.size() + 1));
-          if (colon != std::string::npos) line = line.substr(0, colon + 1) + " " + junk[rng() % std::size(junk)];
+          if (colon != std::string::npos)
+            line = line.substr(0, colon + 1) + " " + junk[rng() % std::size(junk)];
           break;
         }
-        default: line.insert(rng() % (line.size() + 1), junk[rng() % std::size(junk)]);
+        default:
+          line.insert(rng() % (line.size() + 1), junk[rng() % std::size(junk)]);
       }
     }
     std::string text;

@@ -5,8 +5,8 @@
 
 namespace asymov::geometry::testing {
 
-inline Shape box(double sx, double sy, double sz, double x = 0, double y = 0, double z = -1, std::string part = "",
-                 double yaw = 0) {
+inline Shape box(double sx, double sy, double sz, double x = 0, double y = 0, double z = -1,
+                 std::string part = "", double yaw = 0) {
   Shape s;
   s.kind = Shape::Kind::kBox;
   s.size_x = sx;

@@ -5,11 +5,16 @@ namespace asymov::hybrid {
 
 std::string_view actionKindName(ActionMeaning::Kind kind) {
   switch (kind) {
-    case ActionMeaning::Kind::kMotion: return "motion";
-    case ActionMeaning::Kind::kCompose: return "compose";
-    case ActionMeaning::Kind::kDecompose: return "decompose";
-    case ActionMeaning::Kind::kSymbolic: return "symbolic";
-    case ActionMeaning::Kind::kUnsupported: return "unsupported";
+    case ActionMeaning::Kind::kMotion:
+      return "motion";
+    case ActionMeaning::Kind::kCompose:
+      return "compose";
+    case ActionMeaning::Kind::kDecompose:
+      return "decompose";
+    case ActionMeaning::Kind::kSymbolic:
+      return "symbolic";
+    case ActionMeaning::Kind::kUnsupported:
+      return "unsupported";
   }
   return "?";
 }
@@ -92,7 +97,8 @@ ActionMeaning classify(const symbolic::GroundTask& task, const DomainBinding& bi
     if (m.to.empty() || m.object_position.empty()) return unsupported("decomposition parts do not match");
     return m;
   }
-  return unsupported("changes " + std::to_string(added.size() + deleted.size()) + " 'on' facts in a way that is "
+  return unsupported("changes " + std::to_string(added.size() + deleted.size()) +
+                     " 'on' facts in a way that is "
                      "neither a motion, a composition nor a decomposition");
 }
 

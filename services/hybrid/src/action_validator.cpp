@@ -127,8 +127,8 @@ std::vector<GeometricState> ActionValidator::applyTo(const symbolic::State& sym,
   return applyMotion(sym, m, gs, {}, 1, deadline, &failure, nullptr, &target, allow_target_overlap);
 }
 
-std::optional<Pose2> ActionValidator::standOff(const std::string& robot, const Pose2& pose, const std::string& object,
-                                               const Pose2& object_pose) const {
+std::optional<Pose2> ActionValidator::standOff(const std::string& robot, const Pose2& pose,
+                                               const std::string& object, const Pose2& object_pose) const {
   const SymbolicBody* r = model_.binding().body(robot);
   const SymbolicBody* o = model_.binding().body(object);
   if (r == nullptr || o == nullptr) return std::nullopt;
@@ -136,13 +136,15 @@ std::optional<Pose2> ActionValidator::standOff(const std::string& robot, const P
   constexpr double kStep = 0.05, kMaxBackOff = 1.5;  // m
   for (double back = kStep; back <= kMaxBackOff + 1e-9; back += kStep) {
     const Pose2 q{pose.x - back * std::cos(pose.yaw), pose.y - back * std::sin(pose.yaw), pose.yaw};
-    if (!world.collide(r->body, q, o->body, object_pose, /*allow_grasp_overlap=*/false) && world.isStaticValid(r->body, q))
+    if (!world.collide(r->body, q, o->body, object_pose, /*allow_grasp_overlap=*/false) &&
+        world.isStaticValid(r->body, q))
       return q;
   }
   return std::nullopt;
 }
 
-bool ActionValidator::graspableAt(const std::string& robot, const std::string& object, const Pose2& pose) const {
+bool ActionValidator::graspableAt(const std::string& robot, const std::string& object,
+                                  const Pose2& pose) const {
   const geometry::GraspModel* grasp = model_.scene().grasp(robot, object);
   const SymbolicBody* r = model_.binding().body(robot);
   if (grasp == nullptr || r == nullptr) return false;
@@ -151,7 +153,8 @@ bool ActionValidator::graspableAt(const std::string& robot, const std::string& o
                      [&](const Pose2& q) { return model_.world().isStaticValid(r->body, q); });
 }
 
-bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const {
+bool ActionValidator::checkConditionalObstacles(const symbolic::State& child,
+                                                const GeometricState& gs) const {
   const auto& world = model_.world();
   for (auto obstacle : model_.presentObstacles(child)) {
     for (const auto& [name, pose] : gs.poses) {
@@ -162,7 +165,8 @@ bool ActionValidator::checkConditionalObstacles(const symbolic::State& child, co
   return true;
 }
 
-std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning& m, const PositionMeaning& target,
+std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning& m,
+                                                            const PositionMeaning& target,
                                                             roadmap::Roadmap& map, const GeometricState& gs,
                                                             const std::vector<geometry::PlacedBody>& others,
                                                             const std::vector<geometry::BodyId>& allow,
@@ -291,7 +295,8 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       auto collect = [&] {
         out.clear();
         // Lazy choice first: put the object down where the robot already is.
-        if (auto start = map.addNode(gs.poses.at(m.body)); start && placementOk(map.node(*start))) out.push_back(*start);
+        if (auto start = map.addNode(gs.poses.at(m.body)); start && placementOk(map.node(*start)))
+          out.push_back(*start);
         for (std::size_t i = 0; i < map.numNodes(); ++i) {
           auto id = static_cast<roadmap::NodeId>(i);
           if (!out.empty() && out.front() == id) continue;
@@ -311,7 +316,8 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         for (int k = 0; k < model_.settings().region_samples; ++k) {
           const double yaw = std::numbers::pi / 2 * std::floor(unit(model_.rng()) * 4);
           Pose2 placed{region->xmin + unit(model_.rng()) * (region->xmax - region->xmin),
-                       region->ymin + unit(model_.rng()) * (region->ymax - region->ymin), geometry::normalizeAngle(yaw)};
+                       region->ymin + unit(model_.rng()) * (region->ymax - region->ymin),
+                       geometry::normalizeAngle(yaw)};
           if (!model_.footprintInside(target.object, placed, *region)) continue;
           map.addNode(placed.compose(inv));
         }
@@ -340,23 +346,27 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
 std::vector<ActionValidator::DeliveryZone> ActionValidator::deliveryZones(const WorldModel& model) {
   std::vector<DeliveryZone> out;
   for (const auto& [name, pm] : model.binding().positions()) {
-    if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty()) continue;
+    if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty())
+      continue;
     const geometry::Region* z = model.scene().region(pm.region);
     if (z == nullptr) continue;
-    if (std::none_of(out.begin(), out.end(), [&](const DeliveryZone& d) { return d.object == pm.object && d.region == z; }))
+    if (std::none_of(out.begin(), out.end(),
+                     [&](const DeliveryZone& d) { return d.object == pm.object && d.region == z; }))
       out.push_back({pm.object, z});
   }
   return out;
 }
 
-const std::vector<Pose2>& ActionValidator::packedPlacements(const std::string& object, geometry::BodyId object_body,
+const std::vector<Pose2>& ActionValidator::packedPlacements(const std::string& object,
+                                                            geometry::BodyId object_body,
                                                             const geometry::Region& region,
                                                             const std::vector<geometry::PlacedBody>& others) {
   const auto& world = model_.world();
   // Only bodies near the region can touch a placement inside it.
   constexpr double kNear = 3.0;  // m beyond the region
   std::vector<geometry::PlacedBody> near;
-  std::uint64_t key = std::hash<std::string>{}(object) * 0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(region.name);
+  std::uint64_t key =
+      std::hash<std::string>{}(object)*0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(region.name);
   for (const auto& o : others) {
     if (o.pose.x < region.xmin - kNear || o.pose.x > region.xmax + kNear || o.pose.y < region.ymin - kNear ||
         o.pose.y > region.ymax + kNear)
@@ -392,11 +402,12 @@ const std::vector<Pose2>& ActionValidator::packedPlacements(const std::string& o
           for (int a = 0; a < outer && !found; ++a) {
             for (int c = 0; c < inner && !found; ++c) {
               const int i = rows_along_x ? c : a, j = rows_along_x ? a : c;
-              const Pose2 p{sx > 0 ? x_lo + i * kStep : x_hi - i * kStep, sy > 0 ? y_lo + j * kStep : y_hi - j * kStep,
-                            yaw};
+              const Pose2 p{sx > 0 ? x_lo + i * kStep : x_hi - i * kStep,
+                            sy > 0 ? y_lo + j * kStep : y_hi - j * kStep, yaw};
               if (!free(p)) continue;
               found = true;
-              if (std::none_of(out.begin(), out.end(), [&](const Pose2& q) { return samePose(p, q); })) out.push_back(p);
+              if (std::none_of(out.begin(), out.end(), [&](const Pose2& q) { return samePose(p, q); }))
+                out.push_back(p);
             }
           }
         }
@@ -425,19 +436,18 @@ bool ActionValidator::densifyAround(roadmap::Roadmap& map, const Pose2& q) {
   return added > 0;
 }
 
-std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& sym, const ActionMeaning& m,
-                                                         const GeometricState& gs,
-                                                         const std::vector<Pose2>& excluded, int max_results,
-                                                         const Deadline& deadline, ValidationFailure* failure,
-                                                         const Corridor* keep_clear, const Pose2* forced_target,
-                                                         bool allow_target_overlap) {
+std::vector<GeometricState> ActionValidator::applyMotion(
+    const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
+    const std::vector<Pose2>& excluded, int max_results, const Deadline& deadline, ValidationFailure* failure,
+    const Corridor* keep_clear, const Pose2* forced_target, bool allow_target_overlap) {
   std::vector<GeometricState> out;
   const auto& binding = model_.binding();
   const SymbolicBody* sb = binding.body(m.body);
   const PositionMeaning* target = binding.position(m.to);
   const PositionMeaning* source = binding.position(m.from);
   auto current = gs.poses.find(m.body);
-  if (sb == nullptr || target == nullptr || current == gs.poses.end() || sb->kind == SymbolicBody::Kind::kObject) {
+  if (sb == nullptr || target == nullptr || current == gs.poses.end() ||
+      sb->kind == SymbolicBody::Kind::kObject) {
     failure->reason = ValidationFailure::Reason::kUnsupported;
     failure->message = m.body + " cannot move by itself";
     return out;
@@ -475,12 +485,14 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   std::vector<roadmap::NodeId> candidates;
   bool packed_only = false;  // put-down places narrowed to the packed ones
   if (forced_target != nullptr) {
-    if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow)) candidates.push_back(*node);
+    if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow))
+      candidates.push_back(*node);
   } else {
     candidates = accessibility(m, *target, map, gs, others, allow, keep_clear, &packed_only);
   }
   std::erase_if(candidates, [&](roadmap::NodeId id) {
-    return std::any_of(excluded.begin(), excluded.end(), [&](const Pose2& e) { return samePose(e, map.node(id), 1e-3); });
+    return std::any_of(excluded.begin(), excluded.end(),
+                       [&](const Pose2& e) { return samePose(e, map.node(id), 1e-3); });
   });
   if (!least_commitment_ && candidates.size() > 1) {
     std::shuffle(candidates.begin(), candidates.end(), model_.rng());
@@ -504,7 +516,8 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
       const SymbolicBody* o = binding.body(target->object);
       auto at = gs.poses.find(target->object);
       if (o != nullptr && at != gs.poses.end() &&
-          model_.world().collide(sb->body, map.node(reached), o->body, at->second, /*allow_grasp_overlap=*/false)) {
+          model_.world().collide(sb->body, map.node(reached), o->body, at->second,
+                                 /*allow_grasp_overlap=*/false)) {
         next.pending_grasp[m.body] = target->object;
       }
     }
@@ -519,7 +532,8 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
   }
   if (!out.empty()) return out;
   const bool corridors = soft_corridors_ != nullptr && !soft_corridors_->empty();
-  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates && (corridors || packed_only)) {
+  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates &&
+      (corridors || packed_only)) {
     // The preferred places (clear of the corridors, packed) were not reached. The sparse roadmap may
     // only lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
     // there once and try again; then any place.
@@ -554,7 +568,8 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     if (target->kind == PositionKind::kGraspApproach && sb->kind == SymbolicBody::Kind::kRobot &&
         gs.poses.count(target->object) && !graspableAt(m.body, target->object, gs.poses.at(target->object)))
       failure->ungraspable = ValidationFailure::Ungraspable{m.body, target->object};
-    if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease) failure->roadmap_body = model_.roadmapKey(m.body);
+    if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease)
+      failure->roadmap_body = model_.roadmapKey(m.body);
     return out;
   }
   // Elements exist but other bodies occupy them (a box parked in front of the one to grasp, in a
@@ -581,11 +596,13 @@ std::vector<GeometricState> ActionValidator::applyMotion(const symbolic::State& 
     // A sparse roadmap of open space may cross bodies where a free way exists, or cross more of them
     // than need to go: give it the minimum-removal corridor of a lattice search (once per situation:
     // mover, target, blockers where they stand) and ask again.
-    std::uint64_t key = static_cast<std::uint64_t>(sb->body) * 0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(m.to);
+    std::uint64_t key =
+        static_cast<std::uint64_t>(sb->body) * 0x9e3779b97f4a7c15ULL ^ std::hash<std::string>{}(m.to);
     for (auto i : blocked->blockers) {
       const auto& o = others[i];
       key = key * 1099511628211ULL ^ (static_cast<std::uint64_t>(o.body) << 40) ^
-            static_cast<std::uint64_t>(std::llround(o.pose.x * 100)) * 31 ^ static_cast<std::uint64_t>(std::llround(o.pose.y * 100));
+            static_cast<std::uint64_t>(std::llround(o.pose.x * 100)) * 31 ^
+            static_cast<std::uint64_t>(std::llround(o.pose.y * 100));
     }
     if (corridor_searches_.insert(key).second) {
       ++stats_.corridor_searches;

@@ -55,13 +55,17 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 StatusOr<BasicProblem> makeBasicProblem(const geometry::Scene& scene, const BasicProblemRequest& request) {
   std::set<std::string> regions;
   for (const auto& [object, region] : request.goals) {
-    if (scene.object(object) == nullptr) return invalidArgument("--goal: the scene has no object '" + object + "'");
-    if (scene.region(region) == nullptr) return invalidArgument("--goal: the scene has no region '" + region + "'");
+    if (scene.object(object) == nullptr)
+      return invalidArgument("--goal: the scene has no object '" + object + "'");
+    if (scene.region(region) == nullptr)
+      return invalidArgument("--goal: the scene has no region '" + region + "'");
     regions.insert(region);
   }
   for (const auto& [robot, region] : request.areas) {
-    if (scene.robot(robot) == nullptr) return invalidArgument("--area: the scene has no robot '" + robot + "'");
-    if (scene.region(region) == nullptr) return invalidArgument("--area: the scene has no region '" + region + "'");
+    if (scene.robot(robot) == nullptr)
+      return invalidArgument("--area: the scene has no robot '" + robot + "'");
+    if (scene.region(region) == nullptr)
+      return invalidArgument("--area: the scene has no region '" + region + "'");
     regions.insert(region);
   }
   std::vector<std::string> robots, positions;
@@ -95,10 +99,10 @@ StatusOr<BasicProblem> makeBasicProblem(const geometry::Scene& scene, const Basi
     const std::string r = g.robot, o = g.object, ro = g.robot + "-" + g.object;
     robots.push_back(ro);
     fact("(compose " + r + " " + o + " " + ro + ")");
-    position("p_ti_ta_" + o + "_" + r, r, "ti");   // where r can grasp o
-    position("p_ta_ti_" + o + "_" + r, r, "ti");   // where r released o
-    position("p_ti_ta_" + ro, ro, "ta");           // r-o right after the grasp
-    position("p_ta_ti_" + ro, ro, "ta");           // where r-o can put o down
+    position("p_ti_ta_" + o + "_" + r, r, "ti");  // where r can grasp o
+    position("p_ta_ti_" + o + "_" + r, r, "ti");  // where r released o
+    position("p_ti_ta_" + ro, ro, "ta");          // r-o right after the grasp
+    position("p_ta_ti_" + ro, ro, "ta");          // where r-o can put o down
     fact("(connection p_ti_ta_" + o + "_" + r + " p_ti_ta_" + ro + ")");
     std::vector<std::string> object_positions{"p_init_" + o, "p_placed_" + o};
     for (const auto& [object, region] : request.goals) {
@@ -122,16 +126,19 @@ StatusOr<BasicProblem> makeBasicProblem(const geometry::Scene& scene, const Basi
   BasicProblem out;
   std::string region_constants;
   for (const auto& r : regions) region_constants += " " + r;
-  out.domain = replaceAll(replaceAll(kDomainSkeleton, "%DOMAIN%", request.domain_name), "%REGIONS%", region_constants);
+  out.domain =
+      replaceAll(replaceAll(kDomainSkeleton, "%DOMAIN%", request.domain_name), "%REGIONS%", region_constants);
   out.domain = "; Domain skeleton written by `asymov init` for " + scene.file + ".\n" + out.domain;
   std::ostringstream p;
   p << "; Basic problem written by `asymov init` for " << scene.file << ".\n"
-    << "(define (problem " << request.problem_name << ")\n  (:domain " << request.domain_name << ")\n  (:objects\n   ";
+    << "(define (problem " << request.problem_name << ")\n  (:domain " << request.domain_name
+    << ")\n  (:objects\n   ";
   for (const auto& r : robots) p << " " << r;
   p << " - robot\n   ";
   for (const auto& pos : positions) p << " " << pos;
   p << " - position)\n  (:init\n" << facts.str() << "  )\n  (:goal (and";
-  for (const auto& [object, region] : request.goals) p << " (on " << object << " p_" << region << "_" << object << ")";
+  for (const auto& [object, region] : request.goals)
+    p << " (on " << object << " p_" << region << "_" << object << ")";
   p << ")))\n";
   out.problem = p.str();
   return out;

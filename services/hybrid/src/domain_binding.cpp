@@ -7,13 +7,20 @@ namespace asymov::hybrid {
 
 std::string_view positionKindName(PositionKind kind) {
   switch (kind) {
-    case PositionKind::kInitial: return "initial";
-    case PositionKind::kInRegion: return "in-region";
-    case PositionKind::kGraspApproach: return "grasp-approach";
-    case PositionKind::kAfterRelease: return "after-release";
-    case PositionKind::kAfterGrasp: return "after-grasp";
-    case PositionKind::kRelease: return "release";
-    case PositionKind::kPlaced: return "placed";
+    case PositionKind::kInitial:
+      return "initial";
+    case PositionKind::kInRegion:
+      return "in-region";
+    case PositionKind::kGraspApproach:
+      return "grasp-approach";
+    case PositionKind::kAfterRelease:
+      return "after-release";
+    case PositionKind::kAfterGrasp:
+      return "after-grasp";
+    case PositionKind::kRelease:
+      return "release";
+    case PositionKind::kPlaced:
+      return "placed";
   }
   return "?";
 }
@@ -23,7 +30,7 @@ namespace {
 struct InterfaceFacts {
   std::vector<std::array<std::string, 3>> compose;
   std::map<std::string, std::pair<std::string, std::string>> belongs;  // position -> (body, type)
-  std::map<std::string, std::vector<std::string>> specific;             // position -> pos-types
+  std::map<std::string, std::vector<std::string>> specific;            // position -> pos-types
   std::set<std::pair<std::string, std::string>> connection;
 };
 
@@ -36,8 +43,9 @@ InterfaceFacts collect(const symbolic::GroundTask& task, const std::string& file
     } else if (fact.predicate == "belongs-to" && a.size() == 3) {
       auto [it, fresh] = f.belongs.emplace(a[0], std::make_pair(a[1], a[2]));
       if (!fresh && it->second != std::make_pair(a[1], a[2])) {
-        diag.error(file, 0, 0, "position '" + a[0] + "' belongs to two roadmaps (" + it->second.first + " " +
-                                   it->second.second + " and " + a[1] + " " + a[2] + ")");
+        diag.error(file, 0, 0,
+                   "position '" + a[0] + "' belongs to two roadmaps (" + it->second.first + " " +
+                       it->second.second + " and " + a[1] + " " + a[2] + ")");
       }
     } else if (fact.predicate == "is-specific-pos" && a.size() == 2) {
       f.specific[a[0]].push_back(a[1]);
@@ -59,7 +67,9 @@ StatusOr<std::shared_ptr<const DomainBinding>> DomainBinding::create(const symbo
   auto binding = std::make_shared<DomainBinding>();
   InterfaceFacts f = collect(task, problem_file, diag);
   const std::string scene_file = scene.file.empty() ? "<scene>" : scene.file;
-  auto mismatch = [&](const std::string& what) { diag.error(problem_file, 0, 0, what + " (scene " + scene_file + ")"); };
+  auto mismatch = [&](const std::string& what) {
+    diag.error(problem_file, 0, 0, what + " (scene " + scene_file + ")");
+  };
 
   // Bodies: composed robots first (compose facts), then robots and objects named in belongs-to / on.
   for (const auto& c : f.compose) {
@@ -127,7 +137,8 @@ StatusOr<std::shared_ptr<const DomainBinding>> DomainBinding::create(const symbo
       } else if (scene.region(t) != nullptr) {
         region = t;
       } else {
-        mismatch("(is-specific-pos " + pos + " " + t + "): '" + t + "' is neither init nor a region of the scene");
+        mismatch("(is-specific-pos " + pos + " " + t + "): '" + t +
+                 "' is neither init nor a region of the scene");
       }
     }
     bool known = true;
@@ -146,7 +157,8 @@ StatusOr<std::shared_ptr<const DomainBinding>> DomainBinding::create(const symbo
       for (const auto& [a, b] : f.connection) {
         if (known) break;
         const SymbolicBody* other = nullptr;
-        if (a == pos && (other = belongsTo(b)) && other->kind == SymbolicBody::Kind::kComposed && other->robot == body->name) {
+        if (a == pos && (other = belongsTo(b)) && other->kind == SymbolicBody::Kind::kComposed &&
+            other->robot == body->name) {
           m.kind = PositionKind::kGraspApproach;
           m.object = other->object;
           known = true;

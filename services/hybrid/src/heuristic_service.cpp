@@ -11,8 +11,9 @@ class LocalHeuristic final : public HeuristicService {
       : heuristic_(std::shared_ptr<const symbolic::GroundTask>(&task, [](const symbolic::GroundTask*) {}),
                    symbolic::RelaxedHeuristic::Kind::kFF) {}
 
-  double evaluate(const symbolic::State& s, std::span<const double> costs, std::span<const symbolic::FactId> facts,
-                  std::vector<double>& fact_costs, std::vector<symbolic::ActionId>* helpful) override {
+  double evaluate(const symbolic::State& s, std::span<const double> costs,
+                  std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs,
+                  std::vector<symbolic::ActionId>* helpful) override {
     double h;
     if (helpful != nullptr) {
       symbolic::HeuristicResult r = heuristic_.evaluate(s, costs);
@@ -22,7 +23,8 @@ class LocalHeuristic final : public HeuristicService {
       h = heuristic_.value(s, costs);
     }
     fact_costs.clear();
-    for (auto f : facts) fact_costs.push_back(h == symbolic::kInfinity ? symbolic::kInfinity : heuristic_.factCost(f));
+    for (auto f : facts)
+      fact_costs.push_back(h == symbolic::kInfinity ? symbolic::kInfinity : heuristic_.factCost(f));
     return h;
   }
   std::string describe() const override { return "in process"; }

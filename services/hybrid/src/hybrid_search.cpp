@@ -1,8 +1,6 @@
 // HybridSearch: forward search over hybrid states with back-propagation and learning actions.
 #include "asymov/hybrid/hybrid_search.h"
 
-#include "asymov/hybrid/plan_shortening.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +9,8 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+
+#include "asymov/hybrid/plan_shortening.h"
 
 namespace asymov::hybrid {
 
@@ -33,7 +33,7 @@ struct Candidate {
   std::uint64_t order;  // generation order
   int node;             // parent hybrid state
   ActionId action;
-  double distance = 0;  // roadmap-distance estimate of a motion (tie-break, beyond the paper)
+  double distance = 0;      // roadmap-distance estimate of a motion (tie-break, beyond the paper)
   std::uint32_t epoch = 0;  // heuristic epoch h was computed in (stale ones are re-evaluated when picked)
 };
 
@@ -53,7 +53,8 @@ struct Failure {
 
 class Search {
  public:
-  Search(WorldModel& model, const SearchSettings& settings, const Deadline& deadline, const ProgressFn& progress)
+  Search(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+         const ProgressFn& progress)
       : model_(model),
         task_(model.task()),
         settings_(settings),
@@ -122,7 +123,7 @@ class Search {
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
   void noteFailure(const Candidate& c, const ValidationFailure& failure);
   bool movesBlocker(ActionId action) const;
-  bool approachesBlocker(ActionId action) const;  // goes to grasp an object that blocked a motion
+  bool approachesBlocker(ActionId action) const;        // goes to grasp an object that blocked a motion
   static constexpr std::size_t kHelpfulBranching = 24;  // applicable actions beyond which some wait
   bool approachesIrrelevantObject(ActionId action) const;
   static constexpr double kIrrelevantObjectDelay = 4.0;  // priority units
@@ -144,10 +145,10 @@ class Search {
   std::vector<ActionMeaning> meanings_;
   ActionValidator validator_;
   std::shared_ptr<HeuristicService> heuristic_;  // FF values: in process or a task worker
-  std::vector<symbolic::FactId> query_facts_;       // scratch: subgoal facts asked with each evaluation
-  std::vector<double> fact_costs_;                  // scratch: their relaxed costs
+  std::vector<symbolic::FactId> query_facts_;    // scratch: subgoal facts asked with each evaluation
+  std::vector<double> fact_costs_;               // scratch: their relaxed costs
   std::vector<std::pair<std::size_t, std::size_t>> subgoal_groups_;  // scratch: [begin, end) per blocker
-  std::vector<bool> usable_;       // actions with a geometric meaning
+  std::vector<bool> usable_;                                         // actions with a geometric meaning
   std::vector<double> penalties_;  // dynamic heuristic: extra cost of geometrically failed actions
   std::vector<double> costs_;      // scratch: cost override
   std::vector<Node> nodes_;
@@ -155,13 +156,13 @@ class Search {
   std::unordered_map<symbolic::State, int, symbolic::StateHash> closed_;
   std::set<std::uint64_t> nogoods_;
   std::vector<Failure> failures_;
-  std::vector<Candidate> failed_;  // every candidate that failed geometrically (retried after learning)
-  std::map<std::string, int> learned_;        // learning actions per roadmap
-  std::uint64_t progress_at_ = 0;             // expansions when best_h last improved (or a roadmap grew)
-  std::map<std::string, int> blockers_;       // bodies that blocked motions
-  std::set<symbolic::FactId> blocking_facts_; // facts whose truth removes a blocking obstacle
-  std::map<std::string, std::vector<symbolic::FactId>> on_facts_;       // object -> its `on` facts
-  std::set<std::string> goal_objects_;                                  // objects named in the goal
+  std::vector<Candidate> failed_;        // every candidate that failed geometrically (retried after learning)
+  std::map<std::string, int> learned_;   // learning actions per roadmap
+  std::uint64_t progress_at_ = 0;        // expansions when best_h last improved (or a roadmap grew)
+  std::map<std::string, int> blockers_;  // bodies that blocked motions
+  std::set<symbolic::FactId> blocking_facts_;  // facts whose truth removes a blocking obstacle
+  std::map<std::string, std::vector<symbolic::FactId>> on_facts_;  // object -> its `on` facts
+  std::set<std::string> goal_objects_;                             // objects named in the goal
   // Objects that must move for the goal: the goal's, and (transitively) those in the way of moving them.
   std::set<std::string> relevant_;
   std::map<std::string, std::set<symbolic::FactId>> blocking_objects_;  // object -> where it blocked
@@ -194,7 +195,8 @@ double Search::evaluate(const symbolic::State& s, std::vector<ActionId>* helpful
   subgoal_groups_.clear();
   if (settings_.blocker_subgoals) {
     for (const auto& [object, blocked_at] : blocking_objects_) {
-      if (std::none_of(blocked_at.begin(), blocked_at.end(), [&](symbolic::FactId f) { return s.test(f); })) continue;
+      if (std::none_of(blocked_at.begin(), blocked_at.end(), [&](symbolic::FactId f) { return s.test(f); }))
+        continue;
       const std::size_t begin = query_facts_.size();
       for (auto g : on_facts_.at(object)) {
         if (!blocked_at.count(g)) query_facts_.push_back(g);
@@ -291,7 +293,6 @@ bool Search::approachesIrrelevantObject(ActionId action) const {
   return !relevant_.count(to->object);
 }
 
-
 void Search::generate(int node_id) {
   ++stats_.expansions;
   std::vector<ActionId> applicable;
@@ -318,8 +319,9 @@ void Search::generate(int node_id) {
     if (defer && parent_h != symbolic::kInfinity && !std::binary_search(helpful.begin(), helpful.end(), a) &&
         !movesBlocker(a) && !approachesBlocker(a)) {
       ++stats_.deferred;
-      frontier_.push_back({parent_h + 1, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
-                           settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0, kDeferred});
+      frontier_.push_back({parent_h + 1, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++,
+                           node_id, a, settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0,
+                           kDeferred});
       continue;
     }
     const double h = evaluate(succ);
@@ -337,7 +339,8 @@ bool Search::forksUnderObject(const std::vector<GeometricState>& geo, ActionId a
   // need repairing anyway.
   const ActionMeaning& m = meanings_[static_cast<std::size_t>(action)];
   if (m.kind != ActionMeaning::Kind::kMotion || geo.empty()) return false;
-  return std::all_of(geo.begin(), geo.end(), [&](const GeometricState& g) { return g.pending_grasp.count(m.body) != 0; });
+  return std::all_of(geo.begin(), geo.end(),
+                     [&](const GeometricState& g) { return g.pending_grasp.count(m.body) != 0; });
 }
 
 double Search::motionDistance(int node_id, ActionId action) const {
@@ -353,14 +356,16 @@ double Search::motionDistance(int node_id, ActionId action) const {
   } else if (to->kind == PositionKind::kInitial) {
     goal = model_.initialPose(m.body);
   } else if (!to->region.empty()) {
-    if (const auto* r = model_.scene().region(to->region)) goal = geometry::Pose2{(r->xmin + r->xmax) / 2, (r->ymin + r->ymax) / 2, 0};
+    if (const auto* r = model_.scene().region(to->region))
+      goal = geometry::Pose2{(r->xmin + r->xmax) / 2, (r->ymin + r->ymax) / 2, 0};
   }
   return goal ? geometry::distance(from->second, *goal) : 0.0;
 }
 
 std::uint64_t Search::nogoodKey(int node_id, ActionId action, const GeometricState& gs) const {
   std::uint64_t k = gs.signature();
-  k ^= (static_cast<std::uint64_t>(node_id) * 0x9e3779b97f4a7c15ULL) + static_cast<std::uint64_t>(action) * 0xc2b2ae3d27d4eb4fULL;
+  k ^= (static_cast<std::uint64_t>(node_id) * 0x9e3779b97f4a7c15ULL) +
+       static_cast<std::uint64_t>(action) * 0xc2b2ae3d27d4eb4fULL;
   k ^= static_cast<std::uint64_t>(model_.roadmapVersion()) << 48;
   return k;
 }
@@ -394,7 +399,8 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
                            std::vector<GeometricState>& out) {
   ++stats_.back_propagations;
   std::vector<int> chain{node_id};
-  while (static_cast<int>(chain.size()) <= settings_.backprop_depth && nodes_[static_cast<std::size_t>(chain.back())].parent >= 0) {
+  while (static_cast<int>(chain.size()) <= settings_.backprop_depth &&
+         nodes_[static_cast<std::size_t>(chain.back())].parent >= 0) {
     chain.push_back(nodes_[static_cast<std::size_t>(chain.back())].parent);
   }
   const Corridor* corridor = failure.corridor.poses.empty() ? nullptr : &failure.corridor;
@@ -415,8 +421,10 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
   for (std::size_t k = 1; k < chain.size(); ++k) order.push_back(k);
   if (failure.ungraspable) {
     std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
-      const SymbolicBody* b = model_.binding().body(meanings_[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(chain[k - 1])].action)].body);
-      return b != nullptr && b->kind == SymbolicBody::Kind::kComposed && b->object == failure.ungraspable->object;
+      const SymbolicBody* b = model_.binding().body(
+          meanings_[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(chain[k - 1])].action)].body);
+      return b != nullptr && b->kind == SymbolicBody::Kind::kComposed &&
+             b->object == failure.ungraspable->object;
     });
   }
   for (std::size_t k : order) {
@@ -427,9 +435,10 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
     // A blocked motion: only re-instantiating the blockers (or the mover) can help.
     if (!failure.blockers.empty() && corridor != nullptr) {
       const SymbolicBody* b = model_.binding().body(m.body);
-      const bool relevant = std::any_of(failure.blockers.begin(), failure.blockers.end(), [&](const std::string& x) {
-        return x == m.body || (b != nullptr && (b->object == x || b->robot == x));
-      });
+      const bool relevant =
+          std::any_of(failure.blockers.begin(), failure.blockers.end(), [&](const std::string& x) {
+            return x == m.body || (b != nullptr && (b->object == x || b->robot == x));
+          });
       if (!relevant) continue;
     }
     const Node& ancestor = nodes_[static_cast<std::size_t>(chain[k])];
@@ -440,8 +449,8 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
       }
       --budget;
       ++stats_.validations;
-      auto alternatives = validator_.apply(ancestor.sym, child.action, ancestor.geo[i], excluded, 1, deadline_,
-                                           nullptr, corridor);
+      auto alternatives = validator_.apply(ancestor.sym, child.action, ancestor.geo[i], excluded, 1,
+                                           deadline_, nullptr, corridor);
       if (alternatives.empty()) continue;
       alternatives.front().parent = static_cast<int>(i);
       child.geo.push_back(std::move(alternatives.front()));
@@ -453,7 +462,8 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
         Node& to = nodes_[static_cast<std::size_t>(chain[j - 1])];
         --budget;
         ++stats_.validations;
-        auto next = validator_.apply(from.sym, to.action, from.geo[static_cast<std::size_t>(index)], {}, 1, deadline_, nullptr);
+        auto next = validator_.apply(from.sym, to.action, from.geo[static_cast<std::size_t>(index)], {}, 1,
+                                     deadline_, nullptr);
         if (next.empty()) {
           nogoods_.insert(nogoodKey(chain[j], to.action, from.geo[static_cast<std::size_t>(index)]));
           ok = false;
@@ -468,7 +478,8 @@ bool Search::backPropagate(int node_id, ActionId action, const ValidationFailure
       Node& failing = nodes_[static_cast<std::size_t>(node_id)];
       --budget;
       ++stats_.validations;
-      auto result = validator_.apply(failing.sym, action, failing.geo[static_cast<std::size_t>(index)], {}, 1, deadline_, nullptr);
+      auto result = validator_.apply(failing.sym, action, failing.geo[static_cast<std::size_t>(index)], {}, 1,
+                                     deadline_, nullptr);
       if (!result.empty()) {
         result.front().parent = index;
         out = std::move(result);
@@ -609,7 +620,8 @@ bool Search::restartAfterExhaustion() {
   for (auto& p : penalties_) p *= 0.5;
   syncCosts();
   for (const auto& c : failed_) {
-    if (!closed_.count(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action))) frontier_.push_back(c);
+    if (!closed_.count(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action)))
+      frontier_.push_back(c);
   }
   failed_.clear();
   failures_.clear();
@@ -672,7 +684,8 @@ SearchOutcome Search::run() {
   GeometricState repaired_initial;
   while (goal_node < 0) {
     if (deadline_.expired()) {
-      outcome.status = deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+      outcome.status =
+          deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
       break;
     }
     reportProgress(false);
@@ -705,7 +718,8 @@ SearchOutcome Search::run() {
     }
     // A plateau (no better h for many expansions) while motions fail for want of roadmap: searching
     // on is worth less than its estimate says, invest in the roadmap.
-    const bool plateau = stats_.expansions - progress_at_ >= static_cast<std::uint64_t>(settings_.plateau_expansions);
+    const bool plateau =
+        stats_.expansions - progress_at_ >= static_cast<std::uint64_t>(settings_.plateau_expansions);
     if (learningWorthIt(plateau || best == frontier_.size() ? symbolic::kInfinity : best_p)) {
       learn();
       progress_at_ = stats_.expansions;
@@ -737,8 +751,9 @@ SearchOutcome Search::run() {
         }
       }
       std::fprintf(stderr, "  node %d depth %d h %.1f p %.1f %s -> %s%s%s%s\n", c.node, c.depth, c.h, best_p,
-                   task_.actions()[static_cast<std::size_t>(c.action)].toString().c_str(), geo.empty() ? "FAIL " : "ok",
-                   where.c_str(), geo.empty() ? failure.message.c_str() : "", blockerList(failure).c_str());
+                   task_.actions()[static_cast<std::size_t>(c.action)].toString().c_str(),
+                   geo.empty() ? "FAIL " : "ok", where.c_str(), geo.empty() ? failure.message.c_str() : "",
+                   blockerList(failure).c_str());
     }
     if (geo.empty()) {
       any_geometric_failure = true;
@@ -764,8 +779,10 @@ SearchOutcome Search::run() {
       GeometricState initial_geo;
       auto steps = extractSteps(id, 0, initial_geo);
       int regrasped = 0;
-      if (auto fixed = repairApproaches(model_, validator_, meanings_, initial_geo, steps, deadline_, &regrasped)) {
-        if (fixed->size() != steps.size() || !unjustifiedApproaches(steps, meanings_).empty()) ++stats_.repaired_approaches;
+      if (auto fixed =
+              repairApproaches(model_, validator_, meanings_, initial_geo, steps, deadline_, &regrasped)) {
+        if (fixed->size() != steps.size() || !unjustifiedApproaches(steps, meanings_).empty())
+          ++stats_.repaired_approaches;
         stats_.regrasped_approaches += static_cast<std::uint64_t>(regrasped);
         repaired = std::move(*fixed);
         repaired_initial = std::move(initial_geo);
@@ -774,9 +791,11 @@ SearchOutcome Search::run() {
       }
       ++stats_.dangling_goals;
       if (settings_.trace) {
-        std::fprintf(stderr, "  goal state %d: an approach with forks under an object cannot be repaired\n", id);
+        std::fprintf(stderr, "  goal state %d: an approach with forks under an object cannot be repaired\n",
+                     id);
         for (std::size_t i : unjustifiedApproaches(steps, meanings_))
-          std::fprintf(stderr, "    step %zu/%zu %s\n", i, steps.size(), task_.actions()[static_cast<std::size_t>(steps[i].action)].toString().c_str());
+          std::fprintf(stderr, "    step %zu/%zu %s\n", i, steps.size(),
+                       task_.actions()[static_cast<std::size_t>(steps[i].action)].toString().c_str());
       }
     }
     generate(id);

@@ -7,8 +7,8 @@ namespace asymov::hybrid {
 
 namespace {
 
-plan::BodyInfo bodyInfo(const std::string& name, const std::string& kind, const std::vector<geometry::Shape>& shapes,
-                        const geometry::Pose2& initial) {
+plan::BodyInfo bodyInfo(const std::string& name, const std::string& kind,
+                        const std::vector<geometry::Shape>& shapes, const geometry::Pose2& initial) {
   plan::BodyInfo b;
   b.name = name;
   b.kind = kind;
@@ -36,7 +36,8 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
   for (const auto& o : scene.obstacles) p.obstacles.push_back({o.name, o.shapes, o.absent_when});
   for (const auto& r : scene.robots) p.bodies.push_back(bodyInfo(r.name, "robot", r.shapes, r.initial));
   for (const auto& o : scene.objects) p.bodies.push_back(bodyInfo(o.name, "object", o.shapes, o.initial));
-  for (const auto& g : scene.grasps) p.grasps.push_back({g.robot, g.object, g.object_in_robot, g.both_ends, g.overlap_parts});
+  for (const auto& g : scene.grasps)
+    p.grasps.push_back({g.robot, g.object, g.object_in_robot, g.both_ends, g.overlap_parts});
 
   double t = 0;
   std::uint64_t seed = inputs.seed;
@@ -54,8 +55,8 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
         const geometry::RobotModel* robot = scene.robot(sb->robot);
         const auto& record = *step.after.motion;
         auto& map = model.roadmapOf(m.body, Deadline::never());
-        roadmap::Path path = roadmap::shortcut(map, record.path, record.others, inputs.shortcut_iterations, seed++,
-                                               record.allow_overlap);
+        roadmap::Path path = roadmap::shortcut(map, record.path, record.others, inputs.shortcut_iterations,
+                                               seed++, record.allow_overlap);
         auto timed = roadmap::timeParameterize(path, robot->max_speed, robot->max_yaw_rate, t);
         plan::BodyMotion motion;
         motion.body = m.body;

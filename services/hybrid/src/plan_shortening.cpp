@@ -24,12 +24,11 @@ std::vector<std::optional<geometry::Pose2>> motionTargets(const std::vector<Solu
 
 }  // namespace
 
-std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionValidator& validator,
-                                                    const GeometricState& initial,
-                                                    const std::vector<symbolic::ActionId>& actions,
-                                                    const std::vector<std::optional<geometry::Pose2>>& targets,
-                                                    const Deadline& deadline, const std::vector<bool>* stand_off,
-                                                    bool require_justified) {
+std::optional<std::vector<SolutionStep>> replayPlan(
+    WorldModel& model, ActionValidator& validator, const GeometricState& initial,
+    const std::vector<symbolic::ActionId>& actions,
+    const std::vector<std::optional<geometry::Pose2>>& targets, const Deadline& deadline,
+    const std::vector<bool>* stand_off, bool require_justified) {
   const auto& task = model.task();
   // Symbolic check first: cheap, and prunes most candidates.
   symbolic::State s = task.initialState();
@@ -76,7 +75,6 @@ std::vector<std::size_t> unjustifiedApproaches(const std::vector<SolutionStep>& 
   return out;
 }
 
-
 std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, ActionValidator& validator,
                                                           const std::vector<ActionMeaning>& meanings,
                                                           const GeometricState& initial,
@@ -100,7 +98,8 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
     last[i] = true;
     for (std::size_t j = i + 1; j < steps.size() && last[i]; ++j) {
       const ActionMeaning& n = meanings[static_cast<std::size_t>(steps[j].action)];
-      if ((n.kind == ActionMeaning::Kind::kMotion && n.body == m.body) || (n.kind == ActionMeaning::Kind::kCompose && n.robot == m.body))
+      if ((n.kind == ActionMeaning::Kind::kMotion && n.body == m.body) ||
+          (n.kind == ActionMeaning::Kind::kCompose && n.robot == m.body))
         last[i] = false;
     }
   }
@@ -127,8 +126,8 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
           continue;
         for (std::size_t v = 0; v < meanings.size(); ++v) {
           const ActionMeaning& carry = meanings[v];
-          if (carry.kind == ActionMeaning::Kind::kMotion && carry.body == grasp.body && carry.from == grasp.to &&
-              carry.to == put.from) {
+          if (carry.kind == ActionMeaning::Kind::kMotion && carry.body == grasp.body &&
+              carry.from == grasp.to && carry.to == put.from) {
             regrasp[i] = {static_cast<symbolic::ActionId>(g), static_cast<symbolic::ActionId>(v),
                           static_cast<symbolic::ActionId>(u)};
             break;
@@ -162,7 +161,8 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
                       require_justified);
   };
   const std::vector<bool> none(steps.size(), false);
-  const bool every_stand_off = std::all_of(bad.begin(), bad.end(), [&](std::size_t i) { return stand_off_pose[i].has_value(); });
+  const bool every_stand_off =
+      std::all_of(bad.begin(), bad.end(), [&](std::size_t i) { return stand_off_pose[i].has_value(); });
   if (every_stand_off) {
     std::vector<bool> stand_off(steps.size(), false);
     for (std::size_t i : bad) stand_off[i] = true;
@@ -201,7 +201,8 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   }
   // The last replay holds every repair: accepted when no approach is left unjustified.
   if (!replayed || !unjustifiedApproaches(*replayed, meanings).empty()) return std::nullopt;
-  if (regrasped_count != nullptr) *regrasped_count = static_cast<int>(std::count(regrasped.begin(), regrasped.end(), true));
+  if (regrasped_count != nullptr)
+    *regrasped_count = static_cast<int>(std::count(regrasped.begin(), regrasped.end(), true));
   return replayed;
 }
 
@@ -221,7 +222,8 @@ int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadl
         }
         std::vector<symbolic::ActionId> actions;
         for (const auto& step : kept) actions.push_back(step.action);
-        if (auto steps = replayPlan(model, validator, outcome.initial, actions, motionTargets(kept, meanings), deadline)) {
+        if (auto steps = replayPlan(model, validator, outcome.initial, actions, motionTargets(kept, meanings),
+                                    deadline)) {
           outcome.steps = std::move(*steps);
           removed += w;
           changed = true;

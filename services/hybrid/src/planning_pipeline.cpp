@@ -26,15 +26,21 @@ PlanningResult inputError(const Diagnostics& diagnostics, const Status& status) 
   return r;
 }
 
-std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+std::string absolute(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
 
 int exitCodeOf(const Status& status) {
   switch (status.code()) {
-    case StatusCode::kNotFound: return kExitUnsolvable;
-    case StatusCode::kFailedPrecondition: return kExitGeometricFailure;
+    case StatusCode::kNotFound:
+      return kExitUnsolvable;
+    case StatusCode::kFailedPrecondition:
+      return kExitGeometricFailure;
     case StatusCode::kDeadlineExceeded:
-    case StatusCode::kCancelled: return kExitTimeLimit;
-    default: return kExitInternalError;
+    case StatusCode::kCancelled:
+      return kExitTimeLimit;
+    default:
+      return kExitInternalError;
   }
 }
 
@@ -58,9 +64,9 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   if (request.heuristic) {
     if (auto service = request.heuristic(**task)) search.heuristic = std::move(service);
   }
-  auto outcome = hybridSearch(model, search,
-                              Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel),
-                              progress);
+  auto outcome =
+      hybridSearch(model, search,
+                   Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel), progress);
   result.stats = outcome.stats;
   if (!outcome.status.isOk()) {
     result.status = outcome.status;
@@ -69,8 +75,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   }
   const std::size_t found = outcome.steps.size();
   const int removed = shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
-  PlanInputs inputs{absolute(request.scene_file), absolute(request.domain_file), absolute(request.problem_file),
-                    request.world.seed};
+  PlanInputs inputs{absolute(request.scene_file), absolute(request.domain_file),
+                    absolute(request.problem_file), request.world.seed};
   plan::PlanFile plan = buildPlan(model, outcome, inputs);
   // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
   // schedule is kept only if the independent validator accepts it (bodies moving together).
@@ -96,7 +102,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   result.sequential_duration = sequential;
   if (!report.valid) {
     result.exit_code = kExitInternalError;
-    result.status = internalError("the plan found does not pass the independent validator:\n" + report.toString());
+    result.status =
+        internalError("the plan found does not pass the independent validator:\n" + report.toString());
     return result;
   }
   if (request.extra_validation) {

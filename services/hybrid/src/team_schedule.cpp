@@ -10,8 +10,8 @@ namespace {
 
 // What an action occupies while it runs: bodies at poses (the swept volume, sampled).
 struct Occupancy {
-  std::set<std::string> bodies;                  // symbolic bodies involved (robots, objects, compositions)
-  std::vector<geometry::PlacedBody> volume;      // sampled poses of what moves or appears/disappears
+  std::set<std::string> bodies;              // symbolic bodies involved (robots, objects, compositions)
+  std::vector<geometry::PlacedBody> volume;  // sampled poses of what moves or appears/disappears
 };
 
 std::vector<Occupancy> occupancies(const WorldModel& model, const plan::PlanFile& plan) {
@@ -50,9 +50,11 @@ std::vector<Occupancy> occupancies(const WorldModel& model, const plan::PlanFile
     } else {
       // A purely symbolic action: the robots named in it, and obstacles whose condition it changes.
       for (const auto& [name, body] : binding.bodies()) {
-        if (a.pddl.find(" " + name + " ") != std::string::npos || a.pddl.find(" " + name + ")") != std::string::npos) {
+        if (a.pddl.find(" " + name + " ") != std::string::npos ||
+            a.pddl.find(" " + name + ")") != std::string::npos) {
           occ.bodies.insert(name);
-          if (auto it = robot_pose.find(name); it != robot_pose.end()) occ.volume.push_back({body.body, it->second});
+          if (auto it = robot_pose.find(name); it != robot_pose.end())
+            occ.volume.push_back({body.body, it->second});
         }
       }
       for (const auto& o : model.scene().obstacles) {

@@ -12,9 +12,7 @@ namespace asymov::hybrid {
 
 std::uint64_t GeometricState::signature() const {
   std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](std::uint64_t v) {
-    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-  };
+  auto mix = [&h](std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
   for (const auto& [name, p] : poses) {
     mix(std::hash<std::string>{}(name));
     mix(static_cast<std::uint64_t>(std::llround(p.x * 1000)));
@@ -57,8 +55,8 @@ std::unique_ptr<roadmap::Roadmap> EmbeddedRoadmapBackend::create(const RoadmapSp
   return map;
 }
 
-int EmbeddedRoadmapBackend::extend(const RoadmapSpec& /*spec*/, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
-                                   const Deadline& deadline) {
+int EmbeddedRoadmapBackend::extend(const RoadmapSpec& /*spec*/, std::unique_ptr<roadmap::Roadmap>& map,
+                                   int n_nodes, const Deadline& deadline) {
   return map->extend(n_nodes, deadline);
 }
 
@@ -140,7 +138,8 @@ roadmap::Roadmap& WorldModel::roadmapOf(const std::string& body, const Deadline&
   auto it = roadmaps_.find(key);
   if (it == roadmaps_.end()) {
     auto spec = roadmapSpec(key);
-    if (!spec) throw std::invalid_argument("WorldModel::roadmapOf: '" + body + "' is not a robot or composed robot");
+    if (!spec)
+      throw std::invalid_argument("WorldModel::roadmapOf: '" + body + "' is not a robot or composed robot");
     auto map = backend_->create(*spec, settings_.initial_nodes, deadline);
     ++version_;
     it = roadmaps_.emplace(key, std::move(map)).first;
@@ -200,8 +199,9 @@ StatusOr<GeometricState> WorldModel::initialGeometricState() const {
     const PositionMeaning* m = binding_->position(f.args[1]);
     auto pose = initialPose(f.args[0]);
     if (m == nullptr || m->kind != PositionKind::kInitial || !pose) {
-      return invalidArgument("initial fact " + f.toString() +
-                             " must name an initial position (is-specific-pos ... init) of a robot or object");
+      return invalidArgument(
+          "initial fact " + f.toString() +
+          " must name an initial position (is-specific-pos ... init) of a robot or object");
     }
     gs.poses[f.args[0]] = *pose;
   }
@@ -243,10 +243,11 @@ bool WorldModel::validPlacement(const std::string& object, const geometry::Pose2
   if (model == nullptr) return false;
   if (!world_->isStaticValid(world_->objectBody(object), pose)) return false;
   if (model->placement_regions.empty()) return true;
-  return std::any_of(model->placement_regions.begin(), model->placement_regions.end(), [&](const std::string& name) {
-    const auto* r = scene_.region(name);
-    return r != nullptr && footprintInside(object, pose, *r);
-  });
+  return std::any_of(model->placement_regions.begin(), model->placement_regions.end(),
+                     [&](const std::string& name) {
+                       const auto* r = scene_.region(name);
+                       return r != nullptr && footprintInside(object, pose, *r);
+                     });
 }
 
 }  // namespace asymov::hybrid

@@ -47,7 +47,8 @@ ObstaclePresence trackObstaclePresence(const PlanFile& plan, std::vector<std::st
 #ifndef ASYMOV_PLAN_HAVE_SYMBOLIC
   for (std::size_t i : conditional)
     errors.push_back("obstacle " + plan.obstacles[i].name + ": cannot evaluate absent_when '" +
-                     plan.obstacles[i].absent_when + "' (built without asymov::symbolic); treated as present");
+                     plan.obstacles[i].absent_when +
+                     "' (built without asymov::symbolic); treated as present");
   return presence;
 #else
   Diagnostics diagnostics;
@@ -69,7 +70,8 @@ ObstaclePresence trackObstaclePresence(const PlanFile& plan, std::vector<std::st
     const auto& o = plan.obstacles[i];
     auto atom = splitAtom(o.absent_when);
     if (atom.empty()) {
-      errors.push_back("obstacle " + o.name + ": absent_when '" + o.absent_when + "' is not an atom '(pred args...)'");
+      errors.push_back("obstacle " + o.name + ": absent_when '" + o.absent_when +
+                       "' is not an atom '(pred args...)'");
       continue;
     }
     std::vector<std::string> args(atom.begin() + 1, atom.end());

@@ -1,15 +1,15 @@
 // FCL geometry for the validator, built directly from the plan file's shapes.
 #include "fcl_body.h"
 
+#include <fcl/geometry/octree/octree.h>
+#include <octomap/octomap.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fcl/geometry/octree/octree.h>
-#include <octomap/octomap.h>
 
 namespace asymov::plan::internal {
 
@@ -78,7 +78,8 @@ Status readObj(const std::string& path, std::vector<Vec3>& vertices, std::vector
     ls >> tag;
     if (tag == "v") {
       double x, y, z;
-      if (!(ls >> x >> y >> z)) return invalidArgument(path + ":" + std::to_string(line_no) + ": malformed vertex");
+      if (!(ls >> x >> y >> z))
+        return invalidArgument(path + ":" + std::to_string(line_no) + ": malformed vertex");
       vertices.emplace_back(x, y, z);
     } else if (tag == "f") {
       std::vector<long> idx;
@@ -90,7 +91,8 @@ Status readObj(const std::string& path, std::vector<Vec3>& vertices, std::vector
           return invalidArgument(path + ":" + std::to_string(line_no) + ": face refers to a missing vertex");
         idx.push_back(v - 1);
       }
-      if (idx.size() < 3) return invalidArgument(path + ":" + std::to_string(line_no) + ": face with < 3 vertices");
+      if (idx.size() < 3)
+        return invalidArgument(path + ":" + std::to_string(line_no) + ": face with < 3 vertices");
       for (std::size_t k = 2; k < idx.size(); ++k)
         triangles.emplace_back(static_cast<std::size_t>(idx[0]), static_cast<std::size_t>(idx[k - 1]),
                                static_cast<std::size_t>(idx[k]));
@@ -105,9 +107,10 @@ StatusOr<std::shared_ptr<fcl::CollisionGeometryd>> loadMesh(const std::string& p
   std::vector<fcl::Triangle> triangles;
   const std::string ext = lower(std::filesystem::path(path).extension().string());
   Status st = ext == ".obj" ? readObj(path, vertices, triangles)
-              : ext == ".stl" ? readStl(path, vertices, triangles)
-                              : Status(StatusCode::kUnimplemented,
-                                       path + ": unsupported mesh format '" + ext + "' (the validator reads STL and OBJ)");
+              : ext == ".stl"
+                  ? readStl(path, vertices, triangles)
+                  : Status(StatusCode::kUnimplemented, path + ": unsupported mesh format '" + ext +
+                                                           "' (the validator reads STL and OBJ)");
   if (!st.isOk()) return st;
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   model->beginModel();
@@ -142,7 +145,8 @@ StatusOr<std::shared_ptr<fcl::CollisionGeometryd>> loadOctree(const std::string&
 fcl::Transform3d shapeTransform(const Pose2& pose, const geometry::Offset3& offset) {
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = Vec3(pose.x + c * offset.x - s * offset.y, pose.y + s * offset.x + c * offset.y, offset.z);
+  tf.translation() =
+      Vec3(pose.x + c * offset.x - s * offset.y, pose.y + s * offset.x + c * offset.y, offset.z);
   tf.linear() = Eigen::AngleAxisd(pose.yaw + offset.yaw, Vec3::UnitZ()).toRotationMatrix();
   return tf;
 }
@@ -162,7 +166,8 @@ StatusOr<FclShape> makeFclShape(const Shape& shape) {
       break;
     }
     case Shape::Kind::kCylinder:
-      if (!(shape.size_x > 0 && shape.size_z > 0)) return invalidArgument("cylinder with a non-positive size");
+      if (!(shape.size_x > 0 && shape.size_z > 0))
+        return invalidArgument("cylinder with a non-positive size");
       out.geometry = std::make_shared<fcl::Cylinderd>(shape.size_x, shape.size_z);
       out.zmin = o.z - shape.size_z / 2, out.zmax = o.z + shape.size_z / 2;
       break;

@@ -2,11 +2,11 @@
 // FCL geometry per shape, cheap bounding prechecks, footprints and world transforms.
 #pragma once
 
+#include <fcl/fcl.h>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fcl/fcl.h>
 
 #include "asymov/core/status.h"
 #include "asymov/geometry/pose2.h"
@@ -43,6 +43,7 @@ Rect footprintBounds(const FclShape& s, const geometry::Pose2& pose);
 std::vector<std::pair<double, double>> footprintPolygon(const FclShape& s, const geometry::Pose2& pose);
 
 // Do the two shapes (their bodies at pa and pb) collide? Touching counts as contact (FCL's rule).
-bool shapesCollide(const FclShape& a, const geometry::Pose2& pa, const FclShape& b, const geometry::Pose2& pb);
+bool shapesCollide(const FclShape& a, const geometry::Pose2& pa, const FclShape& b,
+                   const geometry::Pose2& pb);
 
 }  // namespace asymov::plan::internal

@@ -30,11 +30,16 @@ double tickStep(double span, int ticks) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -48,7 +53,8 @@ std::string actionRobot(const PlanFile& plan, const PlanAction& action) {
   std::istringstream in(action.pddl);
   std::string token;
   while (in >> token) {
-    token.erase(std::remove_if(token.begin(), token.end(), [](char c) { return c == '(' || c == ')'; }), token.end());
+    token.erase(std::remove_if(token.begin(), token.end(), [](char c) { return c == '(' || c == ')'; }),
+                token.end());
     for (const auto& b : plan.bodies) {
       if (b.kind == "robot" && b.name == token) return token;
     }
@@ -67,8 +73,8 @@ std::vector<GanttBar> ganttBars(const PlanFile& plan) {
   return bars;
 }
 
-std::string renderGanttStrip(const PlanFile& plan, const std::map<std::string, std::string>& robot_colour, double x0,
-                             double y0, double width, double& height) {
+std::string renderGanttStrip(const PlanFile& plan, const std::map<std::string, std::string>& robot_colour,
+                             double x0, double y0, double width, double& height) {
   std::vector<std::string> rows;
   for (const auto& b : plan.bodies) {
     if (b.kind == "robot") rows.push_back(b.name);
@@ -86,26 +92,31 @@ std::string renderGanttStrip(const PlanFile& plan, const std::map<std::string, s
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y = top + kRowHeight * static_cast<double>(r);
     out << "<rect class=\"gantt-row\" x=\"" << num(left) << "\" y=\"" << num(y) << "\" width=\"" << num(span)
-        << "\" height=\"" << num(kRowHeight) << "\" fill=\"" << (r % 2 == 0 ? "#f4f4f4" : "#ffffff") << "\"/>\n"
+        << "\" height=\"" << num(kRowHeight) << "\" fill=\"" << (r % 2 == 0 ? "#f4f4f4" : "#ffffff")
+        << "\"/>\n"
         << "<text class=\"gantt-robot\" x=\"" << num(left - 6) << "\" y=\"" << num(y + 13)
-        << "\" font-size=\"11\" font-family=\"sans-serif\" text-anchor=\"end\">" << escape(rows[r]) << "</text>\n";
+        << "\" font-size=\"11\" font-family=\"sans-serif\" text-anchor=\"end\">" << escape(rows[r])
+        << "</text>\n";
   }
   for (const auto& bar : bars) {
     const auto row = std::find(rows.begin(), rows.end(), bar.robot);
     if (row == rows.end()) continue;
     const double y = top + kRowHeight * static_cast<double>(row - rows.begin()) + 2;
-    const double x1 = px(bar.start), w = std::max(px(bar.end) - x1, 1.5);  // instantaneous actions stay visible
+    const double x1 = px(bar.start),
+                 w = std::max(px(bar.end) - x1, 1.5);  // instantaneous actions stay visible
     auto colour = robot_colour.find(bar.robot);
     const auto& a = plan.actions[static_cast<std::size_t>(bar.action)];
     out << "<rect class=\"gantt-bar\" x=\"" << num(x1) << "\" y=\"" << num(y) << "\" width=\"" << num(w)
         << "\" height=\"" << num(kRowHeight - 4) << "\" fill=\""
         << (colour == robot_colour.end() ? std::string("#9e9e9e") : colour->second) << "\" fill-opacity=\""
         << (a.kind == "goto" ? "0.75" : "0.35") << "\" stroke=\"#333333\" stroke-width=\"0.5\"><title>"
-        << escape(std::to_string(bar.action + 1) + ". " + a.pddl + " [" + num(bar.start) + ", " + num(bar.end) + "] s")
+        << escape(std::to_string(bar.action + 1) + ". " + a.pddl + " [" + num(bar.start) + ", " +
+                  num(bar.end) + "] s")
         << "</title></rect>\n";
     if (w >= 14.0) {
       out << "<text x=\"" << num(x1 + w / 2) << "\" y=\"" << num(y + 11)
-          << "\" font-size=\"9\" font-family=\"sans-serif\" text-anchor=\"middle\">" << bar.action + 1 << "</text>\n";
+          << "\" font-size=\"9\" font-family=\"sans-serif\" text-anchor=\"middle\">" << bar.action + 1
+          << "</text>\n";
     }
   }
   const double axis = top + kRowHeight * static_cast<double>(rows.size());

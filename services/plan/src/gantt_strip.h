@@ -25,7 +25,7 @@ std::vector<GanttBar> ganttBars(const PlanFile& plan);
 
 // The strip as SVG elements, drawn at (x0, y0) over `width` pixels; returns its height in `height`.
 // Bars take the robot's colour from `robot_colour` (grey if absent).
-std::string renderGanttStrip(const PlanFile& plan, const std::map<std::string, std::string>& robot_colour, double x0,
-                             double y0, double width, double& height);
+std::string renderGanttStrip(const PlanFile& plan, const std::map<std::string, std::string>& robot_colour,
+                             double x0, double y0, double width, double& height);
 
 }  // namespace asymov::plan::internal

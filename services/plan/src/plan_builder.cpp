@@ -5,7 +5,8 @@
 
 namespace asymov::plan {
 
-PlanFile planSkeleton(const geometry::Scene& scene, const std::string& domain_file, const std::string& problem_file) {
+PlanFile planSkeleton(const geometry::Scene& scene, const std::string& domain_file,
+                      const std::string& problem_file) {
   PlanFile plan;
   plan.scene_file = scene.file;
   plan.domain_file = domain_file;
@@ -14,7 +15,8 @@ PlanFile planSkeleton(const geometry::Scene& scene, const std::string& domain_fi
   plan.ymin = scene.bounds.ymin, plan.ymax = scene.bounds.ymax;
   for (const auto& o : scene.obstacles) plan.obstacles.push_back({o.name, o.shapes, o.absent_when});
   for (const auto& r : scene.robots) plan.bodies.push_back({r.name, "robot", r.shapes, r.initial, r.initial});
-  for (const auto& o : scene.objects) plan.bodies.push_back({o.name, "object", o.shapes, o.initial, o.initial});
+  for (const auto& o : scene.objects)
+    plan.bodies.push_back({o.name, "object", o.shapes, o.initial, o.initial});
   for (const auto& g : scene.grasps)
     plan.grasps.push_back({g.robot, g.object, g.object_in_robot, g.both_ends, g.overlap_parts});
   return plan;

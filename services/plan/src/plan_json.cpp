@@ -19,11 +19,16 @@ namespace {
 
 const char* shapeKindName(Shape::Kind kind) {
   switch (kind) {
-    case Shape::Kind::kBox: return "box";
-    case Shape::Kind::kCylinder: return "cylinder";
-    case Shape::Kind::kSphere: return "sphere";
-    case Shape::Kind::kMesh: return "mesh";
-    case Shape::Kind::kOcTree: return "octomap";
+    case Shape::Kind::kBox:
+      return "box";
+    case Shape::Kind::kCylinder:
+      return "cylinder";
+    case Shape::Kind::kSphere:
+      return "sphere";
+    case Shape::Kind::kMesh:
+      return "mesh";
+    case Shape::Kind::kOcTree:
+      return "octomap";
   }
   return "box";
 }
@@ -34,14 +39,20 @@ json shapeJson(const Shape& s) {
   json j;
   j["kind"] = shapeKindName(s.kind);
   switch (s.kind) {
-    case Shape::Kind::kBox: j["size"] = json::array({s.size_x, s.size_y, s.size_z}); break;
+    case Shape::Kind::kBox:
+      j["size"] = json::array({s.size_x, s.size_y, s.size_z});
+      break;
     case Shape::Kind::kCylinder:
       j["radius"] = s.size_x;
       j["height"] = s.size_z;
       break;
-    case Shape::Kind::kSphere: j["radius"] = s.size_x; break;
+    case Shape::Kind::kSphere:
+      j["radius"] = s.size_x;
+      break;
     case Shape::Kind::kMesh:
-    case Shape::Kind::kOcTree: j["file"] = s.file; break;
+    case Shape::Kind::kOcTree:
+      j["file"] = s.file;
+      break;
   }
   j["offset"] = json::array({s.offset.x, s.offset.y, s.offset.z, s.offset.yaw});
   if (!s.part.empty()) j["part"] = s.part;
@@ -107,7 +118,8 @@ class Reader {
     return d;
   }
 
-  double number(const json& j, const std::string& path, const char* key, bool required = true, double dflt = 0.0) {
+  double number(const json& j, const std::string& path, const char* key, bool required = true,
+                double dflt = 0.0) {
     const json* v = field(j, path, key, required);
     if (!v) return dflt;
     return number(*v, path + "/" + key);
@@ -204,9 +216,11 @@ class Reader {
     } else if (kind == "mesh" || kind == "octomap") {
       s.kind = kind == "mesh" ? Shape::Kind::kMesh : Shape::Kind::kOcTree;
       s.file = string(j, path, "file");
-      if (s.file.empty() && j.contains("file") && j["file"].is_string()) error(path + "/file", "must not be empty");
+      if (s.file.empty() && j.contains("file") && j["file"].is_string())
+        error(path + "/file", "must not be empty");
     } else if (j.contains("kind") && j["kind"].is_string()) {
-      error(path + "/kind", "unknown shape kind '" + kind + "', expected box, cylinder, sphere, mesh or octomap");
+      error(path + "/kind",
+            "unknown shape kind '" + kind + "', expected box, cylinder, sphere, mesh or octomap");
     }
     if (const json* v = field(j, path, "offset", false)) {
       auto n = numbers(*v, path + "/offset", 4, "an array [x, y, z, yaw]");
@@ -221,7 +235,8 @@ class Reader {
     const json* a = array(j, path, "shapes", true);
     if (!a) return out;
     if (non_empty && a->empty()) error(path + "/shapes", "must contain at least one shape");
-    for (std::size_t i = 0; i < a->size(); ++i) out.push_back(shape((*a)[i], path + "/shapes/" + std::to_string(i)));
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(shape((*a)[i], path + "/shapes/" + std::to_string(i)));
     return out;
   }
 
@@ -276,7 +291,8 @@ nlohmann::json planToJson(const PlanFile& plan) {
       for (const auto& m : a.motions) {
         json wp = json::array();
         for (const auto& w : m.waypoints) wp.push_back(json::array({w.t, w.x, w.y, w.yaw}));
-        aj["motions"].push_back({{"body", m.body}, {"robot", m.robot}, {"carried", m.carried}, {"waypoints", wp}});
+        aj["motions"].push_back(
+            {{"body", m.body}, {"robot", m.robot}, {"carried", m.carried}, {"waypoints", wp}});
       }
     }
     if (!a.robot.empty()) aj["robot"] = a.robot;
@@ -285,7 +301,8 @@ nlohmann::json planToJson(const PlanFile& plan) {
   }
   j["goals"] = json::array();
   for (const auto& g : plan.goals)
-    j["goals"].push_back({{"body", g.body}, {"xmin", g.xmin}, {"xmax", g.xmax}, {"ymin", g.ymin}, {"ymax", g.ymax}});
+    j["goals"].push_back(
+        {{"body", g.body}, {"xmin", g.xmin}, {"xmax", g.xmax}, {"ymin", g.ymin}, {"ymax", g.ymax}});
   if (!plan.goal_poses.empty()) {
     j["goal_poses"] = json::array();
     for (const auto& g : plan.goal_poses)
@@ -299,19 +316,21 @@ nlohmann::json planToJson(const PlanFile& plan) {
   return j;
 }
 
-StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& file_label, Diagnostics& diagnostics) {
+StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& file_label,
+                                Diagnostics& diagnostics) {
   Reader r(file_label, diagnostics);
   PlanFile plan;
-  if (!r.object(doc, "", {"format", "version", "scene_file", "domain_file", "problem_file", "workspace", "obstacles",
-                          "bodies", "grasps", "actions", "goals", "goal_poses", "ipc_plan", "statistics"}))
+  if (!r.object(doc, "",
+                {"format", "version", "scene_file", "domain_file", "problem_file", "workspace", "obstacles",
+                 "bodies", "grasps", "actions", "goals", "goal_poses", "ipc_plan", "statistics"}))
     return invalidArgument(file_label + ": plan file is not a JSON object");
   const std::string format = r.string(doc, "", "format");
   if (doc.contains("format") && doc["format"].is_string() && format != "asymov-plan")
     r.error("/format", "expected \"asymov-plan\", got \"" + format + "\"");
   plan.version = r.integer(doc, "", "version");
   if (doc.contains("version") && doc["version"].is_number_integer() && plan.version != kPlanFormatVersion)
-    r.error("/version", "unsupported version " + std::to_string(plan.version) + " (this reader knows version " +
-                            std::to_string(kPlanFormatVersion) + ")");
+    r.error("/version", "unsupported version " + std::to_string(plan.version) +
+                            " (this reader knows version " + std::to_string(kPlanFormatVersion) + ")");
   plan.scene_file = r.string(doc, "", "scene_file", false);
   plan.domain_file = r.string(doc, "", "domain_file", false);
   plan.problem_file = r.string(doc, "", "problem_file", false);
@@ -322,8 +341,10 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
       plan.xmax = r.number(*w, "/workspace", "xmax");
       plan.ymin = r.number(*w, "/workspace", "ymin");
       plan.ymax = r.number(*w, "/workspace", "ymax");
-      if (r.errors() == before && plan.xmin >= plan.xmax) r.error("/workspace", "xmin must be less than xmax");
-      if (r.errors() == before && plan.ymin >= plan.ymax) r.error("/workspace", "ymin must be less than ymax");
+      if (r.errors() == before && plan.xmin >= plan.xmax)
+        r.error("/workspace", "xmin must be less than xmax");
+      if (r.errors() == before && plan.ymin >= plan.ymax)
+        r.error("/workspace", "ymin must be less than ymax");
     }
   }
   if (const json* a = r.array(doc, "", "obstacles", true)) {
@@ -368,7 +389,8 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
       info.object_in_robot = r.pose(g, p, "object_in_robot");
       info.both_ends = r.boolean(g, p, "both_ends", false);
       info.overlap_parts = r.strings(g, p, "overlap_parts");
-      if (!info.robot.empty() && !body_names.count(info.robot)) r.error(p + "/robot", "unknown body '" + info.robot + "'");
+      if (!info.robot.empty() && !body_names.count(info.robot))
+        r.error(p + "/robot", "unknown body '" + info.robot + "'");
       if (!info.object.empty() && !body_names.count(info.object))
         r.error(p + "/object", "unknown body '" + info.object + "'");
       plan.grasps.push_back(std::move(info));
@@ -404,7 +426,8 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
           if (const json* wps = r.array(mj, mp, "waypoints", true)) {
             if (wps->empty()) r.error(mp + "/waypoints", "must contain at least one waypoint");
             for (std::size_t w = 0; w < wps->size(); ++w) {
-              auto n = r.numbers((*wps)[w], mp + "/waypoints/" + std::to_string(w), 4, "an array [t, x, y, yaw]");
+              auto n =
+                  r.numbers((*wps)[w], mp + "/waypoints/" + std::to_string(w), 4, "an array [t, x, y, yaw]");
               m.waypoints.push_back({n[0], n[1], n[2], n[3]});
             }
           }
@@ -453,7 +476,8 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
       plan.statistics = *s;
   }
   if (r.errors() > 0)
-    return invalidArgument(file_label + ": " + std::to_string(r.errors()) + " schema error(s) in the plan file");
+    return invalidArgument(file_label + ": " + std::to_string(r.errors()) +
+                           " schema error(s) in the plan file");
   return plan;
 }
 
@@ -491,7 +515,8 @@ StatusOr<PlanFile> readPlanJson(const std::string& path, Diagnostics& diagnostic
       }
     }
     std::string what = e.what();
-    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error
+    // ..."
     if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
     diagnostics.error(path, line, column, "invalid JSON: " + what);
     return invalidArgument(path + ": invalid JSON");

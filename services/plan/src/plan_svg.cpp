@@ -1,14 +1,14 @@
 // SVG rendering of a plan in the style of the aSyMov paper's Fig. 2: top view plus one panel per action.
 #include "asymov/plan/plan_svg.h"
 
+#include <octomap/octomap.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <octomap/octomap.h>
 
 #include "asymov/plan/trajectory.h"
 #include "fcl_body.h"
@@ -22,7 +22,8 @@ using geometry::Shape;
 
 namespace {
 
-constexpr const char* kRobotColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#e377c2"};
+constexpr const char* kRobotColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
+                                         "#ff7f0e", "#17becf", "#e377c2"};
 constexpr const char* kObjectColour = "#8c6d31";
 constexpr const char* kObstacleColour = "#9e9e9e";
 
@@ -36,11 +37,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -80,7 +90,8 @@ std::vector<internal::Rect> octreeFootprint(const Shape& s) {
 
 class SvgWriter {
  public:
-  SvgWriter(const PlanFile& plan, const SvgOptions& options) : plan_(plan), options_(options), timeline_(plan) {
+  SvgWriter(const PlanFile& plan, const SvgOptions& options)
+      : plan_(plan), options_(options), timeline_(plan) {
     for (const auto& b : plan.bodies) {
       std::vector<internal::FclShape> shapes;
       for (const auto& s : b.shapes) shapes.push_back(footprintShape(s));
@@ -99,19 +110,22 @@ class SvgWriter {
     const View main{margin, margin + 24.0, scale, plan_.xmin, plan_.ymax};
     double y = main.oy + wy * scale + 16.0;
     std::ostringstream body;
-    body << "<text x=\"" << margin << "\" y=\"" << margin + 8 << "\" font-size=\"16\" font-family=\"sans-serif\">"
-         << escape("Plan: " + std::to_string(plan_.actions.size()) + " actions, makespan " + num(plan_.makespan()) +
-                   " s" + (plan_.problem_file.empty() ? "" : " — " + plan_.problem_file))
+    body << "<text x=\"" << margin << "\" y=\"" << margin + 8
+         << "\" font-size=\"16\" font-family=\"sans-serif\">"
+         << escape("Plan: " + std::to_string(plan_.actions.size()) + " actions, makespan " +
+                   num(plan_.makespan()) + " s" +
+                   (plan_.problem_file.empty() ? "" : " — " + plan_.problem_file))
          << "</text>\n";
     drawWorld(body, main, -1, true);
     // Action list (two columns) under the top view.
     const int rows = static_cast<int>((plan_.actions.size() + 1) / 2);
     for (std::size_t i = 0; i < plan_.actions.size(); ++i) {
       const double col = (i < static_cast<std::size_t>(rows)) ? 0.0 : width / 2;
-      const double row = static_cast<double>(i < static_cast<std::size_t>(rows) ? i : i - static_cast<std::size_t>(rows));
+      const double row =
+          static_cast<double>(i < static_cast<std::size_t>(rows) ? i : i - static_cast<std::size_t>(rows));
       body << "<text class=\"action-list\" x=\"" << num(margin + col) << "\" y=\"" << num(y + 14 * (row + 1))
-           << "\" font-size=\"12\" font-family=\"monospace\" fill=\"" << actionColour(plan_.actions[i]) << "\">"
-           << escape(std::to_string(i + 1) + ". " + plan_.actions[i].pddl) << "</text>\n";
+           << "\" font-size=\"12\" font-family=\"monospace\" fill=\"" << actionColour(plan_.actions[i])
+           << "\">" << escape(std::to_string(i + 1) + ". " + plan_.actions[i].pddl) << "</text>\n";
     }
     y += 14.0 * rows + 24.0;
     if (options_.gantt_strip && !plan_.actions.empty()) {
@@ -139,8 +153,8 @@ class SvgWriter {
     std::ostringstream svg;
     svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width + 2 * margin)
-        << "\" height=\"" << num(y + margin) << "\" viewBox=\"0 0 " << num(width + 2 * margin) << " " << num(y + margin)
-        << "\">\n<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+        << "\" height=\"" << num(y + margin) << "\" viewBox=\"0 0 " << num(width + 2 * margin) << " "
+        << num(y + margin) << "\">\n<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << body.str() << "</svg>\n";
     return svg.str();
   }
@@ -195,8 +209,8 @@ class SvgWriter {
     }
     if (s.corners.empty()) {
       const Pose2 c = pose.compose({s.shape.offset.x, s.shape.offset.y, 0.0});
-      out << "<circle cx=\"" << num(v.px(c.x)) << "\" cy=\"" << num(v.py(c.y)) << "\" r=\"" << num(s.radius * v.scale)
-          << "\" " << style << "/>\n";
+      out << "<circle cx=\"" << num(v.px(c.x)) << "\" cy=\"" << num(v.py(c.y)) << "\" r=\""
+          << num(s.radius * v.scale) << "\" " << style << "/>\n";
       return;
     }
     polygon(out, v, internal::footprintPolygon(s, pose), style);
@@ -208,17 +222,19 @@ class SvgWriter {
     return it->second;
   }
 
-  void drawBody(std::ostream& out, const View& v, int b, const Pose2& pose, const std::string& style, bool label) {
+  void drawBody(std::ostream& out, const View& v, int b, const Pose2& pose, const std::string& style,
+                bool label) {
     for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) drawShape(out, v, s, pose, style);
     if (label)
       out << "<text x=\"" << num(v.px(pose.x)) << "\" y=\"" << num(v.py(pose.y) + 4)
-          << "\" font-size=\"11\" font-family=\"sans-serif\" text-anchor=\"middle\">" << escape(timeline_.body(b).name)
-          << "</text>\n";
+          << "\" font-size=\"11\" font-family=\"sans-serif\" text-anchor=\"middle\">"
+          << escape(timeline_.body(b).name) << "</text>\n";
   }
 
-  void path(std::ostream& out, const View& v, const std::vector<Waypoint>& wps, const std::string& colour, double w) {
-    out << "<polyline class=\"trajectory\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << num(w)
-        << "\" points=\"";
+  void path(std::ostream& out, const View& v, const std::vector<Waypoint>& wps, const std::string& colour,
+            double w) {
+    out << "<polyline class=\"trajectory\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\""
+        << num(w) << "\" points=\"";
     for (const auto& p : wps) out << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
     out << "\"/>\n";
   }
@@ -231,8 +247,9 @@ class SvgWriter {
         << "\" width=\"" << num(wx * v.scale) << "\" height=\"" << num(wy * v.scale)
         << "\" fill=\"#fafafa\" stroke=\"black\" stroke-width=\"1\"/>\n";
     for (const auto& g : plan_.goals) {
-      out << "<rect class=\"goal\" x=\"" << num(v.px(g.xmin)) << "\" y=\"" << num(v.py(g.ymax)) << "\" width=\""
-          << num((g.xmax - g.xmin) * v.scale) << "\" height=\"" << num((g.ymax - g.ymin) * v.scale)
+      out << "<rect class=\"goal\" x=\"" << num(v.px(g.xmin)) << "\" y=\"" << num(v.py(g.ymax))
+          << "\" width=\"" << num((g.xmax - g.xmin) * v.scale) << "\" height=\""
+          << num((g.ymax - g.ymin) * v.scale)
           << "\" fill=\"#c8f0c8\" fill-opacity=\"0.6\" stroke=\"#2e7d32\" stroke-dasharray=\"4 2\"/>\n";
       if (overview)
         out << "<text x=\"" << num(v.px(g.xmin) + 2) << "\" y=\"" << num(v.py(g.ymin) - 3)
@@ -240,10 +257,12 @@ class SvgWriter {
             << "</text>\n";
     }
     for (const auto& o : plan_.obstacles) {
-      const std::string style = o.absent_when.empty()
-                                    ? std::string("class=\"obstacle\" fill=\"") + kObstacleColour + "\" stroke=\"#616161\""
-                                    : std::string("class=\"obstacle\" fill=\"#e0e0e0\" stroke=\"#616161\" "
-                                                  "stroke-dasharray=\"3 2\"");
+      const std::string style =
+          o.absent_when.empty()
+              ? std::string("class=\"obstacle\" fill=\"") + kObstacleColour + "\" stroke=\"#616161\""
+              : std::string(
+                    "class=\"obstacle\" fill=\"#e0e0e0\" stroke=\"#616161\" "
+                    "stroke-dasharray=\"3 2\"");
       for (const auto& s : o.shapes) drawShape(out, v, footprintShape(s), Pose2{}, style);
     }
     const double t = step < 0 ? 0.0 : plan_.actions[static_cast<std::size_t>(step)].start;
@@ -254,7 +273,8 @@ class SvgWriter {
         drawBody(out, v, bi, timeline_.body(bi).initial,
                  "class=\"initial\" fill=\"none\" stroke=\"" + colour + "\" stroke-dasharray=\"4 3\"", false);
         drawBody(out, v, bi, timeline_.poseAt(bi, 1e300),
-                 "class=\"final\" fill=\"" + colour + "\" fill-opacity=\"0.45\" stroke=\"" + colour + "\"", true);
+                 "class=\"final\" fill=\"" + colour + "\" fill-opacity=\"0.45\" stroke=\"" + colour + "\"",
+                 true);
       } else {
         drawBody(out, v, bi, timeline_.poseAt(bi, t),
                  "fill=\"" + colour + "\" fill-opacity=\"0.45\" stroke=\"" + colour + "\"", false);
@@ -302,9 +322,11 @@ class SvgWriter {
       ly -= 17.0;
     }
     labels_.emplace_back(lx, ly);
-    out << "<g class=\"action-label\"><circle cx=\"" << num(lx) << "\" cy=\"" << num(ly) << "\" r=\"8\" fill=\"white\" stroke=\""
-        << actionColour(a) << "\"/><text x=\"" << num(lx) << "\" y=\"" << num(ly + 3.5)
-        << "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\">" << i + 1 << "</text></g>\n";
+    out << "<g class=\"action-label\"><circle cx=\"" << num(lx) << "\" cy=\"" << num(ly)
+        << "\" r=\"8\" fill=\"white\" stroke=\"" << actionColour(a) << "\"/><text x=\"" << num(lx)
+        << "\" y=\"" << num(ly + 3.5)
+        << "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\">" << i + 1
+        << "</text></g>\n";
   }
 
   const PlanFile& plan_;

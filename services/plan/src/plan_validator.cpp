@@ -45,7 +45,9 @@ std::string fmt(double v, int digits = 3) {
   return buf;
 }
 
-std::string poseText(const Pose2& p) { return std::string("(") + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.yaw) + ")"; }
+std::string poseText(const Pose2& p) {
+  return std::string("(") + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.yaw) + ")";
+}
 
 std::string normalizeStep(const std::string& s) {
   auto atom = internal::splitAtom(s);
@@ -93,12 +95,14 @@ class Checker {
     if (report_.errors.size() < options_.max_errors) {
       report_.errors.push_back(message);
     } else if (report_.errors.size() == options_.max_errors) {
-      report_.errors.push_back(std::string("... more errors not shown (max_errors = ") + std::to_string(options_.max_errors) + ")");
+      report_.errors.push_back(std::string("... more errors not shown (max_errors = ") +
+                               std::to_string(options_.max_errors) + ")");
     }
   }
   std::string label(int action) const {
     const auto& a = plan_.actions[static_cast<std::size_t>(action)];
-    return std::string("action ") + std::to_string(action) + " " + (a.pddl.empty() ? "(" + a.kind + ")" : a.pddl);
+    return std::string("action ") + std::to_string(action) + " " +
+           (a.pddl.empty() ? "(" + a.kind + ")" : a.pddl);
   }
 
   // --- shapes -----------------------------------------------------------------------------------
@@ -130,8 +134,10 @@ class Checker {
     }
     for (const auto& g : plan_.grasps) {
       const int r = timeline_.bodyIndex(g.robot), o = timeline_.bodyIndex(g.object);
-      if (r < 0 || !timeline_.isRobot(r)) add("grasp " + g.robot + "/" + g.object + ": " + g.robot + " is not a robot");
-      if (o < 0 || timeline_.isRobot(o)) add("grasp " + g.robot + "/" + g.object + ": " + g.object + " is not an object");
+      if (r < 0 || !timeline_.isRobot(r))
+        add("grasp " + g.robot + "/" + g.object + ": " + g.robot + " is not a robot");
+      if (o < 0 || timeline_.isRobot(o))
+        add("grasp " + g.robot + "/" + g.object + ": " + g.object + " is not an object");
     }
   }
 
@@ -174,7 +180,8 @@ class Checker {
     }
     for (std::size_t i = 0; i < lines.size(); ++i)
       if (lines[i] != normalizeStep(plan_.actions[i].pddl))
-        add(std::string("ipc_plan step ") + std::to_string(i) + " " + lines[i] + " differs from " + label(static_cast<int>(i)));
+        add(std::string("ipc_plan step ") + std::to_string(i) + " " + lines[i] + " differs from " +
+            label(static_cast<int>(i)));
   }
 
   // --- execution --------------------------------------------------------------------------------
@@ -203,8 +210,8 @@ class Checker {
   void checkRobotFree(int r, double t, int action) {
     auto& busy = busy_until_[r];
     if (t < busy.first - options_.time_tolerance)
-      add(label(action) + ": " + timeline_.body(r).name + " starts at t=" + fmt(t) + " before its previous action " +
-          std::to_string(busy.second) + " ends at t=" + fmt(busy.first));
+      add(label(action) + ": " + timeline_.body(r).name + " starts at t=" + fmt(t) +
+          " before its previous action " + std::to_string(busy.second) + " ends at t=" + fmt(busy.first));
   }
 
   void simulate() {
@@ -212,8 +219,10 @@ class Checker {
     for (std::size_t ai = 0; ai < plan_.actions.size(); ++ai) {
       const auto& a = plan_.actions[ai];
       const int action = static_cast<int>(ai);
-      if (a.index != action) add(label(action) + ": index is " + std::to_string(a.index) + ", expected " + std::to_string(action));
-      if (!(a.end >= a.start)) add(label(action) + ": ends (t=" + fmt(a.end) + ") before it starts (t=" + fmt(a.start) + ")");
+      if (a.index != action)
+        add(label(action) + ": index is " + std::to_string(a.index) + ", expected " + std::to_string(action));
+      if (!(a.end >= a.start))
+        add(label(action) + ": ends (t=" + fmt(a.end) + ") before it starts (t=" + fmt(a.start) + ")");
       if (a.kind == "goto") {
         if (a.motions.empty()) add(label(action) + ": a goto without a motion");
         for (const auto& m : a.motions) simulateMotion(action, m);
@@ -232,7 +241,8 @@ class Checker {
       const auto& events = robot_events_[check.robot];
       for (std::size_t k = 0; k < events.size(); ++k) {
         if (events[k].action != check.action || events[k].kind != "goto") continue;
-        if (k + 1 < events.size() && events[k + 1].kind == "grasp") check.overlap_allowed.insert(events[k + 1].object);
+        if (k + 1 < events.size() && events[k + 1].kind == "grasp")
+          check.overlap_allowed.insert(events[k + 1].object);
         if (k > 0 && events[k - 1].kind == "ungrasp") check.overlap_allowed.insert(events[k - 1].object);
       }
     }
@@ -256,8 +266,9 @@ class Checker {
         break;
       }
       if (k > 0 && !(w.t > m.waypoints[k - 1].t)) {
-        add(label(action) + ": waypoint times of " + who + " do not increase at waypoint " + std::to_string(k) +
-            std::string(" (t=") + fmt(w.t) + " after t=" + fmt(m.waypoints[k - 1].t) + ")");
+        add(label(action) + ": waypoint times of " + who + " do not increase at waypoint " +
+            std::to_string(k) + std::string(" (t=") + fmt(w.t) + " after t=" + fmt(m.waypoints[k - 1].t) +
+            ")");
         ok = false;
         break;
       }
@@ -280,16 +291,19 @@ class Checker {
     const Pose2 here = timeline_.poseAt(r, t0);
     const Pose2 from = toPose(m.waypoints.front());
     if (!near(here, from))
-      add(label(action) + ": the motion of " + who + " starts at " + poseText(from) + " but " + who + " is at " +
-          poseText(here) + " (jump of " + fmt(distance(here, from)) + " m, " + fmt(angleDistance(here, from)) + " rad)");
+      add(label(action) + ": the motion of " + who + " starts at " + poseText(from) + " but " + who +
+          " is at " + poseText(here) + " (jump of " + fmt(distance(here, from)) + " m, " +
+          fmt(angleDistance(here, from)) + " rad)");
     // What the robot carries must be what it holds.
     std::set<std::string> said(m.carried.begin(), m.carried.end()), held;
     for (int o : held_[r]) held.insert(timeline_.body(o).name);
     for (const auto& c : said)
       if (!held.count(c))
-        add(label(action) + ": " + who + " is said to carry " + c + " but does not hold it (no grasp before)");
+        add(label(action) + ": " + who + " is said to carry " + c +
+            " but does not hold it (no grasp before)");
     for (const auto& h : held)
-      if (!said.count(h)) add(label(action) + ": " + who + " holds " + h + " but the motion does not list it as carried");
+      if (!said.count(h))
+        add(label(action) + ": " + who + " holds " + h + " but the motion does not list it as carried");
     timeline_.addMotion(r, {action, &m, t0, t1});
     busy_until_[r] = {std::max(t1, a.end), action};
     robot_events_[r].push_back({action, "goto", -1});
@@ -335,7 +349,8 @@ class Checker {
           add(label(action) + ": " + on + " is at " + poseText(object_pose) + " but " + rn + " at " +
               poseText(robot_pose) + " holds it at " + poseText(expect) +
               (g->both_ends ? std::string(" or ") + poseText(expect_rev) : std::string()) + " (off by " +
-              fmt(distance(expect, object_pose)) + " m, " + fmt(angleDistance(expect, object_pose)) + " rad)");
+              fmt(distance(expect, object_pose)) + " m, " + fmt(angleDistance(expect, object_pose)) +
+              " rad)");
         }
       }
       timeline_.addSpan(o, {a.end, r, transform});
@@ -356,7 +371,8 @@ class Checker {
   // --- collision sampling -----------------------------------------------------------------------
   void sampleMotion(const MotionCheck& check) {
     if (check.times.size() > kMaxSamplesPerMotion) {
-      add(label(check.action) + ": motion too long to check (" + std::to_string(check.times.size()) + " samples)");
+      add(label(check.action) + ": motion too long to check (" + std::to_string(check.times.size()) +
+          " samples)");
       return;
     }
     // Common time grid with every other robot moving at the same time. The times of the other
@@ -386,12 +402,13 @@ class Checker {
   }
 
   // Reports the first contact of each moving body (robot or carried object) with each other thing.
-  void collision(const MotionCheck& check, double t, const Pose2& robot_pose, int owner, const std::string& other,
-                 const std::string& detail, std::set<std::string>& reported) {
+  void collision(const MotionCheck& check, double t, const Pose2& robot_pose, int owner,
+                 const std::string& other, const std::string& detail, std::set<std::string>& reported) {
     if (!reported.insert(std::to_string(owner) + "|" + other).second) return;
-    const std::string moving = check.motion->body.empty() ? timeline_.body(check.robot).name : check.motion->body;
-    add(label(check.action) + ": " + moving + " collides with " + other + " at t=" + fmt(t, 2) + " (" + detail + "; " +
-        timeline_.body(check.robot).name + " at " + poseText(robot_pose) + ")");
+    const std::string moving =
+        check.motion->body.empty() ? timeline_.body(check.robot).name : check.motion->body;
+    add(label(check.action) + ": " + moving + " collides with " + other + " at t=" + fmt(t, 2) + " (" +
+        detail + "; " + timeline_.body(check.robot).name + " at " + poseText(robot_pose) + ")");
   }
 
   // own: t is a sample of this motion (else of another robot's motion at the same time: only
@@ -411,14 +428,17 @@ class Checker {
       for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
         const auto fp = internal::footprintBounds(s, pose);
         if (fp.xmin < plan_.xmin || fp.xmax > plan_.xmax || fp.ymin < plan_.ymin || fp.ymax > plan_.ymax)
-          collision(check, t, robot_pose, b, "the workspace bounds", partOf(b, s) + " leaves [" + fmt(plan_.xmin, 2) + ", " +
-                    fmt(plan_.xmax, 2) + "] x [" + fmt(plan_.ymin, 2) + ", " + fmt(plan_.ymax, 2) + "]", reported);
+          collision(check, t, robot_pose, b, "the workspace bounds",
+                    partOf(b, s) + " leaves [" + fmt(plan_.xmin, 2) + ", " + fmt(plan_.xmax, 2) + "] x [" +
+                        fmt(plan_.ymin, 2) + ", " + fmt(plan_.ymax, 2) + "]",
+                    reported);
         for (std::size_t o = 0; o < obstacle_shapes_.size(); ++o) {
           if (!presence_.presentAt(o, t)) continue;
           for (const auto& os : obstacle_shapes_[o]) {
             ++report_.pair_checks;
             if (internal::shapesCollide(s, pose, os, Pose2{}))
-              collision(check, t, robot_pose, b, "obstacle " + plan_.obstacles[o].name, partOf(b, s), reported);
+              collision(check, t, robot_pose, b, "obstacle " + plan_.obstacles[o].name, partOf(b, s),
+                        reported);
           }
         }
       }
@@ -435,12 +455,14 @@ class Checker {
       for (const auto& [b, pose] : moving) {
         for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
           if (g && b == check.robot &&
-              std::find(g->overlap_parts.begin(), g->overlap_parts.end(), s.shape.part) != g->overlap_parts.end())
+              std::find(g->overlap_parts.begin(), g->overlap_parts.end(), s.shape.part) !=
+                  g->overlap_parts.end())
             continue;  // forks sliding under the pallet they take or just put down
           for (const auto& qs : body_shapes_[q]) {
             ++report_.pair_checks;
             if (internal::shapesCollide(s, pose, qs, qpose))
-              collision(check, t, robot_pose, b, timeline_.body(qi).name, partOf(b, s) + " vs " + partOf(qi, qs), reported);
+              collision(check, t, robot_pose, b, timeline_.body(qi).name,
+                        partOf(b, s) + " vs " + partOf(qi, qs), reported);
           }
         }
       }
@@ -461,7 +483,8 @@ class Checker {
       const Pose2 at = timeline_.poseAt(static_cast<int>(b), kEnd);
       const auto& body = timeline_.body(static_cast<int>(b));
       if (!near(at, body.final_pose))
-        add("final: " + body.name + " ends at " + poseText(at) + " but its final pose says " + poseText(body.final_pose));
+        add("final: " + body.name + " ends at " + poseText(at) + " but its final pose says " +
+            poseText(body.final_pose));
     }
     for (const auto& goal : plan_.goals) {
       const int b = timeline_.bodyIndex(goal.body);
@@ -473,9 +496,10 @@ class Checker {
       for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
         const auto fp = internal::footprintBounds(s, at);
         if (fp.xmin < goal.xmin || fp.xmax > goal.xmax || fp.ymin < goal.ymin || fp.ymax > goal.ymax) {
-          add("goal not met: the footprint of " + goal.body + " [" + fmt(fp.xmin) + ", " + fmt(fp.xmax) + "] x [" +
-              fmt(fp.ymin) + ", " + fmt(fp.ymax) + "] is not inside the goal region [" + fmt(goal.xmin) + ", " +
-              fmt(goal.xmax) + "] x [" + fmt(goal.ymin) + ", " + fmt(goal.ymax) + "]");
+          add("goal not met: the footprint of " + goal.body + " [" + fmt(fp.xmin) + ", " + fmt(fp.xmax) +
+              "] x [" + fmt(fp.ymin) + ", " + fmt(fp.ymax) + "] is not inside the goal region [" +
+              fmt(goal.xmin) + ", " + fmt(goal.xmax) + "] x [" + fmt(goal.ymin) + ", " + fmt(goal.ymax) +
+              "]");
           break;
         }
       }
@@ -489,9 +513,11 @@ class Checker {
       const Pose2 at = timeline_.poseAt(b, kEnd);
       if (distance(at, goal.pose) > goal.position_tolerance ||
           (goal.yaw_tolerance >= 0 && angleDistance(at, goal.pose) > goal.yaw_tolerance))
-        add("goal not met: " + goal.body + " ends at " + poseText(at) + ", not within " + fmt(goal.position_tolerance) +
-            std::string(" m") + (goal.yaw_tolerance >= 0 ? std::string(" / ") + fmt(goal.yaw_tolerance) + " rad" : std::string()) + " of " +
-            poseText(goal.pose));
+        add("goal not met: " + goal.body + " ends at " + poseText(at) + ", not within " +
+            fmt(goal.position_tolerance) + std::string(" m") +
+            (goal.yaw_tolerance >= 0 ? std::string(" / ") + fmt(goal.yaw_tolerance) + " rad"
+                                     : std::string()) +
+            " of " + poseText(goal.pose));
     }
   }
 

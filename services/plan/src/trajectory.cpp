@@ -19,10 +19,12 @@ geometry::Pose2 poseAt(const std::vector<Waypoint>& waypoints, double t) {
   const Waypoint& a = *(it - 1);
   const double span = b.t - a.t;
   const double u = span > 0.0 ? (t - a.t) / span : 1.0;
-  return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), normalizeAngle(a.yaw + u * normalizeAngle(b.yaw - a.yaw))};
+  return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y),
+          normalizeAngle(a.yaw + u * normalizeAngle(b.yaw - a.yaw))};
 }
 
-std::vector<double> resampleTimes(const std::vector<Waypoint>& waypoints, double max_step, double max_angle_step) {
+std::vector<double> resampleTimes(const std::vector<Waypoint>& waypoints, double max_step,
+                                  double max_angle_step) {
   std::vector<double> times;
   if (waypoints.empty()) return times;
   times.push_back(waypoints.front().t);

@@ -34,9 +34,15 @@ class WorldTimeline {
   std::size_t numBodies() const { return plan_->bodies.size(); }
 
   // Appended in time order (the validator checks that before adding).
-  void addMotion(int robot, const TimedMotion& motion) { motions_[static_cast<std::size_t>(robot)].push_back(motion); }
-  void addSpan(int object, const ObjectSpan& span) { spans_[static_cast<std::size_t>(object)].push_back(span); }
-  const std::vector<TimedMotion>& motions(int robot) const { return motions_[static_cast<std::size_t>(robot)]; }
+  void addMotion(int robot, const TimedMotion& motion) {
+    motions_[static_cast<std::size_t>(robot)].push_back(motion);
+  }
+  void addSpan(int object, const ObjectSpan& span) {
+    spans_[static_cast<std::size_t>(object)].push_back(span);
+  }
+  const std::vector<TimedMotion>& motions(int robot) const {
+    return motions_[static_cast<std::size_t>(robot)];
+  }
 
   geometry::Pose2 poseAt(int body, double t) const;
   // Robot body carrying `object` at time t, or -1.

@@ -1,9 +1,9 @@
 // The validator with obstacles given as files: an OctoMap (.bt) and an OBJ mesh, built in the test.
-#include <filesystem>
-#include <fstream>
-
 #include <gtest/gtest.h>
 #include <octomap/octomap.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "asymov/plan/plan_svg.h"
 #include "asymov/plan/plan_validator.h"
@@ -23,7 +23,9 @@ std::string writeWallOctomap() {
   octomap::OcTree tree(0.05);
   for (double x = 4.925; x < 5.1; x += 0.05)
     for (double y = 4.525; y < 8.0; y += 0.05)
-      for (double z = 0.025; z < 1.0; z += 0.05) tree.updateNode(octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)), true);
+      for (double z = 0.025; z < 1.0; z += 0.05)
+        tree.updateNode(octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)),
+                        true);
   tree.updateInnerOccupancy();
   const std::string path = tempPath("wall.bt");
   EXPECT_TRUE(tree.writeBinary(path));
@@ -35,8 +37,8 @@ std::string writeCubeObj(double cx, double cy) {
   const std::string path = tempPath("cube.obj");
   std::ofstream out(path);
   for (int i = 0; i < 8; ++i)
-    out << "v " << cx + ((i & 1) ? 0.2 : -0.2) << " " << cy + ((i & 2) ? 0.2 : -0.2) << " " << ((i & 4) ? 0.4 : 0.0)
-        << "\n";
+    out << "v " << cx + ((i & 1) ? 0.2 : -0.2) << " " << cy + ((i & 2) ? 0.2 : -0.2) << " "
+        << ((i & 4) ? 0.4 : 0.0) << "\n";
   out << "f 1 2 4 3\nf 5 6 8 7\nf 1 2 6 5\nf 3 4 8 7\nf 1 3 7 5\nf 2 4 8 6\n";
   return path;
 }
@@ -71,12 +73,14 @@ TEST(PlanFileShapesTest, MeshObstacleIsCollisionChecked) {
   cube.file = writeCubeObj(6.5, 3.5);  // on r1's way
   plan.obstacles.push_back({"cube", {cube}, ""});
   auto report = validatePlan(plan, geometryOnly());
-  EXPECT_TRUE(report.toString().find("r1 collides with obstacle cube") != std::string::npos) << report.toString();
+  EXPECT_TRUE(report.toString().find("r1 collides with obstacle cube") != std::string::npos)
+      << report.toString();
   plan.obstacles.back().shapes[0].file = writeCubeObj(6.5, 6.5);  // out of everybody's way
   EXPECT_TRUE(validatePlan(plan, geometryOnly()).valid);
   plan.obstacles.back().shapes[0].file = tempPath("cube.ply");
   std::ofstream(plan.obstacles.back().shapes[0].file) << "ply\n";
-  EXPECT_TRUE(validatePlan(plan, geometryOnly()).toString().find("unsupported mesh format '.ply'") != std::string::npos);
+  EXPECT_TRUE(validatePlan(plan, geometryOnly()).toString().find("unsupported mesh format '.ply'") !=
+              std::string::npos);
 }
 
 }  // namespace

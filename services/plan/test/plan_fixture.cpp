@@ -22,9 +22,11 @@ Shape box(double lx, double ly, double lz, Offset3 offset, std::string part = {}
 
 // Fork-lift F1 of the benchmarks: body 1.2 x 0.8 x 2.2, forks 1.0 x 0.6 x 0.1 at the front.
 BodyInfo forkLift(const std::string& name, Pose2 initial) {
-  return {name, "robot",
+  return {name,
+          "robot",
           {box(1.2, 0.8, 2.2, {0, 0, 1.1, 0}, "body"), box(1.0, 0.6, 0.1, {1.1, 0, 0.05, 0}, "forks")},
-          initial, initial};
+          initial,
+          initial};
 }
 
 ObstacleInfo wall(const std::string& name, double cx, double cy, double lx, double ly) {
@@ -96,7 +98,8 @@ PlanFile makeRoomPlan(bool with_door) {
   t += 7;
   p.actions.push_back(graspAction(i++, "(ungrasp r1 fb p_drop b_goal)", "ungrasp", t, t + 1));
   t += 1;
-  p.actions.push_back(gotoAction(i++, "(goto r1 p_drop p_back)", "r1", {}, {{t, 3, 4.5, 0}, {t + 3, 1.5, 4.5, 0}}));
+  p.actions.push_back(
+      gotoAction(i++, "(goto r1 p_drop p_back)", "r1", {}, {{t, 3, 4.5, 0}, {t + 3, 1.5, 4.5, 0}}));
   p.bodies[0].final_pose = {1.5, 4.5, 0};
   p.bodies[2].final_pose = {4.15, 4.5, 0};
   p.goals.push_back({"fb", 3.5, 5.0, 3.8, 5.2});
@@ -134,7 +137,8 @@ PlanFile makeCornerPassPlan(bool concurrent) {
   const double h = -std::numbers::pi / 2;
   p.bodies.push_back(forkLift("r2", {5, 6, h}));
   p.bodies[1].final_pose = {5, 5.5, h};
-  p.bodies.push_back({"crate", "object", {box(0.6, 0.6, 1.0, {0, 0, 0.5, 0})}, {1.4584, 4.5556, 0}, {1.4584, 4.5556, 0}});
+  p.bodies.push_back(
+      {"crate", "object", {box(0.6, 0.6, 1.0, {0, 0, 0.5, 0})}, {1.4584, 4.5556, 0}, {1.4584, 4.5556, 0}});
   p.actions.push_back(gotoAction(0, "(goto r1 a b)", "r1", {}, std::move(w1)));
   // r2 drives 0.5 m far from both, its samples between r1's (concurrent) or after r1 (sequential).
   const double t0 = concurrent ? kDt / 2 : kSteps * kDt;

@@ -1,12 +1,12 @@
 // Tests of the plan file reader and writer: round trip, schema errors with their JSON path.
 #include "asymov/plan/plan_json.h"
-#include "asymov/plan/plan_validator.h"
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include <gtest/gtest.h>
-
+#include "asymov/plan/plan_validator.h"
 #include "plan_fixture.h"
 
 namespace asymov::plan {
@@ -65,7 +65,8 @@ TEST(PlanJsonTest, SyntaxErrorNamesLineAndColumn) {
   ASSERT_FALSE(plan.isOk());
   ASSERT_EQ(diagnostics.size(), 1u);
   EXPECT_EQ(diagnostics.items()[0].line, 3);
-  EXPECT_NE(diagnostics.items()[0].toString().find(path + ":3:"), std::string::npos) << diagnostics.toString();
+  EXPECT_NE(diagnostics.items()[0].toString().find(path + ":3:"), std::string::npos)
+      << diagnostics.toString();
 }
 
 TEST(PlanJsonTest, MissingFileIsNotFound) {
@@ -90,9 +91,11 @@ TEST(PlanJsonTest, SchemaErrorsAreAllReportedWithTheirPath) {
   auto plan = planFromJson(doc, "bad.json", diagnostics);
   ASSERT_FALSE(plan.isOk());
   const std::string all = allMessages(diagnostics);
-  EXPECT_NE(all.find("bad.json: /actions/2/kind: expected one of goto, grasp, ungrasp, symbolic"), std::string::npos)
+  EXPECT_NE(all.find("bad.json: /actions/2/kind: expected one of goto, grasp, ungrasp, symbolic"),
+            std::string::npos)
       << all;
-  EXPECT_NE(all.find("/actions/0/motions/0/waypoints/1: expected an array [t, x, y, yaw]"), std::string::npos) << all;
+  EXPECT_NE(all.find("/actions/0/motions/0/waypoints/1: expected an array [t, x, y, yaw]"), std::string::npos)
+      << all;
   EXPECT_NE(all.find("/bodies/1/shapes/0/size/2: must be positive"), std::string::npos) << all;
   EXPECT_NE(all.find("/bodies/3/initial: missing required field"), std::string::npos) << all;
   EXPECT_NE(all.find("/grasps/0/object: unknown body 'ghost'"), std::string::npos) << all;
@@ -110,7 +113,8 @@ TEST(PlanJsonTest, GraspWithoutRobotAndNonObjectRootAreErrors) {
   EXPECT_NE(diagnostics.toString().find("/actions/1/robot: missing required field"), std::string::npos);
   Diagnostics d2;
   EXPECT_FALSE(planFromJson(nlohmann::json::array(), "p.json", d2).isOk());
-  EXPECT_NE(d2.toString().find("p.json: /: expected an object, got array"), std::string::npos) << d2.toString();
+  EXPECT_NE(d2.toString().find("p.json: /: expected an object, got array"), std::string::npos)
+      << d2.toString();
 }
 
 }  // namespace

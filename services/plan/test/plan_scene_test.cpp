@@ -1,8 +1,8 @@
 // The validator on the B1 benchmark scene (loaded with asymov::geometry's scene loader): the facts the
 // benchmark states (F1 is too tall for the beam, F2 passes; BB blocks the door) hold for the validator.
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/plan/plan_builder.h"

@@ -1,10 +1,10 @@
 // Tests of the SVG picture: well-formed XML with the expected elements.
 #include "asymov/plan/plan_svg.h"
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <regex>
-
-#include <gtest/gtest.h>
 
 #include "gantt_strip.h"
 #include "plan_fixture.h"
@@ -23,7 +23,8 @@ bool wellFormed(const std::string& xml, std::map<std::string, int>& counts, std:
     i = end + 1;
     if (tag.starts_with("?") || tag.starts_with("!")) continue;
     if (tag.starts_with("/")) {
-      if (stack.empty() || stack.back() != tag.substr(1)) return why = "mismatched </" + tag.substr(1) + ">", false;
+      if (stack.empty() || stack.back() != tag.substr(1))
+        return why = "mismatched </" + tag.substr(1) + ">", false;
       stack.pop_back();
       continue;
     }
@@ -87,7 +88,8 @@ std::vector<double> xsOf(const std::string& svg, const std::string& cls) {
 }
 
 TEST(PlanSvgTest, GanttStripHasOneRowPerRobotAndOneBarPerTimedAction) {
-  const PlanFile plan = testing::makeRoomPlan(true);  // r1: open-door, goto, grasp, goto, ungrasp, goto; r2 idle
+  const PlanFile plan =
+      testing::makeRoomPlan(true);  // r1: open-door, goto, grasp, goto, ungrasp, goto; r2 idle
   const auto bars = internal::ganttBars(plan);
   ASSERT_EQ(bars.size(), plan.actions.size());
   for (const auto& b : bars) EXPECT_EQ(b.robot, "r1");  // the symbolic open-door belongs to r1 too

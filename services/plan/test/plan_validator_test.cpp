@@ -1,9 +1,9 @@
 // Tests of the independent plan validator: a hand-made valid plan and hand-broken copies of it.
 #include "asymov/plan/plan_validator.h"
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "plan_fixture.h"
 
@@ -60,7 +60,8 @@ TEST(PlanValidatorTest, RejectsACollisionWithAnotherBody) {
   plan.bodies[0].final_pose = {6.0, 4.5, 0};
   const auto report = validatePlan(plan, geometryOnly());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "action 4 (goto r1 p_drop p_back): r1 collides with r2 at t=")) << joined(report);
+  EXPECT_TRUE(mentions(report, "action 4 (goto r1 p_drop p_back): r1 collides with r2 at t="))
+      << joined(report);
 }
 
 TEST(PlanValidatorTest, RejectsACarriedObjectCollidingWithAWall) {
@@ -86,7 +87,8 @@ TEST(PlanValidatorTest, RejectsATeleportedObject) {
     plan.bodies[2].final_pose = {4.15, 5.0, 0};  // the plan claims fb ended elsewhere
     const auto report = validatePlan(plan, geometryOnly());
     EXPECT_FALSE(report.valid);
-    EXPECT_TRUE(mentions(report, "final: fb ends at (4.150, 4.500, 0.000) but its final pose says (4.150, 5.000"))
+    EXPECT_TRUE(
+        mentions(report, "final: fb ends at (4.150, 4.500, 0.000) but its final pose says (4.150, 5.000"))
         << joined(report);
   }
 }
@@ -96,7 +98,8 @@ TEST(PlanValidatorTest, RejectsAWrongGraspTransform) {
   plan.grasps[0].object_in_robot.x = 1.35;
   const auto report = validatePlan(plan, geometryOnly());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "action 1 (grasp r1 fb p_take b_init): fb is at (6.150, 3.000, 0.000)")) << joined(report);
+  EXPECT_TRUE(mentions(report, "action 1 (grasp r1 fb p_take b_init): fb is at (6.150, 3.000, 0.000)"))
+      << joined(report);
   EXPECT_TRUE(mentions(report, "off by 0.200 m")) << joined(report);
 }
 
@@ -117,8 +120,9 @@ TEST(PlanValidatorTest, RejectsAMotionThatDoesNotStartAtTheBodysPose) {
   plan.actions[2].motions[0].waypoints.front().x += 0.1;
   const auto report = validatePlan(plan, geometryOnly());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "action 2 (goto r1 p_take p_drop): the motion of r1 starts at (5.100, 3.000, 0.000) "
-                               "but r1 is at (5.000, 3.000, 0.000) (jump of 0.100 m"))
+  EXPECT_TRUE(mentions(report,
+                       "action 2 (goto r1 p_take p_drop): the motion of r1 starts at (5.100, 3.000, 0.000) "
+                       "but r1 is at (5.000, 3.000, 0.000) (jump of 0.100 m"))
       << joined(report);
 }
 
@@ -133,7 +137,8 @@ TEST(PlanValidatorTest, RejectsAGoalNotMet) {
   plan.goals[0].xmax = 4.5;  // fb's footprint reaches x = 4.65
   const auto report = validatePlan(plan, geometryOnly());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "goal not met: the footprint of fb [3.650, 4.650] x [4.100, 4.900]")) << joined(report);
+  EXPECT_TRUE(mentions(report, "goal not met: the footprint of fb [3.650, 4.650] x [4.100, 4.900]"))
+      << joined(report);
   plan = makeRoomPlan();
   plan.goal_poses.push_back({"r1", {2, 3, 0}, 0.3, -1});  // r1 back near its start: it is not
   EXPECT_TRUE(mentions(validatePlan(plan, geometryOnly()), "goal not met: r1 ends at (1.500, 4.500, 0.000)"));
@@ -154,7 +159,8 @@ TEST(PlanValidatorTest, ForksMayOverlapOnlyTheObjectTheyHandle) {
   plan.ipc_plan += extra.pddl + "\n";
   const auto report = validatePlan(plan, options());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "action 5 (goto r1 p_back p_crate): r1 collides with crate")) << joined(report);
+  EXPECT_TRUE(mentions(report, "action 5 (goto r1 p_back p_crate): r1 collides with crate"))
+      << joined(report);
   EXPECT_TRUE(mentions(report, "r1[forks] vs crate")) << joined(report);
   EXPECT_EQ(report.errors.size(), 1u) << joined(report);  // the fb overlaps before/after grasping are fine
 }
@@ -188,8 +194,10 @@ TEST(PlanValidatorTest, ConcurrentRobotsAreCheckedAtCommonTimes) {
   EXPECT_TRUE(sequential.valid) << joined(sequential);
   const auto concurrent = validatePlan(makeCrossingPlan(true), geometryOnly());
   EXPECT_FALSE(concurrent.valid);
-  EXPECT_TRUE(mentions(concurrent, "action 0 (goto r1 a b): r1 collides with r2 at t=")) << joined(concurrent);
-  EXPECT_TRUE(mentions(concurrent, "action 1 (goto r2 c d): r2 collides with r1 at t=")) << joined(concurrent);
+  EXPECT_TRUE(mentions(concurrent, "action 0 (goto r1 a b): r1 collides with r2 at t="))
+      << joined(concurrent);
+  EXPECT_TRUE(mentions(concurrent, "action 1 (goto r2 c d): r2 collides with r1 at t="))
+      << joined(concurrent);
 }
 
 TEST(PlanValidatorTest, AnotherRobotsSampleTimesCheckOnlyWhatMovesThen) {
@@ -212,7 +220,8 @@ TEST(PlanValidatorTest, ARobotCannotDoTwoThingsAtOnce) {
   plan.actions[1].start = 5;
   plan.actions[1].motions[0].waypoints.front().t = 5;
   auto report = validatePlan(plan, geometryOnly());
-  EXPECT_TRUE(mentions(report, "r1 starts at t=5.000 before its previous action 0 ends at t=6.000")) << joined(report);
+  EXPECT_TRUE(mentions(report, "r1 starts at t=5.000 before its previous action 0 ends at t=6.000"))
+      << joined(report);
 }
 
 TEST(PlanValidatorTest, ConditionalObstacleFollowsItsFact) {
@@ -262,7 +271,8 @@ TEST(PlanValidatorTest, UnreadableShapeFilesAreReported) {
   plan.obstacles.push_back({"map", {mesh}, ""});
   auto report = validatePlan(plan, geometryOnly());
   EXPECT_FALSE(report.valid);
-  EXPECT_TRUE(mentions(report, "obstacle map shape 0: /nonexistent/map.bt: cannot open OctoMap file")) << joined(report);
+  EXPECT_TRUE(mentions(report, "obstacle map shape 0: /nonexistent/map.bt: cannot open OctoMap file"))
+      << joined(report);
 }
 
 }  // namespace
@@ -295,7 +305,8 @@ TEST(PlanValidatorTest, MalformedPlansGiveErrorsNotCrashes) {
   EXPECT_NE(all.find("grasp fb/r1: fb is not a robot"), std::string::npos) << all;
   PlanFile empty;
   EXPECT_TRUE(validatePlan(empty, o).valid);  // nothing to do is trivially valid
-  EXPECT_FALSE(validatePlan(empty, ValidationOptions{}).valid);  // but the symbolic check needs the PDDL files
+  EXPECT_FALSE(
+      validatePlan(empty, ValidationOptions{}).valid);  // but the symbolic check needs the PDDL files
 }
 
 }  // namespace

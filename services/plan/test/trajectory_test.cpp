@@ -1,10 +1,10 @@
 // Tests of trajectory interpolation and re-sampling.
 #include "asymov/plan/trajectory.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace asymov::plan {
 namespace {

@@ -2,17 +2,16 @@
 // in the B1 scene (holonomic and car-like), next to OMPL's own PRM with the same validity checker
 // (CollisionWorld::isStaticValid) and the same edge resolution, in the same run. Not a test.
 #include <benchmark/benchmark.h>
-
-#include <chrono>
-#include <climits>
-#include <iostream>
-#include <memory>
-
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
+
+#include <chrono>
+#include <climits>
+#include <iostream>
+#include <memory>
 
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/scene_loader.h"
@@ -35,7 +34,8 @@ const B1& b1(bool car_like) {
   static B1 cache[2];
   B1& b = cache[car_like ? 1 : 0];
   if (!b.world && b.error.empty()) {
-    const std::string file = std::string(ASYMOV_PROBLEMS_DIR) + (car_like ? "/b1/scene-carlike.yaml" : "/b1/scene.yaml");
+    const std::string file =
+        std::string(ASYMOV_PROBLEMS_DIR) + (car_like ? "/b1/scene-carlike.yaml" : "/b1/scene.yaml");
     Diagnostics diagnostics;
     auto scene = geometry::loadScene(file, diagnostics);
     if (!scene.isOk()) {
@@ -105,8 +105,10 @@ void omplPrmGrowth(benchmark::State& state, const std::string& robot, bool car_l
   double nodes = 0, edges = 0, seconds = 0;
   for (auto _ : state) {
     std::shared_ptr<ob::SE2StateSpace> space;
-    if (car_like) space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius);
-    else space = std::make_shared<ob::SE2StateSpace>();
+    if (car_like)
+      space = std::make_shared<ob::ReedsSheppStateSpace>(settings.turning_radius);
+    else
+      space = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds bounds(2);
     const auto& wb = b.world->bounds();
     bounds.setLow(0, wb.xmin);
@@ -145,16 +147,36 @@ void omplPrmGrowth(benchmark::State& state, const std::string& robot, bool car_l
   state.counters["edges/s"] = edges / seconds;
 }
 
-BENCHMARK_CAPTURE(asymovGrowth, F1_holonomic_visibility, std::string("f1"), false, 2.0)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(asymovGrowth, F2_holonomic_visibility, std::string("f2"), false, 2.0)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(asymovGrowth, F1_holonomic_dense, std::string("f1"), false, 1.2)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(asymovGrowth, F2_holonomic_dense, std::string("f2"), false, 1.2)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(omplPrmGrowth, F1_holonomic, std::string("f1"), false)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(omplPrmGrowth, F2_holonomic, std::string("f2"), false)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(asymovGrowth, F1_carlike_visibility, std::string("f1"), true, 2.0)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(asymovGrowth, F2_carlike_visibility, std::string("f2"), true, 2.0)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(omplPrmGrowth, F1_carlike, std::string("f1"), true)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(omplPrmGrowth, F2_carlike, std::string("f2"), true)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F1_holonomic_visibility, std::string("f1"), false, 2.0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F2_holonomic_visibility, std::string("f2"), false, 2.0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F1_holonomic_dense, std::string("f1"), false, 1.2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F2_holonomic_dense, std::string("f2"), false, 1.2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(omplPrmGrowth, F1_holonomic, std::string("f1"), false)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(omplPrmGrowth, F2_holonomic, std::string("f2"), false)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F1_carlike_visibility, std::string("f1"), true, 2.0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(asymovGrowth, F2_carlike_visibility, std::string("f2"), true, 2.0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(omplPrmGrowth, F1_carlike, std::string("f1"), true)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(omplPrmGrowth, F2_carlike, std::string("f2"), true)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

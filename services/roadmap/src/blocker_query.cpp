@@ -8,12 +8,10 @@
 
 namespace asymov::roadmap {
 
-std::optional<Roadmap::BlockedPath> Roadmap::fewestBlockersPath(NodeId start, std::span<const NodeId> targets,
-                                                                std::span<const geometry::PlacedBody> fixed,
-                                                                std::span<const geometry::PlacedBody> movable,
-                                                                std::span<const double> penalty,
-                                                                const Deadline& deadline,
-                                                                std::span<const BodyId> allow_overlap_with) const {
+std::optional<Roadmap::BlockedPath> Roadmap::fewestBlockersPath(
+    NodeId start, std::span<const NodeId> targets, std::span<const geometry::PlacedBody> fixed,
+    std::span<const geometry::PlacedBody> movable, std::span<const double> penalty, const Deadline& deadline,
+    std::span<const BodyId> allow_overlap_with) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const auto n = static_cast<NodeId>(nodes_.size());
   if (start < 0 || start >= n || penalty.size() != movable.size()) return std::nullopt;

@@ -14,8 +14,9 @@ std::int64_t quantise(double v) { return static_cast<std::int64_t>(std::llround(
 }  // namespace
 
 CheckKey makeCheckKey(std::int64_t element, int body, const geometry::Pose2& pose, bool allow_overlap) {
-  return {element, body, quantise(pose.x), quantise(pose.y), quantise(geometry::normalizeAngle(pose.yaw)),
-          allow_overlap};
+  return {
+      element,      body, quantise(pose.x), quantise(pose.y), quantise(geometry::normalizeAngle(pose.yaw)),
+      allow_overlap};
 }
 
 std::size_t CheckKeyHash::operator()(const CheckKey& k) const noexcept {
@@ -59,7 +60,8 @@ void CheckCache::clear() {
 
 std::size_t CheckCache::memoryBytes() const {
   std::shared_lock lock(mutex_);
-  return map_.size() * (sizeof(CheckKey) + sizeof(bool) + 2 * sizeof(void*)) + map_.bucket_count() * sizeof(void*);
+  return map_.size() * (sizeof(CheckKey) + sizeof(bool) + 2 * sizeof(void*)) +
+         map_.bucket_count() * sizeof(void*);
 }
 
 }  // namespace asymov::roadmap

@@ -14,19 +14,22 @@ namespace asymov::roadmap {
 
 namespace {
 constexpr int kHeadings = 8;
-constexpr double kMinResolution = 0.25;    // m
+constexpr double kMinResolution = 0.25;     // m
 constexpr std::size_t kMaxStates = 200000;  // lattice size cap (coarser cells beyond)
 constexpr std::size_t kMaxMovables = 64;    // one bit per movable body in a state's mask
 constexpr std::size_t kInsertEvery = 4;     // lattice steps between inserted roadmap nodes (~1 m)
 }  // namespace
 
 Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<const NodeId> targets,
-                                std::span<const geometry::PlacedBody> fixed,
-                                std::span<const geometry::PlacedBody> movable, std::span<const double> penalty,
-                                const Deadline& deadline, std::span<const BodyId> allow_overlap_with) {
+                                                     std::span<const geometry::PlacedBody> fixed,
+                                                     std::span<const geometry::PlacedBody> movable,
+                                                     std::span<const double> penalty,
+                                                     const Deadline& deadline,
+                                                     std::span<const BodyId> allow_overlap_with) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const auto n = static_cast<NodeId>(nodes_.size());
-  if (start < 0 || start >= n || targets.empty() || movable.size() > kMaxMovables || penalty.size() != movable.size())
+  if (start < 0 || start >= n || targets.empty() || movable.size() > kMaxMovables ||
+      penalty.size() != movable.size())
     return {};
   const geometry::Bounds2& b = world_->bounds();
   const double area = (b.xmax - b.xmin) * (b.ymax - b.ymin);
@@ -36,13 +39,15 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
   const std::size_t states = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * kHeadings;
   const double yaw_step = 2 * std::numbers::pi / kHeadings;
   auto index = [&](int i, int j, int k) {
-    return (static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)) * kHeadings +
+    return (static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)) *
+               kHeadings +
            static_cast<std::size_t>(k);
   };
   auto poseOf = [&](std::size_t s) {
     const int k = static_cast<int>(s % kHeadings);
     const std::size_t cell = s / kHeadings;
-    const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)), j = static_cast<int>(cell / static_cast<std::size_t>(nx));
+    const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)),
+              j = static_cast<int>(cell / static_cast<std::size_t>(nx));
     return Pose2{b.xmin + i * res, b.ymin + j * res, geometry::normalizeAngle(k * yaw_step)};
   };
   auto quantise = [&](const Pose2& p) {
@@ -59,10 +64,12 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
     if (valid[s] >= 0) return valid[s] == 1;
     const Pose2 p = poseOf(s);
     bool ok = world_->isStaticValid(body_, p);
-    for (std::size_t f = 0; ok && f < fixed.size(); ++f) ok = poseFreeOf(p, fixed[f], allowOverlap(fixed[f].body, allow_overlap_with), nullptr);
+    for (std::size_t f = 0; ok && f < fixed.size(); ++f)
+      ok = poseFreeOf(p, fixed[f], allowOverlap(fixed[f].body, allow_overlap_with), nullptr);
     std::uint64_t m = 0;
     for (std::size_t i = 0; ok && i < movable.size(); ++i) {
-      if (!poseFreeOf(p, movable[i], allowOverlap(movable[i].body, allow_overlap_with), nullptr)) m |= 1ULL << i;
+      if (!poseFreeOf(p, movable[i], allowOverlap(movable[i].body, allow_overlap_with), nullptr))
+        m |= 1ULL << i;
     }
     valid[s] = ok ? 1 : 0;
     mask[s] = m;
@@ -70,7 +77,8 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
   };
   auto entered = [&](std::uint64_t from, std::uint64_t to) {
     double c = 0;
-    for (std::uint64_t bits = to & ~from; bits != 0; bits &= bits - 1) c += penalty[static_cast<std::size_t>(std::countr_zero(bits))];
+    for (std::uint64_t bits = to & ~from; bits != 0; bits &= bits - 1)
+      c += penalty[static_cast<std::size_t>(std::countr_zero(bits))];
     return c;
   };
 
@@ -85,7 +93,8 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
   };
   auto isGoal = [&](const Pose2& p) {
     for (const auto& g : goals) {
-      if (std::abs(p.x - g.x) <= res && std::abs(p.y - g.y) <= res && geometry::angleDistance(p, g) <= yaw_step * 0.51)
+      if (std::abs(p.x - g.x) <= res && std::abs(p.y - g.y) <= res &&
+          geometry::angleDistance(p, g) <= yaw_step * 0.51)
         return true;
     }
     return false;
@@ -115,7 +124,8 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
     if ((++expansions & 255u) == 0 && deadline.expired()) return {};
     const int k = static_cast<int>(s % kHeadings);
     const std::size_t cell = s / kHeadings;
-    const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)), j = static_cast<int>(cell / static_cast<std::size_t>(nx));
+    const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)),
+              j = static_cast<int>(cell / static_cast<std::size_t>(nx));
     auto relax = [&](std::size_t t, double step) {
       if (!check(t)) return;
       const double gt = g[s] + step + entered(mask[s], mask[t]);

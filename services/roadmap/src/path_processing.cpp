@@ -1,16 +1,17 @@
 // Shortcutting and time parameterisation of roadmap paths.
 #include "asymov/roadmap/path_processing.h"
 
+#include <ompl/util/RandomNumbers.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <ompl/util/RandomNumbers.h>
 
 namespace asymov::roadmap {
 
 double pathLength(const SteeringSpace& steering, std::span<const Pose2> waypoints) {
   double length = 0.0;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) length += steering.distance(waypoints[i - 1], waypoints[i]);
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+    length += steering.distance(waypoints[i - 1], waypoints[i]);
   return length;
 }
 
@@ -25,7 +26,8 @@ Path shortcut(const Roadmap& roadmap, const Path& path, std::span<const geometry
   std::vector<double> cumulative;
   auto recompute = [&] {
     cumulative.assign(w.size(), 0.0);
-    for (std::size_t i = 1; i < w.size(); ++i) cumulative[i] = cumulative[i - 1] + steering.distance(w[i - 1], w[i]);
+    for (std::size_t i = 1; i < w.size(); ++i)
+      cumulative[i] = cumulative[i - 1] + steering.distance(w[i - 1], w[i]);
   };
   recompute();
   for (int it = 0; it < iterations && w.size() >= 3; ++it) {

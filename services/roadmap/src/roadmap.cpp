@@ -8,10 +8,12 @@
 #include <limits>
 #include <stdexcept>
 
-#include <iostream>  // NearestNeighborsGNATNoThreadSafety.h uses std::cout without including it
-
+// NearestNeighborsGNATNoThreadSafety.h uses std::cout without including <iostream>.
+// clang-format off
+#include <iostream>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/RandomNumbers.h>
+// clang-format on
 
 namespace asymov::roadmap {
 namespace {
@@ -22,7 +24,7 @@ constexpr NodeId kQueryId = -1;
 // trusted (FCL's GJK distances are approximate); below kMinClearanceReach the next kDiscreteRun
 // poses are checked one by one before the clearance is measured again.
 constexpr double kClearanceTrust = 0.9;
-constexpr double kClearanceMargin = 0.005;  // m
+constexpr double kClearanceMargin = 0.005;   // m
 constexpr double kMinClearanceReach = 0.06;  // m (3 poses at 2 cm)
 constexpr int kDiscreteRun = 6;
 // The march pays when a clearance query costs at most this many collision checks (primitives: 2-4;
@@ -62,14 +64,16 @@ Roadmap::Roadmap(std::shared_ptr<const geometry::CollisionWorld> world, BodyId b
       steering_(settings.steering, settings.turning_radius, settings.resolution),
       body_radius_(0.0),
       nn_(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<NodeId>>()),
-      rng_(std::make_unique<ompl::RNG>(static_cast<std::uint_fast32_t>(settings.seed ^ (settings.seed >> 32)))) {
+      rng_(std::make_unique<ompl::RNG>(
+          static_cast<std::uint_fast32_t>(settings.seed ^ (settings.seed >> 32)))) {
   if (!world_) throw std::invalid_argument("Roadmap: null collision world");
   if (body_ < 0 || body_ >= world_->bodyCount()) throw std::invalid_argument("Roadmap: unknown body id");
   if (settings_.connection_radius <= 0.0 || settings_.max_neighbours < 1)
     throw std::invalid_argument("Roadmap: connection_radius must be > 0 and max_neighbours >= 1");
   body_radius_ = boundingRadius(world_->bodyShapes(body_));
   body_radii_.reserve(static_cast<std::size_t>(world_->bodyCount()));
-  for (BodyId b = 0; b < world_->bodyCount(); ++b) body_radii_.push_back(boundingRadius(world_->bodyShapes(b)));
+  for (BodyId b = 0; b < world_->bodyCount(); ++b)
+    body_radii_.push_back(boundingRadius(world_->bodyShapes(b)));
   clearance_march_ = clearanceIsCheap();
   nn_->setDistanceFunction([this](const NodeId& a, const NodeId& b) {
     const Pose2& pa = a == kQueryId ? query_pose_ : nodes_[static_cast<std::size_t>(a)];
@@ -87,7 +91,9 @@ bool Roadmap::clearanceIsCheap() const {
   const auto& b = world_->bounds();
   std::vector<Pose2> poses;
   for (int i = 1; i <= 3; ++i) {
-    for (int j = 1; j <= 3; ++j) poses.push_back({b.xmin + (b.xmax - b.xmin) * i / 4.0, b.ymin + (b.ymax - b.ymin) * j / 4.0, 0.3 * (i + j)});
+    for (int j = 1; j <= 3; ++j)
+      poses.push_back(
+          {b.xmin + (b.xmax - b.xmin) * i / 4.0, b.ymin + (b.ymax - b.ymin) * j / 4.0, 0.3 * (i + j)});
   }
   volatile bool sink = false;
   const auto t0 = Clock::now();
@@ -246,7 +252,8 @@ bool Roadmap::staticEdgeValid(const Pose2& a, const Pose2& b) const {
     int j = i + 1;
     for (; j < n; ++j) {
       const Pose2& r = poses[at(j)];
-      const double moved = std::hypot(r.x - p.x, r.y - p.y) + body_radius_ * std::fabs(geometry::normalizeAngle(r.yaw - p.yaw));
+      const double moved = std::hypot(r.x - p.x, r.y - p.y) +
+                           body_radius_ * std::fabs(geometry::normalizeAngle(r.yaw - p.yaw));
       if (moved >= reach) break;
       if (!world_->insideBounds(body_, r)) return false;
     }
@@ -265,7 +272,8 @@ IncrementalDijkstra& Roadmap::cycleSearchFrom(NodeId source) {
   return search;
 }
 
-bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b, double d_qb) {
+bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& accepted, NodeId b,
+                                double d_qb) {
   // Through q, b and an accepted neighbour a would be joined by a path of length d(a, q) + d(q, b);
   // that cycle is useful when the graph joins a and b only by a path cycle_factor times longer (or
   // not at all). Nieuwenhuisen & Overmars 2004. One resumable Dijkstra per accepted neighbour a
@@ -273,7 +281,8 @@ bool Roadmap::closesUsefulCycle(const std::vector<std::pair<NodeId, double>>& ac
   for (const auto& [a, d_qa] : accepted) {
     if (d_qa + d_qb < settings_.min_cycle_length) continue;  // too small a loop to matter
     const double threshold = settings_.cycle_factor * (d_qa + d_qb);
-    if (cycleSearchFrom(a).distanceWithin(b, threshold, adjacency_, edge_length_) == IncrementalDijkstra::kUnreached)
+    if (cycleSearchFrom(a).distanceWithin(b, threshold, adjacency_, edge_length_) ==
+        IncrementalDijkstra::kUnreached)
       return true;
   }
   return false;
@@ -283,7 +292,8 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
   int added = 0;
   int failures = 0;
   // Bound on the samples drawn (valid or not), so that a body with no free space cannot loop forever.
-  const std::uint64_t max_samples = samples_drawn_ + 200ULL * static_cast<std::uint64_t>(std::max(n_nodes, 1)) +
+  const std::uint64_t max_samples = samples_drawn_ +
+                                    200ULL * static_cast<std::uint64_t>(std::max(n_nodes, 1)) +
                                     100ULL * static_cast<std::uint64_t>(settings_.max_consecutive_failures);
   const auto k = static_cast<std::size_t>(settings_.max_neighbours);
   while (added < n_nodes && failures < settings_.max_consecutive_failures && samples_drawn_ < max_samples &&
@@ -293,7 +303,7 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
     std::vector<NodeId> candidates = nearestK(q, k);
     cycle_searches_used_ = 0;  // a new sample: the graph may have grown since the last searches
     std::vector<std::pair<NodeId, double>> accepted;  // (neighbour, edge length)
-    std::vector<NodeId> roots;                         // components seen through accepted edges
+    std::vector<NodeId> roots;                        // components seen through accepted edges
     bool useful = false;
     for (NodeId b : candidates) {
       const double d = steering_.distance(q, node(b));

@@ -1,14 +1,14 @@
 // Roadmap persistence: a small binary file (magic, version, key, graph, FNV-1a checksum). A file
 // whose key differs (other scene geometry, body, roadmap type or settings) is stale; a file whose
 // checksum or structure is wrong is corrupt. Neither is ever used.
+#include <ompl/util/RandomNumbers.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
-
-#include <ompl/util/RandomNumbers.h>
 
 #include "asymov/roadmap/roadmap.h"
 
@@ -49,8 +49,12 @@ class Reader {
   std::size_t pos_ = sizeof(kMagic);
 };
 
-std::uint64_t hashDouble(std::uint64_t h, double v) { return fnv1a(reinterpret_cast<const char*>(&v), sizeof v, h); }
-std::uint64_t hashInt(std::uint64_t h, std::uint64_t v) { return fnv1a(reinterpret_cast<const char*>(&v), sizeof v, h); }
+std::uint64_t hashDouble(std::uint64_t h, double v) {
+  return fnv1a(reinterpret_cast<const char*>(&v), sizeof v, h);
+}
+std::uint64_t hashInt(std::uint64_t h, std::uint64_t v) {
+  return fnv1a(reinterpret_cast<const char*>(&v), sizeof v, h);
+}
 
 }  // namespace
 
@@ -96,20 +100,22 @@ Status Roadmap::save(const std::string& path) const {
     file.write(out.data(), static_cast<std::streamsize>(out.size()));
     if (!file) return unavailable("error writing roadmap file '" + tmp + "'");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return unavailable("cannot rename '" + tmp + "' to '" + path + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    return unavailable("cannot rename '" + tmp + "' to '" + path + "'");
   return Status::ok();
 }
 
 StatusOr<std::unique_ptr<Roadmap>> Roadmap::load(const std::string& path,
-                                                 std::shared_ptr<const geometry::CollisionWorld> world, BodyId body,
-                                                 RoadmapType type, RoadmapSettings settings) {
+                                                 std::shared_ptr<const geometry::CollisionWorld> world,
+                                                 BodyId body, RoadmapType type, RoadmapSettings settings) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return notFound("cannot read roadmap file '" + path + "'");
   const std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   auto corrupt = [&](const std::string& what) {
     return Status(StatusCode::kDataLoss, path + ": corrupt roadmap file: " + what);
   };
-  if (data.size() < sizeof(kMagic) + sizeof(std::uint64_t) || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
+  if (data.size() < sizeof(kMagic) + sizeof(std::uint64_t) ||
+      std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
     return corrupt("not an asymov roadmap (bad magic)");
   const std::size_t body_end = data.size() - sizeof(std::uint64_t);
   std::uint64_t checksum = 0;
@@ -142,16 +148,19 @@ StatusOr<std::unique_ptr<Roadmap>> Roadmap::load(const std::string& path,
     roadmap->insertNode(p);
   }
   if (!in.get(n_edges)) return corrupt("truncated edge count");
-  if (n_edges > in.remaining() / (2 * sizeof(std::int32_t) + sizeof(double))) return corrupt("edge count exceeds file size");
+  if (n_edges > in.remaining() / (2 * sizeof(std::int32_t) + sizeof(double)))
+    return corrupt("edge count exceeds file size");
   for (std::uint64_t i = 0; i < n_edges; ++i) {
     std::int32_t a = 0, b = 0;
     double length = 0;
     in.get(a);
     in.get(b);
     in.get(length);
-    if (a < 0 || b < 0 || static_cast<std::uint64_t>(a) >= n_nodes || static_cast<std::uint64_t>(b) >= n_nodes || a == b)
+    if (a < 0 || b < 0 || static_cast<std::uint64_t>(a) >= n_nodes ||
+        static_cast<std::uint64_t>(b) >= n_nodes || a == b)
       return corrupt("edge " + std::to_string(i) + " has bad end nodes");
-    if (!std::isfinite(length) || length < 0 || length > 1e9) return corrupt("edge " + std::to_string(i) + " has a bad length");
+    if (!std::isfinite(length) || length < 0 || length > 1e9)
+      return corrupt("edge " + std::to_string(i) + " has a bad length");
     roadmap->insertEdge(a, b, length);
   }
   if (in.remaining() != 0) return corrupt("trailing bytes");

@@ -33,7 +33,8 @@ bool Roadmap::nodeFreeOf(NodeId id, std::span<const geometry::PlacedBody> others
   for (const auto& other : others) {
     if (other.body == body_ || other.body < 0 || other.body >= world_->bodyCount()) continue;
     // Out of reach: cheaper to see than a cache lookup.
-    if (geometry::distance(p, other.pose) > body_radius_ + body_radii_[static_cast<std::size_t>(other.body)] + kRadiusMargin)
+    if (geometry::distance(p, other.pose) >
+        body_radius_ + body_radii_[static_cast<std::size_t>(other.body)] + kRadiusMargin)
       continue;
     const bool allow = allowOverlap(other.body, allow_overlap_with);
     const CheckKey key = makeCheckKey(-1 - static_cast<std::int64_t>(id), other.body, other.pose, allow);
@@ -59,8 +60,8 @@ bool Roadmap::edgeFreeOf(EdgeId edge, std::span<const geometry::PlacedBody> othe
     const bool allow = allowOverlap(other.body, allow_overlap_with);
     // Every point of a curve of length L from a to b is within (|oa| + |ob| - L) / 2 of o at least.
     const double reach = body_radius_ + body_radii_[static_cast<std::size_t>(other.body)] + kRadiusMargin;
-    const double lower = 0.5 * (geometry::distance(node(e.a), other.pose) + geometry::distance(node(e.b), other.pose) -
-                                e.length);
+    const double lower = 0.5 * (geometry::distance(node(e.a), other.pose) +
+                                geometry::distance(node(e.b), other.pose) - e.length);
     if (lower > reach) continue;
     const CheckKey key = makeCheckKey(edge, other.body, other.pose, allow);
     bool free = true;
@@ -86,7 +87,8 @@ bool Roadmap::curveValid(const Pose2& a, const Pose2& b, std::span<const geometr
                          std::span<const BodyId> allow_overlap_with, QueryStats* stats) const {
   // Static part: the endpoints, then the interior by clearance (staticEdgeValid, same verdict as
   // checking every pose); then every pose against the other bodies.
-  if (!world_->isStaticValid(body_, a) || !world_->isStaticValid(body_, b) || !staticEdgeValid(a, b)) return false;
+  if (!world_->isStaticValid(body_, a) || !world_->isStaticValid(body_, b) || !staticEdgeValid(a, b))
+    return false;
   if (others.empty()) return true;
   const std::vector<Pose2> poses = steering_.interpolate(a, b);
   for (const Pose2& p : poses) {
@@ -218,19 +220,22 @@ std::optional<Path> Roadmap::shortestPathToAny(NodeId start, std::span<const Nod
   }
 }
 
-void Roadmap::traceBack(NodeId goal, const std::vector<NodeId>& parent, const std::vector<EdgeId>& parent_edge,
-                        std::vector<NodeId>& path_nodes, std::vector<EdgeId>& path_edges) {
+void Roadmap::traceBack(NodeId goal, const std::vector<NodeId>& parent,
+                        const std::vector<EdgeId>& parent_edge, std::vector<NodeId>& path_nodes,
+                        std::vector<EdgeId>& path_edges) {
   path_nodes.clear();
   path_edges.clear();
   for (NodeId v = goal; v != -1; v = parent[static_cast<std::size_t>(v)]) {
     path_nodes.push_back(v);
-    if (parent_edge[static_cast<std::size_t>(v)] >= 0) path_edges.push_back(parent_edge[static_cast<std::size_t>(v)]);
+    if (parent_edge[static_cast<std::size_t>(v)] >= 0)
+      path_edges.push_back(parent_edge[static_cast<std::size_t>(v)]);
   }
   std::reverse(path_nodes.begin(), path_nodes.end());
   std::reverse(path_edges.begin(), path_edges.end());
 }
 
-Path Roadmap::assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const {
+Path Roadmap::assemblePath(const std::vector<NodeId>& path_nodes,
+                           const std::vector<EdgeId>& path_edges) const {
   Path path;
   path.nodes = path_nodes;
   if (path_nodes.empty()) return path;

@@ -1,13 +1,13 @@
 // SteeringSpace implementation over OMPL's SE2StateSpace and ReedsSheppStateSpace.
 #include "asymov/roadmap/steering_space.h"
 
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
-
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace asymov::roadmap {
 namespace {
@@ -68,7 +68,10 @@ StatePair& scratchStates() {
 
 SteeringSpace::SteeringSpace(geometry::Steering steering, double turning_radius, double resolution,
                              double max_yaw_step)
-    : steering_(steering), turning_radius_(turning_radius), resolution_(resolution), max_yaw_step_(max_yaw_step) {
+    : steering_(steering),
+      turning_radius_(turning_radius),
+      resolution_(resolution),
+      max_yaw_step_(max_yaw_step) {
   if (!(resolution > 0.0)) throw std::invalid_argument("SteeringSpace: resolution must be > 0");
   if (!(max_yaw_step > 0.0)) throw std::invalid_argument("SteeringSpace: max_yaw_step must be > 0");
   if (steering == geometry::Steering::kReedsShepp) {

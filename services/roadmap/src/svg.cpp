@@ -32,10 +32,11 @@ class SvgWriter {
         out_ << px(centre.x + c * k[0] - s * k[1]) << ',' << py(centre.y + s * k[0] + c * k[1]) << ' ';
       out_ << "\"/>\n";
     } else if (shape.kind == Kind::kCylinder || shape.kind == Kind::kSphere) {
-      out_ << "<circle style=\"" << style << "\" cx=\"" << px(centre.x) << "\" cy=\"" << py(centre.y) << "\" r=\""
-           << shape.size_x * s_ << "\"/>\n";
+      out_ << "<circle style=\"" << style << "\" cx=\"" << px(centre.x) << "\" cy=\"" << py(centre.y)
+           << "\" r=\"" << shape.size_x * s_ << "\"/>\n";
     } else {
-      out_ << "<!-- " << (shape.kind == Kind::kMesh ? "mesh" : "octomap") << " " << shape.file << " not drawn -->\n";
+      out_ << "<!-- " << (shape.kind == Kind::kMesh ? "mesh" : "octomap") << " " << shape.file
+           << " not drawn -->\n";
     }
   }
 
@@ -52,15 +53,18 @@ std::string renderSvg(const geometry::Scene& scene, const Roadmap& roadmap, cons
   const geometry::Bounds2 b = scene.bounds;
   SvgWriter w(b, options.pixels_per_metre);
   auto& o = w.out();
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w.width() << "\" height=\"" << w.height() << "\">\n";
-  o << "<!-- asymov roadmap " << roadmap.world().bodyName(roadmap.body()) << " " << roadmapTypeName(roadmap.type())
-    << ": " << roadmap.numNodes() << " nodes, " << roadmap.numEdges() << " edges, " << roadmap.numComponents()
-    << " components -->\n";
-  o << "<rect x=\"" << w.px(b.xmin) << "\" y=\"" << w.py(b.ymax) << "\" width=\"" << (b.xmax - b.xmin) * options.pixels_per_metre
-    << "\" height=\"" << (b.ymax - b.ymin) * options.pixels_per_metre << "\" style=\"fill:#fafafa;stroke:#000\"/>\n";
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w.width() << "\" height=\"" << w.height()
+    << "\">\n";
+  o << "<!-- asymov roadmap " << roadmap.world().bodyName(roadmap.body()) << " "
+    << roadmapTypeName(roadmap.type()) << ": " << roadmap.numNodes() << " nodes, " << roadmap.numEdges()
+    << " edges, " << roadmap.numComponents() << " components -->\n";
+  o << "<rect x=\"" << w.px(b.xmin) << "\" y=\"" << w.py(b.ymax) << "\" width=\""
+    << (b.xmax - b.xmin) * options.pixels_per_metre << "\" height=\""
+    << (b.ymax - b.ymin) * options.pixels_per_metre << "\" style=\"fill:#fafafa;stroke:#000\"/>\n";
   for (const auto& obstacle : scene.obstacles) {
-    const std::string style = obstacle.absent_when.empty() ? "fill:#555;stroke:none;fill-opacity:0.8"
-                                                           : "fill:#c90;stroke:#000;stroke-dasharray:4,2;fill-opacity:0.5";
+    const std::string style = obstacle.absent_when.empty()
+                                  ? "fill:#555;stroke:none;fill-opacity:0.8"
+                                  : "fill:#c90;stroke:#000;stroke-dasharray:4,2;fill-opacity:0.5";
     for (const auto& s : obstacle.shapes) w.shape(s, {}, style);
   }
   for (const auto& object : scene.objects)
@@ -78,7 +82,8 @@ std::string renderSvg(const geometry::Scene& scene, const Roadmap& roadmap, cons
         poses = roadmap.edgePoses(e, edge.a);
       }
       o << "<polyline points=\"";
-      for (std::size_t i = 0; i < poses.size(); i += 8) o << w.px(poses[i].x) << ',' << w.py(poses[i].y) << ' ';
+      for (std::size_t i = 0; i < poses.size(); i += 8)
+        o << w.px(poses[i].x) << ',' << w.py(poses[i].y) << ' ';
       if ((poses.size() - 1) % 8 != 0) o << w.px(poses.back().x) << ',' << w.py(poses.back().y);
       o << "\"/>\n";
     }
@@ -89,8 +94,9 @@ std::string renderSvg(const geometry::Scene& scene, const Roadmap& roadmap, cons
     for (NodeId n = 0; n < static_cast<NodeId>(roadmap.numNodes()); ++n) {
       const Pose2& p = roadmap.node(n);
       o << "<circle cx=\"" << w.px(p.x) << "\" cy=\"" << w.py(p.y) << "\" r=\"2\"/>";
-      o << "<line x1=\"" << w.px(p.x) << "\" y1=\"" << w.py(p.y) << "\" x2=\"" << w.px(p.x + 0.2 * std::cos(p.yaw))
-        << "\" y2=\"" << w.py(p.y + 0.2 * std::sin(p.yaw)) << "\" style=\"stroke:#028\"/>\n";
+      o << "<line x1=\"" << w.px(p.x) << "\" y1=\"" << w.py(p.y) << "\" x2=\""
+        << w.px(p.x + 0.2 * std::cos(p.yaw)) << "\" y2=\"" << w.py(p.y + 0.2 * std::sin(p.yaw))
+        << "\" style=\"stroke:#028\"/>\n";
     }
     o << "</g>\n";
   }

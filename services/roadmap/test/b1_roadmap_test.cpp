@@ -35,7 +35,8 @@ class B1RoadmapTest : public ::testing::Test {
   }
   // F1's roadmap saturates at ~200 nodes; F2's keeps growing slowly, 300 nodes are enough here.
   std::unique_ptr<Roadmap> grown(const std::string& robot, int nodes = 600) {
-    auto rm = std::make_unique<Roadmap>(*world_, (*world_)->robotBody(robot), RoadmapType::kTransit, settings());
+    auto rm =
+        std::make_unique<Roadmap>(*world_, (*world_)->robotBody(robot), RoadmapType::kTransit, settings());
     rm->extend(nodes, Deadline::in(std::chrono::seconds(60)));
     return rm;
   }
@@ -50,7 +51,8 @@ TEST_F(B1RoadmapTest, F1HasNoNodeUnderTheBeam) {
   ASSERT_GT(rm->numNodes(), 20u);
   for (NodeId n = 0; n < static_cast<NodeId>(rm->numNodes()); ++n) {
     const Pose2& p = rm->node(n);
-    EXPECT_FALSE(p.x > 0.1 && p.x < 6.0 && p.y > 7.0 && p.y < 9.9) << "node " << n << " at " << p.x << ", " << p.y;
+    EXPECT_FALSE(p.x > 0.1 && p.x < 6.0 && p.y > 7.0 && p.y < 9.9)
+        << "node " << n << " at " << p.x << ", " << p.y;
   }
 }
 
@@ -64,11 +66,13 @@ TEST_F(B1RoadmapTest, F2ReachesTheFlatBoxUnderTheBeam) {
   const auto start = rm->addNode(scene_->robot("f2")->initial);
   const auto goal = rm->addNode(grasp_pose);
   ASSERT_TRUE(start && goal);
-  const PlacedBody others[] = {{world.objectBody("fb"), fb}, {world.objectBody("bb"), scene_->object("bb")->initial}};
+  const PlacedBody others[] = {{world.objectBody("fb"), fb},
+                               {world.objectBody("bb"), scene_->object("bb")->initial}};
   const BodyId allowed[] = {world.objectBody("fb")};
   const NodeId targets[] = {*goal};
   EXPECT_FALSE(rm->nodeFreeOf(*goal, others));  // forks under the pallet...
-  const auto path = rm->shortestPathToAny(*start, targets, others, Deadline::in(std::chrono::seconds(10)), nullptr, allowed);
+  const auto path = rm->shortestPathToAny(*start, targets, others, Deadline::in(std::chrono::seconds(10)),
+                                          nullptr, allowed);
   ASSERT_TRUE(path);  // ...allowed for the object being grasped
   EXPECT_TRUE(pathValid(*rm, *path, std::span(others).subspan(1)));
 }
@@ -85,7 +89,8 @@ TEST_F(B1RoadmapTest, BigBoxInFrontOfTheDoorBlocksF1AndMovingItClearsTheWay) {
   const BodyId bb = world.objectBody("bb");
   const PlacedBody blocked[] = {{bb, scene_->object("bb")->initial}};
   QueryStats stats;
-  EXPECT_FALSE(rm->shortestPathToAny(*start, targets, blocked, Deadline::in(std::chrono::seconds(20)), &stats));
+  EXPECT_FALSE(
+      rm->shortestPathToAny(*start, targets, blocked, Deadline::in(std::chrono::seconds(20)), &stats));
   EXPECT_FALSE(stats.deadline_hit);
   const PlacedBody moved[] = {{bb, {8.0, 8.5, 0.0}}};  // out of the way, in a corner of room A
   const auto path = rm->shortestPathToAny(*start, targets, moved, Deadline::in(std::chrono::seconds(20)));

@@ -67,7 +67,8 @@ TEST_F(BlockerQueryTest, TheLatticeCorridorNeedsOneRowOfTheWallRemoved) {
   // Without those two pallets the way is free, and the roadmap has it.
   std::vector<PlacedBody> rest;
   for (std::size_t i = 0; i < wall.size(); ++i) {
-    if (std::find(blocked->blockers.begin(), blocked->blockers.end(), i) == blocked->blockers.end()) rest.push_back(wall[i]);
+    if (std::find(blocked->blockers.begin(), blocked->blockers.end(), i) == blocked->blockers.end())
+      rest.push_back(wall[i]);
   }
   const auto through = roadmap_.shortestPathToAny(start_, targets_, rest, Deadline::never());
   ASSERT_TRUE(through);

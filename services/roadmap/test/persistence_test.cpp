@@ -94,7 +94,8 @@ TEST_F(PersistenceTest, ChangedSceneGeometryMakesTheFileStale) {
   auto moved = scene_;
   moved.obstacles[0].shapes[0].offset.y += 0.5;  // the wall moved: the roadmap is no longer valid
   const auto other_world = makeWorld(moved);
-  auto loaded = Roadmap::load(path_, other_world, other_world->robotBody("r"), RoadmapType::kTransit, settings_);
+  auto loaded =
+      Roadmap::load(path_, other_world, other_world->robotBody("r"), RoadmapType::kTransit, settings_);
   ASSERT_FALSE(loaded.isOk());
   EXPECT_EQ(loaded.status().code(), StatusCode::kFailedPrecondition);
 }

@@ -1,10 +1,9 @@
 // Tests of roadmap queries: success rate of random queries, shortest path to any target, lazy
 // validation against other bodies (detours and failures), the check cache, concurrent queries.
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <thread>
-
-#include <ompl/util/RandomNumbers.h>
 
 #include "asymov/roadmap/roadmap.h"
 #include "test_scenes.h"
@@ -22,7 +21,8 @@ using testing::twoRooms;
 Pose2 randomFreePose(const geometry::CollisionWorld& world, BodyId body, ompl::RNG& rng) {
   const auto& b = world.bounds();
   while (true) {
-    const Pose2 p{rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax), rng.uniformReal(-M_PI, M_PI)};
+    const Pose2 p{rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax),
+                  rng.uniformReal(-M_PI, M_PI)};
     if (world.isStaticValid(body, p)) return p;
   }
 }

@@ -2,10 +2,9 @@
 #include "asymov/roadmap/roadmap.h"
 
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
-
-#include <ompl/util/RandomNumbers.h>
 
 #include "test_scenes.h"
 
@@ -41,8 +40,8 @@ TEST(RoadmapTest, GraphHasCyclesNotATree) {
   Roadmap roadmap(world, world->robotBody("r"), RoadmapType::kTransit, settingsFor(scene, "r"));
   roadmap.extend(300, Deadline::in(std::chrono::seconds(20)));
   // Cycle rank E - V + C: 0 for a forest.
-  const long cycle_rank = static_cast<long>(roadmap.numEdges()) - static_cast<long>(roadmap.numNodes()) +
-                          roadmap.numComponents();
+  const long cycle_rank =
+      static_cast<long>(roadmap.numEdges()) - static_cast<long>(roadmap.numNodes()) + roadmap.numComponents();
   EXPECT_GT(cycle_rank, 5) << roadmap.numNodes() << " nodes, " << roadmap.numEdges() << " edges";
 }
 

@@ -3,7 +3,6 @@
 // OctoMap), and the incremental Dijkstra of the useful-cycle test gives the same distances as a
 // plain Dijkstra.
 #include <gtest/gtest.h>
-
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
@@ -49,7 +48,8 @@ Counts compareOnScene(const std::string& scene_file, const std::vector<std::stri
     const Roadmap roadmap(world, body, RoadmapType::kTransit, settings);
     const auto& b = world->bounds();
     for (int done = 0, tries = 0; done < pairs && tries < 200 * pairs; ++tries) {
-      const Pose2 a{rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax), rng.uniformReal(-M_PI, M_PI)};
+      const Pose2 a{rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax),
+                    rng.uniformReal(-M_PI, M_PI)};
       const double r = rng.uniformReal(0.2, 3.0), t = rng.uniformReal(-M_PI, M_PI);
       const Pose2 c{a.x + r * std::cos(t), a.y + r * std::sin(t), rng.uniformReal(-M_PI, M_PI)};
       if (!world->isStaticValid(body, a) || !world->isStaticValid(body, c)) continue;
@@ -65,8 +65,9 @@ Counts compareOnScene(const std::string& scene_file, const std::vector<std::stri
       (every_pose ? counts.valid : counts.invalid)++;
       if (march != every_pose) {
         ++counts.mismatches;
-        ADD_FAILURE() << scene_file << " " << name << ": (" << a.x << ", " << a.y << ", " << a.yaw << ") -> (" << c.x
-                      << ", " << c.y << ", " << c.yaw << "): march says " << march << ", every pose says " << every_pose;
+        ADD_FAILURE() << scene_file << " " << name << ": (" << a.x << ", " << a.y << ", " << a.yaw << ") -> ("
+                      << c.x << ", " << c.y << ", " << c.yaw << "): march says " << march
+                      << ", every pose says " << every_pose;
       }
     }
   }

@@ -2,10 +2,9 @@
 #include "asymov/roadmap/steering_space.h"
 
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
-
-#include <ompl/util/RandomNumbers.h>
 
 namespace asymov::roadmap {
 namespace {
@@ -59,7 +58,8 @@ TEST(SteeringSpaceTest, ReedsSheppCurvesRespectTheTurningRadius) {
       // No sideways motion: the chord is aligned with the heading up to half the turn.
       const double lateral = -std::sin(poses[i - 1].yaw) * (poses[i].x - poses[i - 1].x) +
                              std::cos(poses[i - 1].yaw) * (poses[i].y - poses[i - 1].y);
-      ASSERT_LE(std::fabs(lateral), ds * (std::sin(dyaw) + 0.01) + 1e-9) << "trial " << trial << " step " << i;
+      ASSERT_LE(std::fabs(lateral), ds * (std::sin(dyaw) + 0.01) + 1e-9)
+          << "trial " << trial << " step " << i;
     }
     EXPECT_NEAR(length, space.distance(a, b), 0.01 * space.distance(a, b) + 1e-6);
     EXPECT_NEAR(space.distance(a, b), space.distance(b, a), 1e-9);

@@ -86,13 +86,13 @@ RoadmapSettings settingsFor(const geometry::Scene& scene, const std::string& rob
   for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
     const Pose2& p = path.waypoints[i];
     if (!world.isValid(roadmap.body(), p, others, allow_overlap))
-      return ::testing::AssertionFailure() << "waypoint " << i << " (" << p.x << ", " << p.y << ", " << p.yaw
-                                           << ") is in collision";
+      return ::testing::AssertionFailure()
+             << "waypoint " << i << " (" << p.x << ", " << p.y << ", " << p.yaw << ") is in collision";
     if (i > 0) {
       const Pose2& q = path.waypoints[i - 1];
       if (geometry::distance(p, q) > step)
-        return ::testing::AssertionFailure() << "waypoints " << i - 1 << " and " << i << " are "
-                                             << geometry::distance(p, q) << " m apart";
+        return ::testing::AssertionFailure()
+               << "waypoints " << i - 1 << " and " << i << " are " << geometry::distance(p, q) << " m apart";
       if (geometry::angleDistance(p, q) > kOneDegree + 1e-9)
         return ::testing::AssertionFailure() << "waypoints " << i - 1 << " and " << i << " differ by "
                                              << geometry::angleDistance(p, q) << " rad";

@@ -20,8 +20,8 @@ Deadline DistributedRoadmapBackend::limit(const Deadline& deadline) const {
 }
 
 PoolRequest DistributedRoadmapBackend::growRequest(const hybrid::RoadmapSpec& spec, const BodyState& state,
-                                                   const roadmap::Roadmap* map, int n_nodes, Priority priority,
-                                                   const Deadline& deadline) const {
+                                                   const roadmap::Roadmap* map, int n_nodes,
+                                                   Priority priority, const Deadline& deadline) const {
   GrowRequest request;
   request.protocol_version(transport::protocolVersion());
   request.body(spec.body_name);
@@ -49,9 +49,9 @@ PoolRequest DistributedRoadmapBackend::growRequest(const hybrid::RoadmapSpec& sp
 }
 
 StatusOr<std::unique_ptr<roadmap::Roadmap>> DistributedRoadmapBackend::accept(const hybrid::RoadmapSpec& spec,
-                                                                             BodyState& state,
-                                                                             const PoolResponse& response,
-                                                                             std::uint32_t* nodes_added) {
+                                                                              BodyState& state,
+                                                                              const PoolResponse& response,
+                                                                              std::uint32_t* nodes_added) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     resent_ += response.attempts > 1 ? static_cast<std::uint64_t>(response.attempts - 1) : 0;
@@ -61,10 +61,13 @@ StatusOr<std::unique_ptr<roadmap::Roadmap>> DistributedRoadmapBackend::accept(co
   if (!reply.isOk()) return reply.status();
   Bytes snapshot(reply->snapshot().begin(), reply->snapshot().end());
   auto map = roadmapFromSnapshot(snapshot, spec.world, spec.body, spec.type, spec.settings);
-  if (!map.isOk()) return Status(map.status().code(), "snapshot from worker " + response.worker + ": " + map.status().message());
+  if (!map.isOk())
+    return Status(map.status().code(),
+                  "snapshot from worker " + response.worker + ": " + map.status().message());
   if ((*map)->numNodes() != reply->num_nodes()) {
-    return Status(StatusCode::kDataLoss, "snapshot from worker " + response.worker + " has " + std::to_string((*map)->numNodes()) +
-                    " nodes, the reply says " + std::to_string(reply->num_nodes()));
+    return Status(StatusCode::kDataLoss, "snapshot from worker " + response.worker + " has " +
+                                             std::to_string((*map)->numNodes()) + " nodes, the reply says " +
+                                             std::to_string(reply->num_nodes()));
   }
   state.hash = reply->history_hash();
   state.snapshot_nodes = (*map)->numNodes();
@@ -80,15 +83,16 @@ void DistributedRoadmapBackend::prefetch(const std::vector<hybrid::RoadmapSpec>&
   for (const auto& spec : specs) {
     BodyState& state = bodies_[spec.name];
     if (state.prefetch || state.hash != 0) continue;
-    state.prefetch = pool_->submit(growRequest(spec, state, nullptr, n_nodes, Priority::kBackground, Deadline::never()));
+    state.prefetch =
+        pool_->submit(growRequest(spec, state, nullptr, n_nodes, Priority::kBackground, Deadline::never()));
     std::lock_guard<std::mutex> lock(mutex_);
     ++grow_requests_;
     ++prefetched_;
   }
 }
 
-std::unique_ptr<roadmap::Roadmap> DistributedRoadmapBackend::create(const hybrid::RoadmapSpec& spec, int n_nodes,
-                                                                    const Deadline& deadline) {
+std::unique_ptr<roadmap::Roadmap> DistributedRoadmapBackend::create(const hybrid::RoadmapSpec& spec,
+                                                                    int n_nodes, const Deadline& deadline) {
   BodyState& state = bodies_[spec.name];
   const auto start = Clock::now();
   std::shared_ptr<WorkerPool::Ticket> ticket = std::move(state.prefetch);
@@ -140,7 +144,8 @@ int DistributedRoadmapBackend::extend(const hybrid::RoadmapSpec& spec, std::uniq
       map = std::move(*grown);
       return static_cast<int>(added);
     }
-    spdlog::warn("distributed roadmaps: {} extended locally from now on: {}", spec.name, grown.status().toString());
+    spdlog::warn("distributed roadmaps: {} extended locally from now on: {}", spec.name,
+                 grown.status().toString());
     std::lock_guard<std::mutex> lock(mutex_);
     ++local_fallbacks_;
   }
@@ -167,7 +172,8 @@ Status DistributedRoadmapBackend::validatePlan(const plan::PlanFile& plan, nlohm
       pool_request.method = kValidatePathMethod;
       pool_request.payload = encodeMessage(request);
       pool_request.deadline = deadline;
-      checks.push_back({"action " + std::to_string(action.index) + " " + motion.body, pool_->submit(std::move(pool_request))});
+      checks.push_back({"action " + std::to_string(action.index) + " " + motion.body,
+                        pool_->submit(std::move(pool_request))});
     }
   }
   std::size_t valid = 0, unchecked = 0;
@@ -181,7 +187,8 @@ Status DistributedRoadmapBackend::validatePlan(const plan::PlanFile& plan, nlohm
     }
     if (!response.payload.isOk()) {
       ++unchecked;
-      spdlog::warn("distributed validation: {} not checked: {}", check.label, response.payload.status().toString());
+      spdlog::warn("distributed validation: {} not checked: {}", check.label,
+                   response.payload.status().toString());
       continue;
     }
     auto reply = decodeMessage<ValidatePathReply>(*response.payload, "validate_path reply");

@@ -17,8 +17,8 @@ StatusOr<Reply> callTyped(transport::RpcClient& client, const char* method, cons
 
 }  // namespace
 
-StatusOr<std::unique_ptr<RoadmapClient>> RoadmapClient::create(std::shared_ptr<transport::Participant> participant,
-                                                               const std::string& worker_id) {
+StatusOr<std::unique_ptr<RoadmapClient>> RoadmapClient::create(
+    std::shared_ptr<transport::Participant> participant, const std::string& worker_id) {
   transport::RpcClientOptions options;
   options.server_id = worker_id;
   options.flush_delay = std::chrono::microseconds(0);
@@ -42,7 +42,8 @@ StatusOr<GrowReply> RoadmapClient::grow(const GrowRequest& request, const Deadli
   return callTyped<GrowReply>(*client_, kGrowMethod, request, deadline);
 }
 
-StatusOr<ValidatePathReply> RoadmapClient::validatePath(const ValidatePathRequest& request, const Deadline& deadline) {
+StatusOr<ValidatePathReply> RoadmapClient::validatePath(const ValidatePathRequest& request,
+                                                        const Deadline& deadline) {
   return callTyped<ValidatePathReply>(*client_, kValidatePathMethod, request, deadline);
 }
 
@@ -50,7 +51,8 @@ StatusOr<GraspSetReply> RoadmapClient::graspSet(const GraspSetRequest& request, 
   return callTyped<GraspSetReply>(*client_, kGraspSetMethod, request, deadline);
 }
 
-StatusOr<PlacementSetReply> RoadmapClient::placementSet(const PlacementSetRequest& request, const Deadline& deadline) {
+StatusOr<PlacementSetReply> RoadmapClient::placementSet(const PlacementSetRequest& request,
+                                                        const Deadline& deadline) {
   return callTyped<PlacementSetReply>(*client_, kPlacementSetMethod, request, deadline);
 }
 

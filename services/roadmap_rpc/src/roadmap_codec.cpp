@@ -73,13 +73,17 @@ RoadmapSettings settingsToWire(const roadmap::RoadmapSettings& s) {
 Status checkSettings(const roadmap::RoadmapSettings& s) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(s.turning_radius)) return invalidArgument("settings.turning_radius must be > 0");
-  if (!positive(s.resolution) || s.resolution < 1e-4) return invalidArgument("settings.resolution must be >= 1e-4");
+  if (!positive(s.resolution) || s.resolution < 1e-4)
+    return invalidArgument("settings.resolution must be >= 1e-4");
   if (!positive(s.connection_radius)) return invalidArgument("settings.connection_radius must be > 0");
-  if (s.max_neighbours < 1 || s.max_neighbours > 1000) return invalidArgument("settings.max_neighbours must be in 1..1000");
-  if (!std::isfinite(s.cycle_factor) || s.cycle_factor < 0) return invalidArgument("settings.cycle_factor must be >= 0");
+  if (s.max_neighbours < 1 || s.max_neighbours > 1000)
+    return invalidArgument("settings.max_neighbours must be in 1..1000");
+  if (!std::isfinite(s.cycle_factor) || s.cycle_factor < 0)
+    return invalidArgument("settings.cycle_factor must be >= 0");
   if (!std::isfinite(s.min_cycle_length) || s.min_cycle_length < 0)
     return invalidArgument("settings.min_cycle_length must be >= 0");
-  if (s.max_consecutive_failures < 1) return invalidArgument("settings.max_consecutive_failures must be >= 1");
+  if (s.max_consecutive_failures < 1)
+    return invalidArgument("settings.max_consecutive_failures must be >= 1");
   return Status::ok();
 }
 
@@ -92,14 +96,14 @@ StatusOr<Bytes> snapshotBytes(const roadmap::Roadmap& map) {
   in.close();
   std::error_code ignored;
   std::filesystem::remove(path, ignored);
-  if (!ok || bytes.empty()) return unavailable("cannot read back the roadmap snapshot '" + path.string() + "'");
+  if (!ok || bytes.empty())
+    return unavailable("cannot read back the roadmap snapshot '" + path.string() + "'");
   return bytes;
 }
 
-StatusOr<std::unique_ptr<roadmap::Roadmap>> roadmapFromSnapshot(const Bytes& snapshot,
-                                                                std::shared_ptr<const geometry::CollisionWorld> world,
-                                                                geometry::BodyId body, roadmap::RoadmapType type,
-                                                                const roadmap::RoadmapSettings& settings) {
+StatusOr<std::unique_ptr<roadmap::Roadmap>> roadmapFromSnapshot(
+    const Bytes& snapshot, std::shared_ptr<const geometry::CollisionWorld> world, geometry::BodyId body,
+    roadmap::RoadmapType type, const roadmap::RoadmapSettings& settings) {
   const auto path = scratchFile();
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -112,7 +116,8 @@ StatusOr<std::unique_ptr<roadmap::Roadmap>> roadmapFromSnapshot(const Bytes& sna
   return map;
 }
 
-std::uint64_t nextHistoryHash(std::uint64_t base, std::span<const geometry::Pose2> inserted, std::uint32_t n_nodes) {
+std::uint64_t nextHistoryHash(std::uint64_t base, std::span<const geometry::Pose2> inserted,
+                              std::uint32_t n_nodes) {
   std::uint64_t h = fnvMix(0xcbf29ce484222325ULL, &base, sizeof base);
   const std::uint64_t count = inserted.size();
   h = fnvMix(h, &count, sizeof count);

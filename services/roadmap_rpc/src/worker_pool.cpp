@@ -89,13 +89,13 @@ StatusOr<std::shared_ptr<WorkerPool>> WorkerPool::create(std::shared_ptr<transpo
   impl->participant = participant;
   impl->options = options;
   Impl* raw = impl.get();
-  auto monitor = transport::PresenceMonitor::create(participant, [raw](transport::PresenceEvent event,
-                                                                       const transport::WorkerInfo& info) {
-    if (info.role != kRoadmapRole) return;
-    std::lock_guard<std::mutex> lock(raw->mutex);
-    if (event == transport::PresenceEvent::kJoined) raw->rejoined.insert(info.worker_id);
-    raw->changed.notify_all();
-  });
+  auto monitor = transport::PresenceMonitor::create(
+      participant, [raw](transport::PresenceEvent event, const transport::WorkerInfo& info) {
+        if (info.role != kRoadmapRole) return;
+        std::lock_guard<std::mutex> lock(raw->mutex);
+        if (event == transport::PresenceEvent::kJoined) raw->rejoined.insert(info.worker_id);
+        raw->changed.notify_all();
+      });
   if (!monitor.isOk()) return monitor.status();
   impl->monitor = std::move(*monitor);
   std::shared_ptr<WorkerPool> pool(new WorkerPool(std::move(impl)));
@@ -124,7 +124,8 @@ void WorkerPool::Impl::syncWorkers(std::unique_lock<std::mutex>& lock) {
     if (info.role != kRoadmapRole) continue;
     auto it = workers.find(info.worker_id);
     const bool back = rejoined.count(info.worker_id) != 0;
-    if (it == workers.end() || (it->second->dropped && back && it->second->inflight == 0)) to_add.push_back(info);
+    if (it == workers.end() || (it->second->dropped && back && it->second->inflight == 0))
+      to_add.push_back(info);
   }
   rejoined.clear();
   if (usableCount() > 0 || !to_add.empty()) last_worker_seen = Clock::now();
@@ -145,7 +146,8 @@ void WorkerPool::Impl::syncWorkers(std::unique_lock<std::mutex>& lock) {
     worker->id = info.worker_id;
     worker->client = std::move(*client);
     worker->slots = std::max<std::uint32_t>(1, info.capacity);
-    if (options.max_slots_per_worker > 0) worker->slots = std::min(worker->slots, options.max_slots_per_worker);
+    if (options.max_slots_per_worker > 0)
+      worker->slots = std::min(worker->slots, options.max_slots_per_worker);
     added.push_back(std::move(worker));
   }
   lock.lock();
@@ -210,11 +212,14 @@ void WorkerPool::Impl::run() {
     for (auto it = queue.begin(); it != queue.end();) {
       auto& ticket = *it;
       if (ticket->request.deadline.expired() || no_workers) {
-        Status why = no_workers ? unavailable("no roadmap worker available for " +
-                                              std::to_string(options.no_worker_timeout.count()) + " ms" +
-                                              (ticket->attempts ? " (last error: " + ticket->last_error.toString() + ")" : ""))
-                                : (ticket->request.deadline.cancelled() ? cancelled("request cancelled")
-                                                                         : deadlineExceeded("request deadline expired"));
+        Status why =
+            no_workers
+                ? unavailable(
+                      "no roadmap worker available for " + std::to_string(options.no_worker_timeout.count()) +
+                      " ms" +
+                      (ticket->attempts ? " (last error: " + ticket->last_error.toString() + ")" : ""))
+                : (ticket->request.deadline.cancelled() ? cancelled("request cancelled")
+                                                        : deadlineExceeded("request deadline expired"));
         auto t = ticket;
         it = queue.erase(it);
         finish(t, why);
@@ -293,8 +298,8 @@ void WorkerPool::Impl::dropWorker(const std::shared_ptr<Worker>& worker, const s
       ++it;
     }
   }
-  spdlog::warn("worker pool: dropping roadmap worker {} ({}); its {} roadmaps move to other workers", worker->id,
-               reason, bodies.size());
+  spdlog::warn("worker pool: dropping roadmap worker {} ({}); its {} roadmaps move to other workers",
+               worker->id, reason, bodies.size());
   dropped_log.push_back({{"worker", worker->id}, {"reason", reason}, {"roadmaps", bodies.size()}});
 }
 
@@ -316,7 +321,9 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
       holder = request.affinity.empty() || (it != affinity.end() && it->second == worker->id);
     }
     const bool elsewhere = !holder && !request.payload_elsewhere.empty();
-    reply = worker->client->call(request.method, elsewhere ? request.payload_elsewhere : request.payload, attempt).get();
+    reply =
+        worker->client->call(request.method, elsewhere ? request.payload_elsewhere : request.payload, attempt)
+            .get();
     if (reply.status.code() == StatusCode::kNotFound && !elsewhere && !request.payload_elsewhere.empty()) {
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -336,28 +343,30 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
     return;
   }
   const bool request_over = deadline.expired();
-  const bool worker_fault = !request_over && (st.code() == StatusCode::kUnavailable ||
-                                              st.code() == StatusCode::kDeadlineExceeded ||
-                                              st.code() == StatusCode::kCancelled);
+  const bool worker_fault =
+      !request_over && (st.code() == StatusCode::kUnavailable || st.code() == StatusCode::kDeadlineExceeded ||
+                        st.code() == StatusCode::kCancelled);
   if (!worker_fault) {
     lock.unlock();
     finish(ticket, request_over && st.isOk() ? deadlineExceeded("request deadline expired") : st);
     return;
   }
-  dropWorker(worker, st.code() == StatusCode::kUnavailable ? "lost: " + st.message()
-                                                            : "no answer within " +
-                                                                  std::to_string(options.attempt_timeout.count()) +
-                                                                  " ms (hung?)");
+  dropWorker(worker,
+             st.code() == StatusCode::kUnavailable
+                 ? "lost: " + st.message()
+                 : "no answer within " + std::to_string(options.attempt_timeout.count()) + " ms (hung?)");
   ticket->excluded.insert(worker->id);
   ticket->last_error = st;
   if (ticket->attempts >= options.max_attempts) {
     lock.unlock();
-    finish(ticket, unavailable("gave up after " + std::to_string(ticket->attempts) + " attempts; last: " + st.toString()));
+    finish(ticket, unavailable("gave up after " + std::to_string(ticket->attempts) +
+                               " attempts; last: " + st.toString()));
     return;
   }
   ++resent;
   spdlog::warn("worker pool: re-sending {} ({}) after worker {} failed (attempt {}/{})", request.method,
-               request.affinity.empty() ? "-" : request.affinity, worker->id, ticket->attempts + 1, options.max_attempts);
+               request.affinity.empty() ? "-" : request.affinity, worker->id, ticket->attempts + 1,
+               options.max_attempts);
   ticket->request.priority = Priority::kUrgent;
   queue.push_front(ticket);
   changed.notify_all();
@@ -387,7 +396,8 @@ std::vector<std::string> WorkerPool::usableWorkers() const {
 
 void WorkerPool::setScene(const std::string& file_name, const std::string& yaml_text) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (impl_->scene_generation != 0 && impl_->scene_file == file_name && impl_->scene_text == yaml_text) return;
+  if (impl_->scene_generation != 0 && impl_->scene_file == file_name && impl_->scene_text == yaml_text)
+    return;
   impl_->scene_file = file_name;
   impl_->scene_text = yaml_text;
   ++impl_->scene_generation;
@@ -423,7 +433,8 @@ PoolResponse WorkerPool::wait(const std::shared_ptr<Ticket>& ticket) { return ti
 nlohmann::json WorkerPool::statistics() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   nlohmann::json per_worker = nlohmann::json::object();
-  for (const auto& [id, w] : impl_->workers) per_worker[id] = {{"requests", w->requests}, {"dropped", w->dropped}};
+  for (const auto& [id, w] : impl_->workers)
+    per_worker[id] = {{"requests", w->requests}, {"dropped", w->dropped}};
   return {{"requests", impl_->submitted},
           {"resent_requests", impl_->resent},
           {"snapshot_resends", impl_->snapshot_resends},

@@ -1,11 +1,12 @@
 // Tests of the roadmap service wire helpers: the property the distributed mode rests on — a roadmap
 // grown on a worker (snapshot, replayed insertions, extension, snapshot back) equals the roadmap
 // grown locally with the same operations — plus settings round trip, history hashes, bad snapshots.
+#include "asymov/roadmap_rpc/roadmap_codec.h"
+
 #include <gtest/gtest.h>
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_loader.h"
-#include "asymov/roadmap_rpc/roadmap_codec.h"
 
 namespace asymov::roadmap_rpc {
 namespace {
@@ -14,7 +15,7 @@ class RoadmapCodecTest : public ::testing::Test {
  protected:
   void SetUp() override {
     Diagnostics diagnostics;
-    auto scene = geometry::loadScene(std::string(PROBLEMS_DIR) + "/b1/scene.yaml", diagnostics);
+    auto scene = geometry::loadScene(std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml", diagnostics);
     ASSERT_TRUE(scene.isOk()) << diagnostics.toString();
     auto world = geometry::CollisionWorld::create(*scene);
     ASSERT_TRUE(world.isOk()) << world.status().toString();

@@ -37,9 +37,12 @@ GroundTask::GroundTask(GroundTaskData data) : data_(std::move(data)), initial_(d
   for (std::size_t i = 0; i < data_.facts.size(); ++i)
     fact_index_[atomKey(data_.facts[i].predicate, data_.facts[i].args)] = static_cast<FactId>(i);
   for (std::size_t i = 0; i < data_.static_facts.size(); ++i)
-    static_index_[atomKey(data_.static_facts[i].predicate, data_.static_facts[i].args)] = static_cast<std::int32_t>(i);
-  for (std::size_t i = 0; i < data_.objects.size(); ++i) object_index_[data_.objects[i]] = static_cast<std::int32_t>(i);
-  if (data_.object_types.size() < data_.objects.size()) data_.object_types.resize(data_.objects.size(), {"object"});
+    static_index_[atomKey(data_.static_facts[i].predicate, data_.static_facts[i].args)] =
+        static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < data_.objects.size(); ++i)
+    object_index_[data_.objects[i]] = static_cast<std::int32_t>(i);
+  if (data_.object_types.size() < data_.objects.size())
+    data_.object_types.resize(data_.objects.size(), {"object"});
 
   // Watch index: each action watches the precondition fact with the fewest watchers so far.
   const std::size_t nf = data_.facts.size();
@@ -62,7 +65,9 @@ GroundTask::GroundTask(GroundTaskData data) : data_(std::move(data)), initial_(d
   watch_actions_.resize(static_cast<std::size_t>(watch_start_[nf]));
   std::vector<std::int32_t> fill(watch_start_.begin(), watch_start_.end() - 1);
   for (std::size_t a = 0; a < data_.actions.size(); ++a)
-    if (watch[a] >= 0) watch_actions_[static_cast<std::size_t>(fill[static_cast<std::size_t>(watch[a])]++)] = static_cast<ActionId>(a);
+    if (watch[a] >= 0)
+      watch_actions_[static_cast<std::size_t>(fill[static_cast<std::size_t>(watch[a])]++)] =
+          static_cast<ActionId>(a);
 
   // Achievers.
   std::vector<std::vector<ActionId>> ach(nf);
@@ -92,7 +97,8 @@ void GroundTask::applicable(const State& s, std::vector<ActionId>& out) const {
   for (ActionId a : no_pre_actions_)
     if (s.testNone(data_.actions[static_cast<std::size_t>(a)].neg_pre)) out.push_back(a);
   s.forEachTrue([&](FactId f) {
-    for (std::int32_t i = watch_start_[static_cast<std::size_t>(f)]; i < watch_start_[static_cast<std::size_t>(f) + 1]; ++i) {
+    for (std::int32_t i = watch_start_[static_cast<std::size_t>(f)];
+         i < watch_start_[static_cast<std::size_t>(f) + 1]; ++i) {
       ActionId a = watch_actions_[static_cast<std::size_t>(i)];
       if (isApplicable(s, a)) out.push_back(a);
     }
@@ -123,7 +129,8 @@ State GroundTask::successor(const State& s, ActionId a) const {
   return out;
 }
 
-std::optional<FactId> GroundTask::findFact(std::string_view predicate, std::span<const std::string> args) const {
+std::optional<FactId> GroundTask::findFact(std::string_view predicate,
+                                           std::span<const std::string> args) const {
   auto it = fact_index_.find(atomKey(predicate, args));
   if (it == fact_index_.end()) return std::nullopt;
   return it->second;
@@ -133,7 +140,8 @@ bool GroundTask::isStaticFact(std::string_view predicate, std::span<const std::s
   return static_index_.count(atomKey(predicate, args)) > 0;
 }
 
-std::optional<ActionId> GroundTask::findAction(std::string_view name, std::span<const std::string> args) const {
+std::optional<ActionId> GroundTask::findAction(std::string_view name,
+                                               std::span<const std::string> args) const {
   std::string n = pddl::toLower(std::string(name));
   for (std::size_t a = 0; a < data_.actions.size(); ++a) {
     const auto& act = data_.actions[a];
@@ -156,7 +164,8 @@ std::vector<ActionId> GroundTask::actionsTouching(std::string_view predicate) co
   for (std::size_t a = 0; a < data_.actions.size(); ++a) {
     const auto& act = data_.actions[a];
     bool t = touches(act.pre) || touches(act.neg_pre) || touches(act.add) || touches(act.del);
-    for (const auto& c : act.cond) t = t || touches(c.pre) || touches(c.neg_pre) || touches(c.add) || touches(c.del);
+    for (const auto& c : act.cond)
+      t = t || touches(c.pre) || touches(c.neg_pre) || touches(c.add) || touches(c.del);
     for (auto si : act.static_pre) t = t || data_.static_facts[static_cast<std::size_t>(si)].predicate == p;
     if (t) out.push_back(static_cast<ActionId>(a));
   }
@@ -199,7 +208,8 @@ StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(const std::string& 
   return std::shared_ptr<const GroundTask>(std::make_shared<GroundTask>(std::move(data)));
 }
 
-StatusOr<std::shared_ptr<const GroundTask>> loadTask(const std::string& domain_path, const std::string& problem_path,
+StatusOr<std::shared_ptr<const GroundTask>> loadTask(const std::string& domain_path,
+                                                     const std::string& problem_path,
                                                      Diagnostics& diagnostics) {
   std::string d, p;
   bool ok_d = pddl::readFile(domain_path, d, diagnostics);

@@ -37,8 +37,8 @@ struct CFormula {
   int pred = -1;
   std::vector<int> args;
   std::vector<CFormula> children;
-  std::vector<int> slots;                         // quantified variable slots
-  std::vector<const std::vector<int>*> domains;   // their objects
+  std::vector<int> slots;                        // quantified variable slots
+  std::vector<const std::vector<int>*> domains;  // their objects
 };
 
 struct CNum {
@@ -423,8 +423,9 @@ class Grounder {
           for (std::size_t i = 1; i < missing_function_.size(); ++i)
             s += " " + object_names_[static_cast<std::size_t>(missing_function_[i])];
           diag_.error(problem_.file, 0, 0,
-                      "action '" + current_->name + "' (" + domain_.file + ":" + std::to_string(current_->loc.line) +
-                          ") has cost " + s + ") which has no value in :init");
+                      "action '" + current_->name + "' (" + domain_.file + ":" +
+                          std::to_string(current_->loc.line) + ") has cost " + s +
+                          ") which has no value in :init");
           return false;
         }
         if (group >= 0) {
@@ -583,7 +584,8 @@ class Grounder {
     reached_by_pred_[static_cast<std::size_t>(pred)].push_back(atom);
     {
       const auto& key = atom_key_[static_cast<std::size_t>(atom)];
-      for (std::size_t i = 1; i < key.size(); ++i) reached_by_arg_[argKey(pred, i - 1, key[i])].push_back(atom);
+      for (std::size_t i = 1; i < key.size(); ++i)
+        reached_by_arg_[argKey(pred, i - 1, key[i])].push_back(atom);
     }
     // Pending clauses / conditional effects waiting for this atom.
     std::vector<int> waiting;
@@ -702,7 +704,8 @@ bool Grounder::run(GroundTaskData& out) {
   reached_by_pred_.assign(pred_names_.size(), {});
   for (int s = 0; s < static_cast<int>(schemas_.size()); ++s)
     for (std::size_t li = 0; li < schemas_[static_cast<std::size_t>(s)].join.size(); ++li)
-      triggers_[static_cast<std::size_t>(schemas_[static_cast<std::size_t>(s)].join[li].pred)].push_back({s, li});
+      triggers_[static_cast<std::size_t>(schemas_[static_cast<std::size_t>(s)].join[li].pred)].push_back(
+          {s, li});
 
   // Initial atoms.
   for (const auto& g : problem_.init) {
@@ -744,7 +747,8 @@ bool Grounder::run(GroundTaskData& out) {
     const auto& key = atom_key_[static_cast<std::size_t>(atom)];
     FactInfo fi;
     fi.predicate = pred_names_[static_cast<std::size_t>(key[0])];
-    for (std::size_t i = 1; i < key.size(); ++i) fi.args.push_back(object_names_[static_cast<std::size_t>(key[i])]);
+    for (std::size_t i = 1; i < key.size(); ++i)
+      fi.args.push_back(object_names_[static_cast<std::size_t>(key[i])]);
     return fi;
   };
   for (std::size_t a = 0; a < num_atoms; ++a) {
@@ -816,7 +820,8 @@ bool Grounder::run(GroundTaskData& out) {
     std::vector<int> binding(static_cast<std::size_t>(max_slot), -1);
     Dnf clauses;
     if (!dnf(goal, false, binding, clauses)) {
-      diag_.error(problem_.file, problem_.goal.loc.line, problem_.goal.loc.col, "goal is too large to normalise");
+      diag_.error(problem_.file, problem_.goal.loc.line, problem_.goal.loc.col,
+                  "goal is too large to normalise");
       return false;
     }
     std::vector<std::pair<std::vector<FactId>, std::vector<FactId>>> usable;

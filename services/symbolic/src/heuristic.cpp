@@ -1,8 +1,8 @@
 // Relaxed exploration with counters (h_add / h_max) and FF relaxed-plan extraction.
+#include "asymov/symbolic/heuristic.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "asymov/symbolic/heuristic.h"
 
 namespace asymov::symbolic {
 
@@ -37,7 +37,8 @@ RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind 
   std::vector<std::int32_t> count(nf + 1, 0);
   for (const auto& op : ops_) {
     if (op.pre_begin == op.pre_end) no_pre_ops_.push_back(static_cast<std::int32_t>(&op - ops_.data()));
-    for (auto i = op.pre_begin; i < op.pre_end; ++i) ++count[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)]) + 1];
+    for (auto i = op.pre_begin; i < op.pre_end; ++i)
+      ++count[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)]) + 1];
   }
   pre_of_start_.assign(nf + 1, 0);
   for (std::size_t f = 0; f < nf; ++f) pre_of_start_[f + 1] = pre_of_start_[f] + count[f + 1];
@@ -45,7 +46,8 @@ RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind 
   std::vector<std::int32_t> fill(pre_of_start_.begin(), pre_of_start_.end() - 1);
   for (std::size_t o = 0; o < ops_.size(); ++o)
     for (auto i = ops_[o].pre_begin; i < ops_[o].pre_end; ++i)
-      pre_of_ops_[static_cast<std::size_t>(fill[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)])]++)] =
+      pre_of_ops_[static_cast<std::size_t>(
+          fill[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)])]++)] =
           static_cast<std::int32_t>(o);
   goal_ = task_->goalFacts();
   op_pre_count_.resize(ops_.size());
@@ -266,7 +268,8 @@ void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, 
       bool adds = std::find(act.add.begin(), act.add.end(), f) != act.add.end();
       for (std::size_t k = 0; k < act.cond.size() && !adds; ++k) {
         const auto& c = act.cond[k];
-        adds = std::find(c.add.begin(), c.add.end(), f) != c.add.end() && s.testAll(c.pre) && s.testNone(c.neg_pre);
+        adds = std::find(c.add.begin(), c.add.end(), f) != c.add.end() && s.testAll(c.pre) &&
+               s.testNone(c.neg_pre);
       }
       if (!adds) continue;
       action_marked_[static_cast<std::size_t>(a)] = 2;
@@ -274,7 +277,8 @@ void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, 
     }
   }
   for (FactId f : marked_list) marked_[static_cast<std::size_t>(f)] = 0;
-  for (auto o : plan_ops) action_marked_[static_cast<std::size_t>(ops_[static_cast<std::size_t>(o)].action)] = 0;
+  for (auto o : plan_ops)
+    action_marked_[static_cast<std::size_t>(ops_[static_cast<std::size_t>(o)].action)] = 0;
   for (ActionId a : out.helpful_actions) action_marked_[static_cast<std::size_t>(a)] = 0;
 }
 

@@ -30,10 +30,10 @@ struct TypedName {
 struct Formula {
   enum class Kind { kTrue, kAtom, kEquals, kNot, kAnd, kOr, kImply, kExists, kForall };
   Kind kind = Kind::kTrue;
-  std::string predicate;           // kAtom
-  std::vector<Term> args;          // kAtom, kEquals (2)
-  std::vector<Formula> children;   // kNot (1), kAnd, kOr, kImply (2), kExists/kForall (1)
-  std::vector<TypedName> vars;     // kExists, kForall
+  std::string predicate;          // kAtom
+  std::vector<Term> args;         // kAtom, kEquals (2)
+  std::vector<Formula> children;  // kNot (1), kAnd, kOr, kImply (2), kExists/kForall (1)
+  std::vector<TypedName> vars;    // kExists, kForall
   Location loc;
 };
 
@@ -51,12 +51,12 @@ struct NumExpr {
 struct Effect {
   enum class Kind { kAnd, kAdd, kDelete, kWhen, kForall, kIncreaseCost };
   Kind kind = Kind::kAnd;
-  std::string predicate;        // kAdd, kDelete
-  std::vector<Term> args;       // kAdd, kDelete
-  std::vector<Effect> children; // kAnd, kWhen (1), kForall (1)
-  Formula condition;            // kWhen
-  std::vector<TypedName> vars;  // kForall
-  NumExpr amount;               // kIncreaseCost
+  std::string predicate;         // kAdd, kDelete
+  std::vector<Term> args;        // kAdd, kDelete
+  std::vector<Effect> children;  // kAnd, kWhen (1), kForall (1)
+  Formula condition;             // kWhen
+  std::vector<TypedName> vars;   // kForall
+  NumExpr amount;                // kIncreaseCost
   Location loc;
 };
 

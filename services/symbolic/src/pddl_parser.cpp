@@ -11,14 +11,33 @@
 namespace asymov::symbolic::pddl {
 namespace {
 
-const std::set<std::string> kSupportedRequirements = {
-    ":strips", ":typing", ":negative-preconditions", ":equality", ":disjunctive-preconditions",
-    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
-    ":conditional-effects", ":adl", ":action-costs"};
-const std::set<std::string> kUnsupportedRequirements = {
-    ":durative-actions", ":derived-predicates", ":numeric-fluents", ":fluents", ":timed-initial-literals",
-    ":preferences", ":constraints", ":object-fluents", ":duration-inequalities", ":continuous-effects",
-    ":domain-axioms", ":safety-constraints", ":open-world", ":true-negation", ":ucpop", ":expression-evaluation"};
+const std::set<std::string> kSupportedRequirements = {":strips",
+                                                      ":typing",
+                                                      ":negative-preconditions",
+                                                      ":equality",
+                                                      ":disjunctive-preconditions",
+                                                      ":existential-preconditions",
+                                                      ":universal-preconditions",
+                                                      ":quantified-preconditions",
+                                                      ":conditional-effects",
+                                                      ":adl",
+                                                      ":action-costs"};
+const std::set<std::string> kUnsupportedRequirements = {":durative-actions",
+                                                        ":derived-predicates",
+                                                        ":numeric-fluents",
+                                                        ":fluents",
+                                                        ":timed-initial-literals",
+                                                        ":preferences",
+                                                        ":constraints",
+                                                        ":object-fluents",
+                                                        ":duration-inequalities",
+                                                        ":continuous-effects",
+                                                        ":domain-axioms",
+                                                        ":safety-constraints",
+                                                        ":open-world",
+                                                        ":true-negation",
+                                                        ":ucpop",
+                                                        ":expression-evaluation"};
 
 // Shared parsing machinery for domain and problem files.
 class Parser {
@@ -28,7 +47,9 @@ class Parser {
   void error(const Sexp& at, const std::string& message) { diag_.error(file_, at.line, at.col, message); }
   void error(const Location& at, const std::string& message) { diag_.error(file_, at.line, at.col, message); }
 
-  bool isName(const Sexp& e) const { return e.isAtom() && !e.atom.empty() && e.atom[0] != '?' && e.atom[0] != ':'; }
+  bool isName(const Sexp& e) const {
+    return e.isAtom() && !e.atom.empty() && e.atom[0] != '?' && e.atom[0] != ':';
+  }
   bool isVar(const Sexp& e) const { return e.isAtom() && e.atom.size() > 1 && e.atom[0] == '?'; }
 
   // "a b - t c - (either u v) d" ; `vars` = expect ?variables.
@@ -161,7 +182,8 @@ class BodyParser : public Parser {
     const auto& decl = it->second;
     if (e.items.size() - 1 != decl.params.size()) {
       error(e, "wrong arity for " + std::string(kind) + " '" + pred + "': expected " +
-                   std::to_string(decl.params.size()) + " arguments, got " + std::to_string(e.items.size() - 1));
+                   std::to_string(decl.params.size()) + " arguments, got " +
+                   std::to_string(e.items.size() - 1));
       return false;
     }
     bool ok = true;
@@ -176,8 +198,9 @@ class BodyParser : public Parser {
       const auto& want = decl.params[i - 1].types;
       bool fits = t.is_var ? types_.compatible(types, want) : types_.satisfies(types, want);
       if (!fits) {
-        error(e.items[i], "type mismatch: argument " + std::to_string(i) + " of '" + pred + "' must be of type " +
-                              joinTypes(want) + ", but '" + t.name + "' is of type " + joinTypes(types));
+        error(e.items[i], "type mismatch: argument " + std::to_string(i) + " of '" + pred +
+                              "' must be of type " + joinTypes(want) + ", but '" + t.name + "' is of type " +
+                              joinTypes(types));
         ok = false;
       }
       args.push_back(std::move(t));
@@ -295,7 +318,7 @@ class BodyParser : public Parser {
     }
     const Sexp& head = e.items[0];
     if (head.isAtom() && (head.atom == "+" || head.atom == "-" || head.atom == "*" || head.atom == "/")) {
-      out.kind = head.atom == "+" ? NumExpr::Kind::kAdd
+      out.kind = head.atom == "+"   ? NumExpr::Kind::kAdd
                  : head.atom == "-" ? NumExpr::Kind::kSub
                  : head.atom == "*" ? NumExpr::Kind::kMul
                                     : NumExpr::Kind::kDiv;
@@ -397,7 +420,8 @@ const Sexp* defineBody(Parser& p, std::vector<Sexp>& top, const std::string& tex
     d.error(file, 1, 1, std::string("empty file: expected (define (") + kind + " ...) ...)");
     return nullptr;
   }
-  for (std::size_t i = 1; i < top.size(); ++i) p.error(top[i], "unexpected text after the (define ...) expression");
+  for (std::size_t i = 1; i < top.size(); ++i)
+    p.error(top[i], "unexpected text after the (define ...) expression");
   const Sexp& def = top[0];
   if (!def.isListWith("define") || def.items.size() < 2 || !def.items[1].isListWith(kind) ||
       def.items[1].items.size() != 2) {
@@ -512,7 +536,8 @@ bool parseDomain(const std::string& text, const std::string& file, Domain& out, 
         // Repeated parameter names are harmless in declarations (IPC logistics has (in ?obj ?obj)).
         pd.params = p.typedList(decl.items, 1, true, preds ? "predicate parameters" : "function parameters");
         if (table.count(pd.name))
-          p.error(decl, std::string("duplicate ") + (preds ? "predicate" : "function") + " '" + pd.name + "'");
+          p.error(decl,
+                  std::string("duplicate ") + (preds ? "predicate" : "function") + " '" + pd.name + "'");
         else
           table[pd.name] = std::move(pd);
       }
@@ -531,8 +556,7 @@ bool parseDomain(const std::string& text, const std::string& file, Domain& out, 
   out.uses_action_costs = out.requirements.count(":action-costs") > 0;
   for (const auto& [name, f] : out.functions) {
     if (name == "total-cost") {
-      if (!out.uses_action_costs)
-        p.error(f.loc, "function total-cost needs the requirement :action-costs");
+      if (!out.uses_action_costs) p.error(f.loc, "function total-cost needs the requirement :action-costs");
     } else if (!out.uses_action_costs) {
       p.error(f.loc, "unsupported requirement :numeric-fluents (function '" + name + "')");
     }
@@ -572,8 +596,8 @@ bool parseDomain(const std::string& text, const std::string& file, Domain& out, 
     for (std::size_t k = 2; k < s.items.size(); ++k) {
       const Sexp& key = s.items[k];
       if (!key.isAtom() || key.atom.empty() || key.atom[0] != ':' || k + 1 >= s.items.size()) {
-        p.error(key, "expected :parameters, :precondition or :effect followed by a value in action '" + act.name +
-                         "'");
+        p.error(key, "expected :parameters, :precondition or :effect followed by a value in action '" +
+                         act.name + "'");
         continue;
       }
       const Sexp& val = s.items[++k];
@@ -659,7 +683,8 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
         if (!domain.uses_action_costs)
           p.error(s, "(:metric minimize (total-cost)) needs the requirement :action-costs in the domain");
       } else {
-        p.error(s, "unsupported metric '" + toString(s) + "': only (:metric minimize (total-cost)) is supported");
+        p.error(
+            s, "unsupported metric '" + toString(s) + "': only (:metric minimize (total-cost)) is supported");
       }
     } else if (h == ":constraints") {
       p.error(s, "unsupported requirement :constraints (section :constraints)");

@@ -12,7 +12,8 @@ StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name) {
   return invalidArgument("unknown search '" + std::string(name) + "' (expected ehc, gbfs or wastar)");
 }
 
-SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options, const Deadline& deadline) {
+SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
+                    const Deadline& deadline) {
   auto start = Clock::now();
   SearchResult result;
   result.status = notFound("no plan: the task is unsolvable");

@@ -164,8 +164,9 @@ void runWeightedAStar(SearchContext& ctx) {
     task.applicable(state, applicable);
     for (ActionId a : applicable) {
       if (!ctx.usable(a)) continue;
-      double cost = ctx.options.cost_override.empty() ? actions[static_cast<std::size_t>(a)].cost
-                                                      : ctx.options.cost_override[static_cast<std::size_t>(a)];
+      double cost = ctx.options.cost_override.empty()
+                        ? actions[static_cast<std::size_t>(a)].cost
+                        : ctx.options.cost_override[static_cast<std::size_t>(a)];
       if (!task.usesActionCosts() && ctx.options.cost_override.empty()) cost = 1;
       task.successorInPlace(state, a, succ);
       ++ctx.result.generated;

@@ -26,8 +26,8 @@ struct SearchContext {
   bool stopRequested() {
     if ((++tick & 31U) != 0) return false;
     if (!deadline.expired()) return false;
-    result.status = deadline.cancelled() ? cancelled("search cancelled")
-                                         : deadlineExceeded("search time limit reached");
+    result.status =
+        deadline.cancelled() ? cancelled("search cancelled") : deadlineExceeded("search time limit reached");
     return true;
   }
   CostType heuristicCostType(bool for_wastar) const {
@@ -37,10 +37,10 @@ struct SearchContext {
 };
 
 enum class EhcOutcome {
-  kSolved,    // result.plan / status set
-  kFailed,    // a plateau could not be escaped (or exceeded the plateau limit)
-  kStopped,   // deadline or cancellation; result.status set
-  kDeadEnd,   // the initial state is a relaxed dead end: unsolvable
+  kSolved,   // result.plan / status set
+  kFailed,   // a plateau could not be escaped (or exceeded the plateau limit)
+  kStopped,  // deadline or cancellation; result.status set
+  kDeadEnd,  // the initial state is a relaxed dead end: unsolvable
 };
 // Enforced hill-climbing with helpful actions.
 EhcOutcome runEnforcedHillClimbing(SearchContext& ctx);

@@ -98,7 +98,8 @@ bool readSexps(const std::string& text, const std::string& file, Diagnostics& di
     emit(std::move(e));
   }
   while (!stack.empty()) {
-    diagnostics.error(file, stack.back().line, stack.back().col, "unbalanced parentheses: '(' is never closed");
+    diagnostics.error(file, stack.back().line, stack.back().col,
+                      "unbalanced parentheses: '(' is never closed");
     Sexp e = std::move(stack.back());
     stack.pop_back();
     emit(std::move(e));

@@ -15,7 +15,9 @@ class StateRegistry {
   explicit StateRegistry(std::size_t words_per_state);
   // Id of the state and whether it was new.
   std::pair<std::int32_t, bool> insert(const State& s);
-  const std::uint64_t* words(std::int32_t id) const { return data_.data() + static_cast<std::size_t>(id) * words_; }
+  const std::uint64_t* words(std::int32_t id) const {
+    return data_.data() + static_cast<std::size_t>(id) * words_;
+  }
   void unpack(std::int32_t id, State& out) const;
   std::size_t size() const { return size_; }
   std::size_t bytes() const { return data_.capacity() * 8 + table_.capacity() * 4; }

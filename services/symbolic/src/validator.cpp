@@ -66,10 +66,14 @@ class Simulator {
 
   bool holds(const Formula& f, Binding& b) const {
     switch (f.kind) {
-      case Formula::Kind::kTrue: return true;
-      case Formula::Kind::kAtom: return state_.count(key(f.predicate, values(f.args, b))) > 0;
-      case Formula::Kind::kEquals: return value(f.args[0], b) == value(f.args[1], b);
-      case Formula::Kind::kNot: return !holds(f.children[0], b);
+      case Formula::Kind::kTrue:
+        return true;
+      case Formula::Kind::kAtom:
+        return state_.count(key(f.predicate, values(f.args, b))) > 0;
+      case Formula::Kind::kEquals:
+        return value(f.args[0], b) == value(f.args[1], b);
+      case Formula::Kind::kNot:
+        return !holds(f.children[0], b);
       case Formula::Kind::kAnd:
         for (const auto& c : f.children)
           if (!holds(c, b)) return false;
@@ -78,17 +82,20 @@ class Simulator {
         for (const auto& c : f.children)
           if (holds(c, b)) return true;
         return false;
-      case Formula::Kind::kImply: return !holds(f.children[0], b) || holds(f.children[1], b);
+      case Formula::Kind::kImply:
+        return !holds(f.children[0], b) || holds(f.children[1], b);
       case Formula::Kind::kForall: {
         bool stop = false;
         Binding copy = b;
-        forAll(f.vars, 0, copy, [&](Binding& bb) { return holds(f.children[0], bb); }, stop);
+        forAll(
+            f.vars, 0, copy, [&](Binding& bb) { return holds(f.children[0], bb); }, stop);
         return !stop;
       }
       case Formula::Kind::kExists: {
         bool stop = false;
         Binding copy = b;
-        forAll(f.vars, 0, copy, [&](Binding& bb) { return !holds(f.children[0], bb); }, stop);
+        forAll(
+            f.vars, 0, copy, [&](Binding& bb) { return !holds(f.children[0], bb); }, stop);
         return stop;
       }
     }
@@ -97,15 +104,24 @@ class Simulator {
 
   std::string show(const Formula& f, const Binding& b) const {
     switch (f.kind) {
-      case Formula::Kind::kAtom: return key(f.predicate, values(f.args, b));
-      case Formula::Kind::kEquals: return "(= " + value(f.args[0], b) + " " + value(f.args[1], b) + ")";
-      case Formula::Kind::kNot: return "(not " + show(f.children[0], b) + ")";
-      case Formula::Kind::kTrue: return "()";
-      case Formula::Kind::kAnd: return "(and ...)";
-      case Formula::Kind::kOr: return "(or ...)";
-      case Formula::Kind::kImply: return "(imply ...)";
-      case Formula::Kind::kForall: return "(forall ...)";
-      case Formula::Kind::kExists: return "(exists ...)";
+      case Formula::Kind::kAtom:
+        return key(f.predicate, values(f.args, b));
+      case Formula::Kind::kEquals:
+        return "(= " + value(f.args[0], b) + " " + value(f.args[1], b) + ")";
+      case Formula::Kind::kNot:
+        return "(not " + show(f.children[0], b) + ")";
+      case Formula::Kind::kTrue:
+        return "()";
+      case Formula::Kind::kAnd:
+        return "(and ...)";
+      case Formula::Kind::kOr:
+        return "(or ...)";
+      case Formula::Kind::kImply:
+        return "(imply ...)";
+      case Formula::Kind::kForall:
+        return "(forall ...)";
+      case Formula::Kind::kExists:
+        return "(exists ...)";
     }
     return "?";
   }
@@ -120,7 +136,8 @@ class Simulator {
 
   double eval(const NumExpr& e, const Binding& b, std::string& error) const {
     switch (e.kind) {
-      case NumExpr::Kind::kNumber: return e.value;
+      case NumExpr::Kind::kNumber:
+        return e.value;
       case NumExpr::Kind::kFunction: {
         auto it = numeric_.find(key(e.function, values(e.args, b)));
         if (it == numeric_.end()) {
@@ -154,27 +171,36 @@ class Simulator {
     return 0;
   }
 
-  void collect(const Effect& e, Binding& b, std::set<std::string>& add, std::set<std::string>& del, double& cost,
-               std::string& error) const {
+  void collect(const Effect& e, Binding& b, std::set<std::string>& add, std::set<std::string>& del,
+               double& cost, std::string& error) const {
     switch (e.kind) {
       case Effect::Kind::kAnd:
         for (const auto& c : e.children) collect(c, b, add, del, cost, error);
         return;
-      case Effect::Kind::kAdd: add.insert(key(e.predicate, values(e.args, b))); return;
-      case Effect::Kind::kDelete: del.insert(key(e.predicate, values(e.args, b))); return;
+      case Effect::Kind::kAdd:
+        add.insert(key(e.predicate, values(e.args, b)));
+        return;
+      case Effect::Kind::kDelete:
+        del.insert(key(e.predicate, values(e.args, b)));
+        return;
       case Effect::Kind::kWhen:
         if (holds(e.condition, b)) collect(e.children[0], b, add, del, cost, error);
         return;
       case Effect::Kind::kForall: {
         bool stop = false;
         Binding copy = b;
-        forAll(e.vars, 0, copy, [&](Binding& bb) {
-          collect(e.children[0], bb, add, del, cost, error);
-          return true;
-        }, stop);
+        forAll(
+            e.vars, 0, copy,
+            [&](Binding& bb) {
+              collect(e.children[0], bb, add, del, cost, error);
+              return true;
+            },
+            stop);
         return;
       }
-      case Effect::Kind::kIncreaseCost: cost += eval(e.amount, b, error); return;
+      case Effect::Kind::kIncreaseCost:
+        cost += eval(e.amount, b, error);
+        return;
     }
   }
 

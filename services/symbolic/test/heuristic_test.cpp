@@ -1,12 +1,13 @@
 // Hand-checked h_add / h_max / h_FF values, helpful actions, cost overrides and dead ends on tiny
 // hand-built tasks.
+#include "asymov/symbolic/heuristic.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <thread>
 
-#include "asymov/symbolic/heuristic.h"
 #include "test_util.h"
 
 namespace asymov::symbolic {
@@ -25,12 +26,12 @@ GroundAction act(std::string name, std::vector<FactId> pre, std::vector<FactId> 
 std::shared_ptr<const GroundTask> diamondTask() {
   GroundTaskData d;
   for (const char* n : {"a", "b", "c", "d", "g", "h"}) d.facts.push_back({n, {}});
-  d.actions.push_back(act("a-to-b", {0}, {1}, 1));       // A0
-  d.actions.push_back(act("b-to-c", {1}, {2}, 2));       // A1
-  d.actions.push_back(act("b-to-d", {1}, {3}, 3));       // A2
-  d.actions.push_back(act("a-to-d", {0}, {3}, 10));      // A3
-  d.actions.push_back(act("cd-to-g", {2, 3}, {4}, 1));   // A4 (irrelevant)
-  d.actions.push_back(act("g-to-h", {4}, {5}, 1));       // A5 (irrelevant)
+  d.actions.push_back(act("a-to-b", {0}, {1}, 1));      // A0
+  d.actions.push_back(act("b-to-c", {1}, {2}, 2));      // A1
+  d.actions.push_back(act("b-to-d", {1}, {3}, 3));      // A2
+  d.actions.push_back(act("a-to-d", {0}, {3}, 10));     // A3
+  d.actions.push_back(act("cd-to-g", {2, 3}, {4}, 1));  // A4 (irrelevant)
+  d.actions.push_back(act("g-to-h", {4}, {5}, 1));      // A5 (irrelevant)
   d.init = {0};
   d.goal_pre = {2, 3};
   d.uses_action_costs = true;
@@ -65,7 +66,7 @@ TEST(Heuristics, FactCostBeyondTheGoalsResumesTheExploration) {
   EXPECT_DOUBLE_EQ(hadd.factCost(5), 9);  // h = g + 1 = (c + d + 1) + 1
   EXPECT_DOUBLE_EQ(hadd.factCost(4), 8);
   EXPECT_DOUBLE_EQ(hmax.evaluate(t->initialState()).h, 4);
-  EXPECT_DOUBLE_EQ(hmax.factCost(5), 6);  // max(3, 4) + 1 + 1
+  EXPECT_DOUBLE_EQ(hmax.factCost(5), 6);                 // max(3, 4) + 1 + 1
   std::vector<double> costs{1, 2, 3, 10, kInfinity, 1};  // cd-to-g unusable
   EXPECT_DOUBLE_EQ(hadd.value(t->initialState(), costs), 7);
   EXPECT_TRUE(std::isinf(hadd.factCost(5)));
@@ -164,8 +165,8 @@ TEST(Heuristics, BatchEqualsSingle) {
 
 TEST(Heuristics, OneInstancePerThreadOnASharedTask) {
   Diagnostics d;
-  auto t = loadTask(std::string(ASYMOV_IPC_DIR) + "/logistics00/domain.pddl",
-                    std::string(ASYMOV_IPC_DIR) + "/logistics00/problogistics-8-0.pddl", d);
+  auto t = loadTask(std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/logistics00/domain.pddl",
+                    std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/logistics00/problogistics-8-0.pddl", d);
   ASSERT_TRUE(t.isOk()) << d.toString();
   // States along a random-ish walk, evaluated by two threads and compared with one thread.
   std::vector<State> states{(*t)->initialState()};

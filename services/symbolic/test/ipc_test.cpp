@@ -12,7 +12,7 @@ namespace asymov::symbolic {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kIpc = ASYMOV_IPC_DIR;
+const std::string kIpc = std::string(ASYMOV_PROBLEMS_DIR) + "/ipc";
 
 std::string domainFor(const fs::path& problem) {
   fs::path specific = problem.parent_path() / (problem.stem().string() + "-domain.pddl");
@@ -67,19 +67,20 @@ TEST_P(IpcSolve, SolvesAndValidates) {
 using A = SearchOptions::Algorithm;
 INSTANTIATE_TEST_SUITE_P(
     Domains, IpcSolve,
-    ::testing::Values(Case{"blocks", "probBLOCKS-6-0.pddl", A::kEhc}, Case{"blocks", "probBLOCKS-10-0.pddl", A::kWAstar},
-                      Case{"briefcaseworld", "pfile5.pddl", A::kEhc}, Case{"briefcaseworld", "pfile8.pddl", A::kGbfs},
-                      Case{"depot", "pfile7.pddl", A::kEhc}, Case{"depot", "pfile10.pddl", A::kGbfs},
-                      Case{"elevators-sat08-strips", "p05.pddl", A::kEhc},
-                      Case{"elevators-sat08-strips", "p01.pddl", A::kWAstar},
-                      Case{"gripper", "prob10.pddl", A::kEhc}, Case{"gripper", "prob05.pddl", A::kWAstar},
-                      Case{"logistics00", "problogistics-12-0.pddl", A::kEhc},
-                      Case{"logistics00", "problogistics-4-0.pddl", A::kWAstar},
-                      Case{"miconic-simpleadl", "s15-0.pddl", A::kEhc}, Case{"miconic-simpleadl", "s5-0.pddl", A::kGbfs},
-                      Case{"rovers", "p10.pddl", A::kEhc}, Case{"rovers", "p01.pddl", A::kWAstar},
-                      Case{"satellite", "p10-pfile10.pddl", A::kEhc}, Case{"satellite", "p01-pfile1.pddl", A::kGbfs}),
+    ::testing::Values(
+        Case{"blocks", "probBLOCKS-6-0.pddl", A::kEhc}, Case{"blocks", "probBLOCKS-10-0.pddl", A::kWAstar},
+        Case{"briefcaseworld", "pfile5.pddl", A::kEhc}, Case{"briefcaseworld", "pfile8.pddl", A::kGbfs},
+        Case{"depot", "pfile7.pddl", A::kEhc}, Case{"depot", "pfile10.pddl", A::kGbfs},
+        Case{"elevators-sat08-strips", "p05.pddl", A::kEhc},
+        Case{"elevators-sat08-strips", "p01.pddl", A::kWAstar}, Case{"gripper", "prob10.pddl", A::kEhc},
+        Case{"gripper", "prob05.pddl", A::kWAstar}, Case{"logistics00", "problogistics-12-0.pddl", A::kEhc},
+        Case{"logistics00", "problogistics-4-0.pddl", A::kWAstar},
+        Case{"miconic-simpleadl", "s15-0.pddl", A::kEhc}, Case{"miconic-simpleadl", "s5-0.pddl", A::kGbfs},
+        Case{"rovers", "p10.pddl", A::kEhc}, Case{"rovers", "p01.pddl", A::kWAstar},
+        Case{"satellite", "p10-pfile10.pddl", A::kEhc}, Case{"satellite", "p01-pfile1.pddl", A::kGbfs}),
     [](const ::testing::TestParamInfo<Case>& info) {
-      std::string n = std::string(info.param.dir) + "_" + info.param.problem + "_" + std::to_string(info.index);
+      std::string n =
+          std::string(info.param.dir) + "_" + info.param.problem + "_" + std::to_string(info.index);
       for (auto& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;

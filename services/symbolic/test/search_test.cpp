@@ -1,8 +1,9 @@
 // Search engines on small tasks: plans are checked by simulation, statuses for unsolvable tasks,
 // deadlines and cancellation, and cost overrides steering the plan.
+#include "asymov/symbolic/search.h"
+
 #include <gtest/gtest.h>
 
-#include "asymov/symbolic/search.h"
 #include "test_util.h"
 
 namespace asymov::symbolic {
@@ -62,9 +63,10 @@ TEST_P(SearchAlgorithms, CancelledAndExpiredDeadlines) {
     (:action flip-on :parameters (?x - s) :precondition (off ?x) :effect (and (on ?x) (not (off ?x))))
     (:action flip-off :parameters (?x - s) :precondition (on ?x) :effect (and (off ?x) (not (on ?x))))
     (:action press :parameters () :precondition (and (on s1) (off s1)) :effect (lock))))";
-  std::string prob = "(define (problem sw1) (:domain sw) (:objects s2 s3 s4 s5 s6 s7 s8 s9 s10 - s) "
-                     "(:init (off s1) (off s2) (off s3) (off s4) (off s5) (off s6) (off s7) (off s8) (off s9) "
-                     "(off s10)) (:goal (lock)))";
+  std::string prob =
+      "(define (problem sw1) (:domain sw) (:objects s2 s3 s4 s5 s6 s7 s8 s9 s10 - s) "
+      "(:init (off s1) (off s2) (off s3) (off s4) (off s5) (off s6) (off s7) (off s8) (off s9) "
+      "(off s10)) (:goal (lock)))";
   auto t = loadText(dom, prob);
   ASSERT_NE(t, nullptr);
   SearchOptions o;
@@ -80,7 +82,8 @@ TEST_P(SearchAlgorithms, CancelledAndExpiredDeadlines) {
   EXPECT_GE(r3.expansions, 1024u);  // proved by exhausting the reachable states
 }
 
-INSTANTIATE_TEST_SUITE_P(All, SearchAlgorithms, ::testing::Values(Algorithm::kEhc, Algorithm::kGbfs, Algorithm::kWAstar));
+INSTANTIATE_TEST_SUITE_P(All, SearchAlgorithms,
+                         ::testing::Values(Algorithm::kEhc, Algorithm::kGbfs, Algorithm::kWAstar));
 
 TEST(Search, WeightedAStarWithWeightOneIsCostOptimalHere) {
   auto t = loadText(kDomain, kProblem);

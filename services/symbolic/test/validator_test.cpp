@@ -1,15 +1,16 @@
 // The independent validator: accepts good plans with the right cost, rejects each kind of broken
 // plan with the failing step, handles conditional effects and quantifiers; plan-file parsing.
+#include "asymov/symbolic/validator.h"
+
 #include <gtest/gtest.h>
 
 #include "asymov/symbolic/search.h"
-#include "asymov/symbolic/validator.h"
 #include "test_util.h"
 
 namespace asymov::symbolic {
 namespace {
 
-const std::string kIpc = ASYMOV_IPC_DIR;
+const std::string kIpc = std::string(ASYMOV_PROBLEMS_DIR) + "/ipc";
 
 ValidationResult check(const std::string& dir, const std::string& domain, const std::string& problem,
                        std::vector<std::string> steps) {
@@ -46,7 +47,8 @@ TEST(Validator, RejectsBrokenPlans) {
   short_plan.pop_back();
   r = check("gripper", "domain.pddl", "prob01.pddl", short_plan);
   EXPECT_FALSE(r.valid);
-  EXPECT_NE(r.message.find("goal not satisfied after the plan: (at ball4 roomb) does not hold"), std::string::npos)
+  EXPECT_NE(r.message.find("goal not satisfied after the plan: (at ball4 roomb) does not hold"),
+            std::string::npos)
       << r.message;
 
   r = check("gripper", "domain.pddl", "prob01.pddl", {"(fly rooma roomb)"});
@@ -99,14 +101,16 @@ TEST(Validator, ElevatorCostIsTheMetric) {
 
 TEST(PlanFile, ParsesIpcFormatAndReportsLines) {
   Diagnostics d;
-  auto steps = parsePlanText("; header\n(Pick Ball1  rooma left)\n\n0: (move rooma roomb) [1]\n; cost = 2\n", "p.plan", d);
+  auto steps = parsePlanText("; header\n(Pick Ball1  rooma left)\n\n0: (move rooma roomb) [1]\n; cost = 2\n",
+                             "p.plan", d);
   ASSERT_TRUE(steps.isOk()) << d.toString();
   EXPECT_EQ(*steps, (std::vector<std::string>{"(pick ball1 rooma left)", "(move rooma roomb)"}));
   Diagnostics bad;
   auto broken = parsePlanText("(pick a b)\npick c d\n(a (b))\n", "p.plan", bad);
   EXPECT_FALSE(broken.isOk());
   ASSERT_EQ(bad.size(), 2u);
-  EXPECT_EQ(bad.items()[0].toString(), "p.plan:2:1: expected a plan step like (action arg ...), got 'pick c d'");
+  EXPECT_EQ(bad.items()[0].toString(),
+            "p.plan:2:1: expected a plan step like (action arg ...), got 'pick c d'");
   EXPECT_EQ(bad.items()[1].line, 3);
 }
 

@@ -14,11 +14,12 @@ namespace {
 // A deferred future that decodes the reply with `decode` when asked for.
 template <typename R, typename Decode>
 std::future<R> then(std::future<transport::RpcReply> reply, Decode decode) {
-  return std::async(std::launch::deferred, [reply = std::move(reply), decode = std::move(decode)]() mutable -> R {
-    transport::RpcReply r = reply.get();
-    if (!r.status.isOk()) return R(r.status);
-    return decode(r.payload);
-  });
+  return std::async(std::launch::deferred,
+                    [reply = std::move(reply), decode = std::move(decode)]() mutable -> R {
+                      transport::RpcReply r = reply.get();
+                      if (!r.status.isOk()) return R(r.status);
+                      return decode(r.payload);
+                    });
 }
 
 template <typename R>
@@ -67,11 +68,9 @@ Status TaskServiceClient::waitForWorker(const Deadline& deadline) { return rpc_-
 bool TaskServiceClient::workerAvailable() const { return rpc_->serverAvailable(); }
 void TaskServiceClient::flush() { rpc_->flush(); }
 
-std::future<StatusOr<ProblemInfo>> TaskServiceClient::load(const std::string& problem_id,
-                                                           const std::string& domain_name,
-                                                           const std::string& domain_text,
-                                                           const std::string& problem_name,
-                                                           const std::string& problem_text, Deadline deadline) {
+std::future<StatusOr<ProblemInfo>> TaskServiceClient::load(
+    const std::string& problem_id, const std::string& domain_name, const std::string& domain_text,
+    const std::string& problem_name, const std::string& problem_text, Deadline deadline) {
   task::LoadRequest request;
   request.protocol_version(transport::protocolVersion());
   request.problem_id(problem_id);
@@ -80,38 +79,40 @@ std::future<StatusOr<ProblemInfo>> TaskServiceClient::load(const std::string& pr
   request.problem_name(problem_name);
   request.problem_text(problem_text);
   auto reply = rpc_->call(kMethodLoad, encodeMessage(request), std::move(deadline));
-  return then<StatusOr<ProblemInfo>>(std::move(reply), [](const transport::Bytes& payload) -> StatusOr<ProblemInfo> {
-    auto decoded = decodeMessage<task::LoadReply>(payload, "load reply");
-    if (!decoded.isOk()) return decoded.status();
-    ProblemInfo info;
-    info.problem_id = decoded->problem_id();
-    info.num_facts = decoded->num_facts();
-    info.num_actions = decoded->num_actions();
-    info.num_static_facts = decoded->num_static_facts();
-    info.words_per_state = decoded->words_per_state();
-    info.uses_action_costs = decoded->uses_action_costs();
-    auto initial = stateFromWords(decoded->initial_state(), info.num_facts);
-    if (!initial.isOk()) return initial.status();
-    info.initial_state = std::move(*initial);
-    return info;
-  });
+  return then<StatusOr<ProblemInfo>>(
+      std::move(reply), [](const transport::Bytes& payload) -> StatusOr<ProblemInfo> {
+        auto decoded = decodeMessage<task::LoadReply>(payload, "load reply");
+        if (!decoded.isOk()) return decoded.status();
+        ProblemInfo info;
+        info.problem_id = decoded->problem_id();
+        info.num_facts = decoded->num_facts();
+        info.num_actions = decoded->num_actions();
+        info.num_static_facts = decoded->num_static_facts();
+        info.words_per_state = decoded->words_per_state();
+        info.uses_action_costs = decoded->uses_action_costs();
+        auto initial = stateFromWords(decoded->initial_state(), info.num_facts);
+        if (!initial.isOk()) return initial.status();
+        info.initial_state = std::move(*initial);
+        return info;
+      });
 }
 
 std::future<StatusOr<ProblemInfo>> TaskServiceClient::loadFiles(const std::string& problem_id,
                                                                 const std::string& domain_path,
-                                                                const std::string& problem_path, Deadline deadline) {
+                                                                const std::string& problem_path,
+                                                                Deadline deadline) {
   auto domain = readFile(domain_path);
   if (!domain.isOk()) return ready(StatusOr<ProblemInfo>(domain.status()));
   auto problem = readFile(problem_path);
   if (!problem.isOk()) return ready(StatusOr<ProblemInfo>(problem.status()));
-  return load(problem_id, baseName(domain_path), *domain, baseName(problem_path), *problem, std::move(deadline));
+  return load(problem_id, baseName(domain_path), *domain, baseName(problem_path), *problem,
+              std::move(deadline));
 }
 
-std::future<transport::RpcReply> TaskServiceClient::sendEvaluate(const std::string& problem_id, HeuristicKind kind,
-                                                                 std::span<const symbolic::State> states,
-                                                                 std::span<const double> cost_override,
-                                                                 std::span<const symbolic::FactId> fact_costs_of,
-                                                                 Deadline deadline) {
+std::future<transport::RpcReply> TaskServiceClient::sendEvaluate(
+    const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
+    std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of,
+    Deadline deadline) {
   task::EvaluateRequest request;
   request.protocol_version(transport::protocolVersion());
   request.problem_id(problem_id);
@@ -129,7 +130,8 @@ std::future<transport::RpcReply> TaskServiceClient::sendEvaluate(const std::stri
 namespace {
 
 StatusOr<std::vector<TaskServiceClient::Evaluation>> decodeEvaluations(const transport::Bytes& payload,
-                                                                      std::size_t expected, std::size_t facts) {
+                                                                       std::size_t expected,
+                                                                       std::size_t facts) {
   auto decoded = decodeMessage<task::EvaluateReply>(payload, "evaluate reply");
   if (!decoded.isOk()) return decoded.status();
   if (decoded->results().size() != expected) {
@@ -140,8 +142,8 @@ StatusOr<std::vector<TaskServiceClient::Evaluation>> decodeEvaluations(const tra
   results.reserve(expected);
   for (auto& e : decoded->results()) {
     if (e.fact_costs().size() != facts) {
-      return internalError("evaluate reply has " + std::to_string(e.fact_costs().size()) + " fact costs for " +
-                           std::to_string(facts) + " facts asked");
+      return internalError("evaluate reply has " + std::to_string(e.fact_costs().size()) +
+                           " fact costs for " + std::to_string(facts) + " facts asked");
     }
     TaskServiceClient::Evaluation r;
     r.result.h = e.h();
@@ -161,32 +163,34 @@ std::future<StatusOr<std::vector<symbolic::HeuristicResult>>> TaskServiceClient:
     std::span<const double> cost_override, Deadline deadline) {
   using Result = StatusOr<std::vector<symbolic::HeuristicResult>>;
   auto reply = sendEvaluate(problem_id, kind, states, cost_override, {}, std::move(deadline));
-  return then<Result>(std::move(reply), [expected = states.size()](const transport::Bytes& payload) -> Result {
-    auto evaluations = decodeEvaluations(payload, expected, 0);
-    if (!evaluations.isOk()) return evaluations.status();
-    std::vector<symbolic::HeuristicResult> results;
-    results.reserve(expected);
-    for (auto& e : *evaluations) results.push_back(std::move(e.result));
-    return results;
-  });
+  return then<Result>(std::move(reply),
+                      [expected = states.size()](const transport::Bytes& payload) -> Result {
+                        auto evaluations = decodeEvaluations(payload, expected, 0);
+                        if (!evaluations.isOk()) return evaluations.status();
+                        std::vector<symbolic::HeuristicResult> results;
+                        results.reserve(expected);
+                        for (auto& e : *evaluations) results.push_back(std::move(e.result));
+                        return results;
+                      });
 }
 
 std::future<StatusOr<std::vector<TaskServiceClient::Evaluation>>> TaskServiceClient::evaluateWithFactCosts(
     const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
-    std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of, Deadline deadline) {
+    std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of,
+    Deadline deadline) {
   using Result = StatusOr<std::vector<Evaluation>>;
   auto reply = sendEvaluate(problem_id, kind, states, cost_override, fact_costs_of, std::move(deadline));
-  return then<Result>(std::move(reply),
-                      [expected = states.size(), facts = fact_costs_of.size()](const transport::Bytes& payload) {
-                        return decodeEvaluations(payload, expected, facts);
-                      });
+  return then<Result>(std::move(reply), [expected = states.size(),
+                                         facts = fact_costs_of.size()](const transport::Bytes& payload) {
+    return decodeEvaluations(payload, expected, facts);
+  });
 }
 
-std::future<StatusOr<std::vector<symbolic::ActionId>>> TaskServiceClient::applicable(const std::string& problem_id,
-                                                                                     const symbolic::State& state,
-                                                                                     Deadline deadline) {
+std::future<StatusOr<std::vector<symbolic::ActionId>>> TaskServiceClient::applicable(
+    const std::string& problem_id, const symbolic::State& state, Deadline deadline) {
   using Result = StatusOr<std::vector<symbolic::ActionId>>;
-  auto reply = rpc_->call(kMethodApplicable, encodeMessage(stateRequest(problem_id, state)), std::move(deadline));
+  auto reply =
+      rpc_->call(kMethodApplicable, encodeMessage(stateRequest(problem_id, state)), std::move(deadline));
   return then<Result>(std::move(reply), [](const transport::Bytes& payload) -> Result {
     auto decoded = decodeMessage<task::ApplicableReply>(payload, "applicable reply");
     if (!decoded.isOk()) return decoded.status();
@@ -196,7 +200,8 @@ std::future<StatusOr<std::vector<symbolic::ActionId>>> TaskServiceClient::applic
 
 std::future<StatusOr<symbolic::State>> TaskServiceClient::successor(const std::string& problem_id,
                                                                     const symbolic::State& state,
-                                                                    symbolic::ActionId action, Deadline deadline) {
+                                                                    symbolic::ActionId action,
+                                                                    Deadline deadline) {
   using Result = StatusOr<symbolic::State>;
   auto request = stateRequest(problem_id, state);
   request.action(action);
@@ -205,15 +210,16 @@ std::future<StatusOr<symbolic::State>> TaskServiceClient::successor(const std::s
   return then<Result>(std::move(reply), [num_words](const transport::Bytes& payload) -> Result {
     auto decoded = decodeMessage<task::SuccessorReply>(payload, "successor reply");
     if (!decoded.isOk()) return decoded.status();
-    if (decoded->state().size() != num_words) return internalError("successor reply has a state of another size");
+    if (decoded->state().size() != num_words)
+      return internalError("successor reply has a state of another size");
     symbolic::State next;
     next.words() = std::move(decoded->state());
     return next;
   });
 }
 
-std::future<StatusOr<bool>> TaskServiceClient::goal(const std::string& problem_id, const symbolic::State& state,
-                                                    Deadline deadline) {
+std::future<StatusOr<bool>> TaskServiceClient::goal(const std::string& problem_id,
+                                                    const symbolic::State& state, Deadline deadline) {
   using Result = StatusOr<bool>;
   auto reply = rpc_->call(kMethodGoal, encodeMessage(stateRequest(problem_id, state)), std::move(deadline));
   return then<Result>(std::move(reply), [](const transport::Bytes& payload) -> Result {

@@ -5,9 +5,12 @@ namespace asymov::symbolic_rpc {
 
 std::string_view heuristicKindName(HeuristicKind kind) {
   switch (kind) {
-    case HeuristicKind::kFF: return "ff";
-    case HeuristicKind::kAdd: return "add";
-    case HeuristicKind::kMax: return "max";
+    case HeuristicKind::kFF:
+      return "ff";
+    case HeuristicKind::kAdd:
+      return "add";
+    case HeuristicKind::kMax:
+      return "max";
   }
   return "?";
 }

@@ -1,9 +1,10 @@
 // Unit tests of the task service wire helpers: CDR round trips, malformed and version-mismatched
 // payloads, packed-state validation, heuristic kind names.
+#include "asymov/symbolic_rpc/task_codec.h"
+
 #include <gtest/gtest.h>
 
 #include "asymov/idl/task.h"
-#include "asymov/symbolic_rpc/task_codec.h"
 
 namespace asymov::symbolic_rpc {
 namespace {

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/core/version.h"
 #include "asymov/transport/participant.h"
 #include "asymov/transport/transport_options.h"
 
@@ -22,6 +23,7 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   CLI::App app{spec.program + ": " + spec.description};
+  app.set_version_flag("--version", spec.program + " " + kVersion);
   std::string id = spec.id_prefix + "-" + std::to_string(::getpid());
   app.add_option("--id", id, "id clients address (default " + spec.id_prefix + "-<pid>)");
   if (spec.add_flags) spec.add_flags(app);

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdlib>
+#include "asymov/core/data_paths.h"
 
 namespace asymov::transport {
 namespace {
@@ -197,7 +198,7 @@ std::string profilesDirectory(const TransportOptions& options) {
   if (!options.profiles_dir.empty()) return options.profiles_dir;
   const char* env = std::getenv("ASYMOV_PROFILES");
   if (env != nullptr && *env != '\0') return env;
-  return ASYMOV_PROFILES_DIR;
+  return installedDataDirectory("profiles", ASYMOV_PROFILES_DIR);
 }
 
 }  // namespace asymov::transport

@@ -31,9 +31,9 @@ TEST(TransportOptions, ParsesModesAndAliases) {
   ASSERT_FALSE(bad.isOk());
   EXPECT_EQ(bad.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(bad.status().message().find("tcp"), std::string::npos);
-  for (auto mode : {TransportMode::kShmUdp, TransportMode::kUdpOnly, TransportMode::kShmOnly,
-                    TransportMode::kDiscoveryClient, TransportMode::kDiscoveryClientUdp,
-                    TransportMode::kStaticPeers}) {
+  for (auto mode :
+       {TransportMode::kShmUdp, TransportMode::kUdpOnly, TransportMode::kShmOnly,
+        TransportMode::kDiscoveryClient, TransportMode::kDiscoveryClientUdp, TransportMode::kStaticPeers}) {
     EXPECT_EQ(*parseTransportMode(transportModeName(mode)), mode);
   }
 }
@@ -110,12 +110,13 @@ TEST(TransportOptions, DiscoveryServerImpliesClientMode) {
 }
 
 TEST(TransportOptions, RosDiscoveryServerIsHonouredAfterOurs) {
-  auto ros = resolveTransportOptions({}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888;10.1.2.4:11811"}}));
+  auto ros =
+      resolveTransportOptions({}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888;10.1.2.4:11811"}}));
   ASSERT_TRUE(ros.isOk()) << ros.status().toString();
   EXPECT_EQ(ros->mode, TransportMode::kDiscoveryClient);
   EXPECT_EQ(ros->discovery_server, "10.1.2.3:11888");
-  auto ours = resolveTransportOptions(
-      {}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888"}, {"ASYMOV_DISCOVERY_SERVER", "10.9.9.9:12000"}}));
+  auto ours = resolveTransportOptions({}, fakeEnv({{"ROS_DISCOVERY_SERVER", "10.1.2.3:11888"},
+                                                   {"ASYMOV_DISCOVERY_SERVER", "10.9.9.9:12000"}}));
   ASSERT_TRUE(ours.isOk());
   EXPECT_EQ(ours->discovery_server, "10.9.9.9:12000");
 }

@@ -36,7 +36,7 @@ class CollisionWorld {
  public:
   // Robots and objects (primitives; meshes as they are) are checked grown by this much in x and y,
   // not in z (a carried object sits on its forks): the planner never accepts a pose where two bodies
-  // merely touch. Touching is contact (benchmarks/README.md), and at an exact touch two FCL queries
+  // merely touch. Touching is contact (docs/benchmarks.md), and at an exact touch two FCL queries
   // that differ only in rounding -- the planner's and the independent validator's -- can disagree.
   // Collisions, clearances and distances are those of the grown shapes; the bounds test is not.
   // 1 mm is far below every clearance the scenes rely on (a grasp leaves 5 cm).
@@ -90,7 +90,7 @@ class CollisionWorld {
   virtual std::vector<std::string> staticCollisions(BodyId body, const Pose2& pose) const = 0;
 
   std::uint64_t geometryHash() const { return geometry_hash_; }  // static environment + bounds
-  std::uint64_t bodyHash(BodyId body) const;                    // shapes of the body (0 if unknown)
+  std::uint64_t bodyHash(BodyId body) const;                     // shapes of the body (0 if unknown)
   // Number of narrow-phase checks done so far by all threads.
   std::uint64_t checksPerformed() const { return checks_.load(std::memory_order_relaxed); }
 
@@ -99,10 +99,10 @@ class CollisionWorld {
     std::string name;
     BodyKind kind = BodyKind::kRobot;
     std::vector<Shape> shapes;
-    std::string condition;         // obstacles
-    BodyId robot = kNoBody;        // composed
-    BodyId object = kNoBody;       // composed
-    Pose2 grasp;                   // composed
+    std::string condition;    // obstacles
+    BodyId robot = kNoBody;   // composed
+    BodyId object = kNoBody;  // composed
+    Pose2 grasp;              // composed
     std::uint64_t hash = 0;
   };
   CollisionWorld() = default;

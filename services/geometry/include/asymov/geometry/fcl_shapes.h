@@ -2,9 +2,9 @@
 // and anyone who needs raw FCL objects for the same shapes.
 #pragma once
 
-#include <memory>
-
 #include <fcl/fcl.h>
+
+#include <memory>
 
 #include "asymov/core/status.h"
 #include "asymov/geometry/pose2.h"

@@ -36,6 +36,8 @@ inline double distance(const Pose2& a, const Pose2& b) {
   return std::sqrt(dx * dx + dy * dy);
 }
 // Absolute yaw difference in [0, pi].
-inline double angleDistance(const Pose2& a, const Pose2& b) { return std::fabs(normalizeAngle(a.yaw - b.yaw)); }
+inline double angleDistance(const Pose2& a, const Pose2& b) {
+  return std::fabs(normalizeAngle(a.yaw - b.yaw));
+}
 
 }  // namespace asymov::geometry

@@ -29,12 +29,20 @@ struct Corridor {
 
 // Why an action could not be applied (drives learning actions and the blocker hint).
 struct ValidationFailure {
-  enum class Reason { kNone, kNoCandidates, kNoStaticPath, kBlocked, kGraspMismatch, kBadPlacement, kUnsupported };
+  enum class Reason {
+    kNone,
+    kNoCandidates,
+    kNoStaticPath,
+    kBlocked,
+    kGraspMismatch,
+    kBadPlacement,
+    kUnsupported
+  };
   Reason reason = Reason::kNone;
-  std::string roadmap_body;               // roadmap whose growth may help (no candidates / no path)
-  std::vector<std::string> blockers;      // bodies whose removal would free the path
+  std::string roadmap_body;           // roadmap whose growth may help (no candidates / no path)
+  std::vector<std::string> blockers;  // bodies whose removal would free the path
   std::vector<geometry::BodyId> blocking_obstacles;  // conditional obstacles in the way (a closed door)
-  Corridor corridor;                      // the path that would be free without the blockers
+  Corridor corridor;                                 // the path that would be free without the blockers
   // An approach of `robot` to `object` found no grasp configuration where the object lies (under a
   // beam the robot is too tall for): back-propagation puts it down elsewhere, where the robot can.
   struct Ungraspable {
@@ -48,7 +56,8 @@ struct ValidatorStats {
   std::uint64_t motion_queries = 0;
   std::uint64_t collision_checks = 0;
   std::uint64_t corridor_searches = 0;  // minimum-removal lattice searches (Roadmap::addRemovalCorridor)
-  std::uint64_t densified_nodes = 0;    // roadmap nodes added around robots whose put-down places were out of reach
+  std::uint64_t densified_nodes =
+      0;  // roadmap nodes added around robots whose put-down places were out of reach
 };
 
 class ActionValidator {
@@ -59,22 +68,23 @@ class ActionValidator {
   // New geometric states (at most max_results, most lazy first) for the child of `sym` by `action`,
   // from geometric state `gs`; motions avoid the targets listed in `excluded` (back-propagation asks
   // for other elements of the accessibility list). Empty on failure (then `failure` says why).
-  std::vector<GeometricState> apply(const symbolic::State& sym, symbolic::ActionId action, const GeometricState& gs,
-                                    const std::vector<geometry::Pose2>& excluded, int max_results,
-                                    const Deadline& deadline, ValidationFailure* failure,
+  std::vector<GeometricState> apply(const symbolic::State& sym, symbolic::ActionId action,
+                                    const GeometricState& gs, const std::vector<geometry::Pose2>& excluded,
+                                    int max_results, const Deadline& deadline, ValidationFailure* failure,
                                     const Corridor* keep_clear = nullptr);
 
   // Replays a motion to a given end configuration (plan shortening keeps the choices it found).
   // With allow_target_overlap false, a motion to a grasp approach may not slide the forks under the
   // object (used for stand-off poses, which no grasp follows).
-  std::vector<GeometricState> applyTo(const symbolic::State& sym, symbolic::ActionId action, const GeometricState& gs,
-                                      const geometry::Pose2& target, const Deadline& deadline,
-                                      bool allow_target_overlap = true);
+  std::vector<GeometricState> applyTo(const symbolic::State& sym, symbolic::ActionId action,
+                                      const GeometricState& gs, const geometry::Pose2& target,
+                                      const Deadline& deadline, bool allow_target_overlap = true);
   // A stand-off pose for a robot at a grasp configuration `pose` of `object` (at object_pose): backed
   // off along the robot's heading until its forks no longer touch the object, statically valid;
   // nullopt if there is none within 1.5 m.
   std::optional<geometry::Pose2> standOff(const std::string& robot, const geometry::Pose2& pose,
-                                          const std::string& object, const geometry::Pose2& object_pose) const;
+                                          const std::string& object,
+                                          const geometry::Pose2& object_pose) const;
 
   const ValidatorStats& stats() const { return stats_; }
   const std::vector<ActionMeaning>& meanings() const { return meanings_; }
@@ -90,25 +100,28 @@ class ActionValidator {
   // the two axis-aligned yaws and both scan orders (rows along x, rows along y), the first free
   // valid placement on a 5 cm grid. What leaves the most room to the objects still to come (B3:
   // three boxes fill a zone only side by side). Memoised per object, region and nearby bodies.
-  const std::vector<geometry::Pose2>& packedPlacements(const std::string& object, geometry::BodyId object_body,
+  const std::vector<geometry::Pose2>& packedPlacements(const std::string& object,
+                                                       geometry::BodyId object_body,
                                                        const geometry::Region& region,
                                                        const std::vector<geometry::PlacedBody>& others);
   // Has `robot` a statically valid grasp configuration (either end, where allowed) of `object` at `pose`?
   bool graspableAt(const std::string& robot, const std::string& object, const geometry::Pose2& pose) const;
 
  private:
-  std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
+  std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m,
+                                          const GeometricState& gs,
                                           const std::vector<geometry::Pose2>& excluded, int max_results,
                                           const Deadline& deadline, ValidationFailure* failure,
-                                          const Corridor* keep_clear, const geometry::Pose2* forced_target = nullptr,
+                                          const Corridor* keep_clear,
+                                          const geometry::Pose2* forced_target = nullptr,
                                           bool allow_target_overlap = true);
   // Accessibility list of the motion target: roadmap nodes (inserted if needed). `packed_only`, if
   // given, is set when a region put-down's list was narrowed to its packed places (a soft preference).
   std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
                                              roadmap::Roadmap& map, const GeometricState& gs,
                                              const std::vector<geometry::PlacedBody>& others,
-                                             const std::vector<geometry::BodyId>& allow, const Corridor* keep_clear,
-                                             bool* packed_only = nullptr);
+                                             const std::vector<geometry::BodyId>& allow,
+                                             const Corridor* keep_clear, bool* packed_only = nullptr);
   bool checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const;
 
   WorldModel& model_;

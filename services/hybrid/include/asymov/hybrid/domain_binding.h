@@ -31,24 +31,24 @@ struct SymbolicBody {
 
 // What a symbolic position stands for geometrically (§3 "Geometric Positions").
 enum class PositionKind {
-  kInitial,         // (is-specific-pos p init): the body's initial configuration
-  kInRegion,        // (is-specific-pos p REGION) of a robot: base inside the named scene region
-  kGraspApproach,   // robot alone, connected to a composed position: configurations to grasp `object`
-  kAfterRelease,    // robot alone, reached from a composed position: where it released `object`
-  kAfterGrasp,      // composed robot, right after composition (same configuration as the robot)
-  kRelease,         // composed robot, where it can put `object` down (inside `region` if set)
-  kPlaced,          // object: where it was put down (inside `region` if set)
+  kInitial,        // (is-specific-pos p init): the body's initial configuration
+  kInRegion,       // (is-specific-pos p REGION) of a robot: base inside the named scene region
+  kGraspApproach,  // robot alone, connected to a composed position: configurations to grasp `object`
+  kAfterRelease,   // robot alone, reached from a composed position: where it released `object`
+  kAfterGrasp,     // composed robot, right after composition (same configuration as the robot)
+  kRelease,        // composed robot, where it can put `object` down (inside `region` if set)
+  kPlaced,         // object: where it was put down (inside `region` if set)
 };
 
 std::string_view positionKindName(PositionKind kind);
 
 struct PositionMeaning {
   std::string name;
-  std::string body;           // the symbolic body it belongs to
-  std::string roadmap_type;   // "ti", "ta", "pl"...
+  std::string body;          // the symbolic body it belongs to
+  std::string roadmap_type;  // "ti", "ta", "pl"...
   PositionKind kind = PositionKind::kInitial;
-  std::string object;         // grasp approach / after release / release: the object concerned
-  std::string region;         // in region / release / placed: a scene region, or empty
+  std::string object;  // grasp approach / after release / release: the object concerned
+  std::string region;  // in region / release / placed: a scene region, or empty
 };
 
 class DomainBinding {

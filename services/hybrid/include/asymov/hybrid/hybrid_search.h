@@ -27,22 +27,22 @@ struct SearchSettings {
   bool back_propagation = true;
   bool learning = true;
   bool least_commitment = true;
-  bool blocker_hint = true;          // beyond the paper: prefer moving what blocked a failed motion
-  bool distance_tiebreak = true;     // beyond the paper: break ties by the motion's distance estimate
-  bool blocker_subgoals = true;      // beyond the paper: moving an object that blocked a motion is a subgoal
+  bool blocker_hint = true;       // beyond the paper: prefer moving what blocked a failed motion
+  bool distance_tiebreak = true;  // beyond the paper: break ties by the motion's distance estimate
+  bool blocker_subgoals = true;   // beyond the paper: moving an object that blocked a motion is a subgoal
   // FF's helpful actions (beyond the paper): where a state has many successors, only those through
   // helpful actions (and moves of blockers) are evaluated at once; the others wait in the frontier,
   // evaluated when picked.
   bool helpful_actions = true;
-  int max_geometric_states = 12;     // per hybrid state
-  int backprop_depth = 12;           // how many earlier actions may be re-instantiated
-  int backprop_budget = 60;          // validations per back-propagation
-  int learning_nodes = 100;          // nodes added by one learning action
+  int max_geometric_states = 12;  // per hybrid state
+  int backprop_depth = 12;        // how many earlier actions may be re-instantiated
+  int backprop_budget = 60;       // validations per back-propagation
+  int learning_nodes = 100;       // nodes added by one learning action
   int max_learning_actions = 40;
-  double learning_cost = 2.0;        // estimated cost (in heuristic units) of one learning action
-  int plateau_expansions = 300;      // expansions without a better h after which learning beats searching on
-  double failure_penalty = 2.0;      // dynamic heuristic: extra cost per geometric failure
-  bool trace = false;                // print every validation on stderr
+  double learning_cost = 2.0;    // estimated cost (in heuristic units) of one learning action
+  int plateau_expansions = 300;  // expansions without a better h after which learning beats searching on
+  double failure_penalty = 2.0;  // dynamic heuristic: extra cost per geometric failure
+  bool trace = false;            // print every validation on stderr
   // Where the FF values come from (null: in this process; a task worker: coordinator/remote_heuristic.h).
   std::shared_ptr<HeuristicService> heuristic;
 };
@@ -57,14 +57,14 @@ struct SearchStats {
   std::uint64_t expansions = 0, generated = 0, evaluations = 0, validations = 0;
   std::uint64_t geometric_failures = 0, back_propagations = 0, backprop_successes = 0;
   std::uint64_t learning_actions = 0, nogoods = 0;
-  std::uint64_t dangling_goals = 0;       // goal plans rejected: an approach with no grasp after it, unrepairable
-  std::uint64_t repaired_approaches = 0;  // goal plans whose approaches were repaired
-  std::uint64_t regrasped_approaches = 0; // of them, approaches justified by a re-placement at the end
-  std::uint64_t corridor_searches = 0;    // minimum-removal lattice searches of blocked motions
-  std::uint64_t deferred = 0;             // successors not evaluated when generated (not helpful)
-  std::uint64_t pruned_forks_under = 0;   // motions not generated: the robot's forks are under an object
-  std::uint64_t relay_backprops = 0;      // back-propagations that put an object down again where the
-                                          // robot about to take it can grasp it (and succeeded)
+  std::uint64_t dangling_goals = 0;  // goal plans rejected: an approach with no grasp after it, unrepairable
+  std::uint64_t repaired_approaches = 0;   // goal plans whose approaches were repaired
+  std::uint64_t regrasped_approaches = 0;  // of them, approaches justified by a re-placement at the end
+  std::uint64_t corridor_searches = 0;     // minimum-removal lattice searches of blocked motions
+  std::uint64_t deferred = 0;              // successors not evaluated when generated (not helpful)
+  std::uint64_t pruned_forks_under = 0;    // motions not generated: the robot's forks are under an object
+  std::uint64_t relay_backprops = 0;       // back-propagations that put an object down again where the
+                                           // robot about to take it can grasp it (and succeeded)
   std::size_t roadmap_nodes = 0;
   std::size_t roadmaps = 0;  // distinct roadmaps (composed robots of identical geometry share one)
   double seconds = 0;

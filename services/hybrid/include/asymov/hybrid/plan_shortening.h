@@ -19,13 +19,11 @@ int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadl
 // approach that slides forks under an object is followed by the grasp of that object
 // (approachesJustified; skipped when !require_justified). `stand_off`: motions that may not slide
 // under the object they approach.
-std::optional<std::vector<SolutionStep>> replayPlan(WorldModel& model, ActionValidator& validator,
-                                                    const GeometricState& initial,
-                                                    const std::vector<symbolic::ActionId>& actions,
-                                                    const std::vector<std::optional<geometry::Pose2>>& targets,
-                                                    const Deadline& deadline,
-                                                    const std::vector<bool>* stand_off = nullptr,
-                                                    bool require_justified = true);
+std::optional<std::vector<SolutionStep>> replayPlan(
+    WorldModel& model, ActionValidator& validator, const GeometricState& initial,
+    const std::vector<symbolic::ActionId>& actions,
+    const std::vector<std::optional<geometry::Pose2>>& targets, const Deadline& deadline,
+    const std::vector<bool>* stand_off = nullptr, bool require_justified = true);
 
 // Indices of the motions that end with the robot's forks under an object (pending_grasp) and are not
 // followed by that robot's grasp — approaches the plan validator would reject.

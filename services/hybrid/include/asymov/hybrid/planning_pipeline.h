@@ -6,10 +6,9 @@
 
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
@@ -40,9 +39,9 @@ struct PlanningRequest {
 };
 
 struct PlanningResult {
-  int exit_code = 0;        // asymov/core/exit_codes.h
-  Status status;            // why there is no plan
-  std::string diagnostics;  // "file:line:col: message" lines of an input error
+  int exit_code = 0;                   // asymov/core/exit_codes.h
+  Status status;                       // why there is no plan
+  std::string diagnostics;             // "file:line:col: message" lines of an input error
   std::optional<plan::PlanFile> plan;  // present only when it passed the independent validator
   SearchStats stats;
   double sequential_duration = 0;

@@ -24,10 +24,10 @@ namespace asymov::hybrid {
 
 struct WorldSettings {
   std::uint64_t seed = 1;
-  int initial_nodes = 150;        // nodes grown when a roadmap is created
+  int initial_nodes = 150;  // nodes grown when a roadmap is created
   double connection_radius = 3.0;
-  int region_samples = 12;        // samples drawn into a goal/specific region when it lacks nodes
-  bool share_roadmaps = true;     // composed robots of identical geometry share one TA roadmap
+  int region_samples = 12;     // samples drawn into a goal/specific region when it lacks nodes
+  bool share_roadmaps = true;  // composed robots of identical geometry share one TA roadmap
 };
 
 // What a roadmap is: the body it belongs to and everything its growth depends on.
@@ -49,7 +49,8 @@ class RoadmapBackend {
   // The initial roadmaps of these bodies will be needed: a backend may start growing them now.
   virtual void prefetch(const std::vector<RoadmapSpec>& /*specs*/, int /*n_nodes*/) {}
   // A new roadmap grown by n_nodes.
-  virtual std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes, const Deadline& deadline) = 0;
+  virtual std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes,
+                                                   const Deadline& deadline) = 0;
   // Grows `map` (which may hold nodes the search added with addNode since the backend delivered it)
   // by n_nodes; may replace `map` by an equal roadmap. Returns the number of nodes added.
   virtual int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
@@ -59,7 +60,8 @@ class RoadmapBackend {
 // Grows every roadmap in this process (the default).
 class EmbeddedRoadmapBackend : public RoadmapBackend {
  public:
-  std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes, const Deadline& deadline) override;
+  std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes,
+                                           const Deadline& deadline) override;
   int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
              const Deadline& deadline) override;
 };
@@ -113,7 +115,8 @@ class WorldModel {
   // shapes by their radius).
   geometry::Region footprintBounds(const std::string& object, const geometry::Pose2& pose) const;
   // Object's xy footprint (of all shapes) inside region?
-  bool footprintInside(const std::string& object, const geometry::Pose2& pose, const geometry::Region& r) const;
+  bool footprintInside(const std::string& object, const geometry::Pose2& pose,
+                       const geometry::Region& r) const;
   // Object at pose is a valid placement: static validity, and its placement regions.
   bool validPlacement(const std::string& object, const geometry::Pose2& pose) const;
 
@@ -127,7 +130,7 @@ class WorldModel {
   WorldSettings settings_;
   std::shared_ptr<RoadmapBackend> backend_;
   std::map<std::string, std::unique_ptr<roadmap::Roadmap>> roadmaps_;  // by roadmapKey
-  std::map<std::string, std::string> roadmap_keys_;                     // composed body -> key
+  std::map<std::string, std::string> roadmap_keys_;                    // composed body -> key
   struct Conditional {
     geometry::BodyId body;
     std::optional<symbolic::FactId> fact;  // absent while true; nullopt: fact never true -> always there

@@ -4,10 +4,9 @@
 // JSON form: docs/plan-format.md (plan_json.h reads and writes it).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "asymov/geometry/pose2.h"
 #include "asymov/geometry/shape.h"
@@ -36,9 +35,9 @@ struct BodyMotion {
 // One step of the plan, in plan order (index = position in PlanFile::actions, 0-based).
 struct PlanAction {
   int index = 0;
-  std::string pddl;  // the ground action, e.g. "(goto f1 p_init_f1 p_ti_ta_fb_f1 ti)"
-  std::string kind;  // "goto" | "grasp" | "ungrasp" | "symbolic"
-  double start = 0.0, end = 0.0;   // seconds; grasp/ungrasp take effect at `end`
+  std::string pddl;                 // the ground action, e.g. "(goto f1 p_init_f1 p_ti_ta_fb_f1 ti)"
+  std::string kind;                 // "goto" | "grasp" | "ungrasp" | "symbolic"
+  double start = 0.0, end = 0.0;    // seconds; grasp/ungrasp take effect at `end`
   std::vector<BodyMotion> motions;  // goto: exactly one; others: none
   std::string robot, object;        // grasp/ungrasp: who takes/puts down what
   bool operator==(const PlanAction&) const = default;
@@ -101,7 +100,7 @@ struct PlanFile {
   std::vector<PlanAction> actions;
   std::vector<GoalRegion> goals;
   std::vector<GoalPose> goal_poses;
-  std::string ipc_plan;           // the symbolic plan in IPC format, "(act a b)" per line
+  std::string ipc_plan;  // the symbolic plan in IPC format, "(act a b)" per line
   nlohmann::json statistics = nlohmann::json::object();  // free-form figures from the planner
 
   const BodyInfo* body(std::string_view name) const;

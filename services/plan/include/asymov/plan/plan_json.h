@@ -1,9 +1,8 @@
 // Reading and writing the plan file (JSON, versioned; schema in docs/plan-format.md).
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/core/status.h"

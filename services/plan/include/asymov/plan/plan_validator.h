@@ -1,4 +1,4 @@
-// The independent plan checker behind `asymov validate PLAN` (benchmarks/README.md "How a result is
+// The independent plan checker behind `asymov validate PLAN` (docs/benchmarks.md "How results are
 // judged"). It builds its own FCL objects from the shapes in the plan file (it does not use the
 // planner's CollisionWorld) and re-checks: symbolic validity of the PDDL steps, no teleport, grasp
 // transforms, every trajectory re-sampled at <= max_step / max_angle_step against static obstacles,
@@ -19,11 +19,11 @@ namespace asymov::plan {
 struct ValidationOptions {
   double max_step = 0.02;                          // metres between checked samples
   double max_angle_step = std::numbers::pi / 180;  // radians between checked samples
-  bool check_symbolic = true;      // run asymov::symbolic::validatePlan on domain_file/problem_file
-  double pose_tolerance = 1e-3;    // metres: no teleport, grasp transform, final poses
-  double yaw_tolerance = 1e-3;     // radians: same
-  double time_tolerance = 1e-6;    // seconds: waypoint times inside action intervals
-  std::size_t max_errors = 50;     // stop collecting after this many errors
+  bool check_symbolic = true;    // run asymov::symbolic::validatePlan on domain_file/problem_file
+  double pose_tolerance = 1e-3;  // metres: no teleport, grasp transform, final poses
+  double yaw_tolerance = 1e-3;   // radians: same
+  double time_tolerance = 1e-6;  // seconds: waypoint times inside action intervals
+  std::size_t max_errors = 50;   // stop collecting after this many errors
 };
 
 struct ValidationReport {

@@ -17,7 +17,8 @@ geometry::Pose2 poseAt(const std::vector<Waypoint>& waypoints, double t);
 
 // Sample times covering [front.t, back.t]: every waypoint time, plus enough evenly spaced times in each
 // segment that consecutive samples differ by at most max_step metres and max_angle_step radians.
-std::vector<double> resampleTimes(const std::vector<Waypoint>& waypoints, double max_step, double max_angle_step);
+std::vector<double> resampleTimes(const std::vector<Waypoint>& waypoints, double max_step,
+                                  double max_angle_step);
 
 // Sum of the xy distances between consecutive waypoints.
 double pathLength(const std::vector<Waypoint>& waypoints);

@@ -13,8 +13,8 @@
 namespace asymov::roadmap {
 
 struct CheckKey {
-  std::int64_t element = 0;  // edge id (>= 0) or -1 - node id (< 0)
-  int body = 0;              // the other body
+  std::int64_t element = 0;               // edge id (>= 0) or -1 - node id (< 0)
+  int body = 0;                           // the other body
   std::int64_t qx = 0, qy = 0, qyaw = 0;  // its pose, quantised (1 micrometre / 1 microradian)
   bool allow_overlap = false;
   bool operator==(const CheckKey&) const = default;

@@ -22,7 +22,8 @@ class IncrementalDijkstra {
   int source() const { return source_; }
   // Graph distance from the source to `target` if it is at most `limit`, else kUnreached. The graph
   // must not change between reset() and the queries. Edge lengths: edge_length[edge] (>= 0).
-  double distanceWithin(int target, double limit, const Adjacency& adjacency, const std::vector<double>& edge_length);
+  double distanceWithin(int target, double limit, const Adjacency& adjacency,
+                        const std::vector<double>& edge_length);
   std::size_t settledCount() const { return settled_count_; }
 
  private:

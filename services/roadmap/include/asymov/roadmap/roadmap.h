@@ -44,10 +44,10 @@ const char* roadmapTypeName(RoadmapType type);  // "TI" / "TA"
 struct RoadmapSettings {
   std::uint64_t seed = 1;
   geometry::Steering steering = geometry::Steering::kHolonomic;
-  double turning_radius = 1.0;      // m (Reeds–Shepp only)
-  double resolution = 0.02;         // m: edges checked every 2 cm (and <= 1 degree of yaw)
-  double connection_radius = 3.0;   // steering distance within which nodes are connected
-  int max_neighbours = 12;          // candidates tried per new node
+  double turning_radius = 1.0;     // m (Reeds–Shepp only)
+  double resolution = 0.02;        // m: edges checked every 2 cm (and <= 1 degree of yaw)
+  double connection_radius = 3.0;  // steering distance within which nodes are connected
+  int max_neighbours = 12;         // candidates tried per new node
   // A sample that sees only one component is kept when it closes a "useful cycle": an edge (q, b) is
   // added when, for an earlier neighbour a of q, the graph joins a and b only by a path longer than
   // cycle_factor * (d(a, q) + d(q, b)). Large = pure visibility PRM (guards and connectors, a
@@ -63,9 +63,9 @@ struct RoadmapSettings {
 };
 
 struct Path {
-  std::vector<NodeId> nodes;       // roadmap nodes visited (after shortcut: those that remain)
-  std::vector<Pose2> waypoints;    // densely interpolated: <= resolution and <= 1 degree apart
-  double length = 0;               // sum of the steering lengths
+  std::vector<NodeId> nodes;     // roadmap nodes visited (after shortcut: those that remain)
+  std::vector<Pose2> waypoints;  // densely interpolated: <= resolution and <= 1 degree apart
+  double length = 0;             // sum of the steering lengths
 };
 
 struct QueryStats {
@@ -111,8 +111,8 @@ class Roadmap {
   // expired: stats->deadline_hit). Bodies in `allow_overlap_with` may overlap this body's grasp
   // overlap parts (forks under a pallet). Read-only: may run concurrently with other queries.
   std::optional<Path> shortestPathToAny(NodeId start, std::span<const NodeId> targets,
-                                        std::span<const geometry::PlacedBody> others, const Deadline& deadline,
-                                        QueryStats* stats = nullptr,
+                                        std::span<const geometry::PlacedBody> others,
+                                        const Deadline& deadline, QueryStats* stats = nullptr,
                                         std::span<const BodyId> allow_overlap_with = {}) const;
   // Where is the way blocked, and by what? The path from `start` to any of `targets` that is valid
   // against `fixed` (hard) and crosses the fewest of `movable`: edge cost = steering length +
@@ -133,17 +133,19 @@ class Roadmap {
   // crosses a wall of movable crates only diagonally, through more crates than need to go. This
   // searches a lattice (x, y at ~0.25 m, 8 headings; holonomic moves) from `start` to any of
   // `targets` for the path that enters the fewest movable bodies (penalty[i] each; `fixed` are
-  // hard), and inserts its poses (every ~1 m, and at turns) as roadmap nodes, so that fewestBlockersPath — and,
-  // once the blockers are gone, shortestPathToAny — can take the straight corridor. Returns the
-  // nodes inserted (0: no lattice path, more than 64 movables, or the deadline) and how many movables
-  // the lattice path enters (0: the way is free, the roadmap only lacked the nodes).
+  // hard), and inserts its poses (every ~1 m, and at turns) as roadmap nodes, so that fewestBlockersPath —
+  // and, once the blockers are gone, shortestPathToAny — can take the straight corridor. Returns the nodes
+  // inserted (0: no lattice path, more than 64 movables, or the deadline) and how many movables the lattice
+  // path enters (0: the way is free, the roadmap only lacked the nodes).
   struct RemovalCorridor {
     int inserted = 0;
     int blockers = 0;
   };
-  RemovalCorridor addRemovalCorridor(NodeId start, std::span<const NodeId> targets, std::span<const geometry::PlacedBody> fixed,
-                         std::span<const geometry::PlacedBody> movable, std::span<const double> penalty,
-                         const Deadline& deadline, std::span<const BodyId> allow_overlap_with = {});
+  RemovalCorridor addRemovalCorridor(NodeId start, std::span<const NodeId> targets,
+                                     std::span<const geometry::PlacedBody> fixed,
+                                     std::span<const geometry::PlacedBody> movable,
+                                     std::span<const double> penalty, const Deadline& deadline,
+                                     std::span<const BodyId> allow_overlap_with = {});
   // Steering distance between two nodes (admissible A* heuristic).
   double distanceEstimate(NodeId a, NodeId b) const;
   double distanceTo(const Pose2& q, NodeId id) const;  // the metric of the nearest-neighbour queries
@@ -180,15 +182,16 @@ class Roadmap {
   // Stale (another scene/body/type/settings) -> FAILED_PRECONDITION, corrupt/truncated -> DATA_LOSS,
   // unreadable -> NOT_FOUND; a bad file is never trusted.
   static StatusOr<std::unique_ptr<Roadmap>> load(const std::string& path,
-                                                 std::shared_ptr<const geometry::CollisionWorld> world, BodyId body,
-                                                 RoadmapType type, RoadmapSettings settings);
+                                                 std::shared_ptr<const geometry::CollisionWorld> world,
+                                                 BodyId body, RoadmapType type, RoadmapSettings settings);
   // The persistence key of this roadmap.
   std::uint64_t persistenceKey() const;
 
  private:
   // The nodes and edges from a search's root to `goal`, following parent links (root first).
-  static void traceBack(NodeId goal, const std::vector<NodeId>& parent, const std::vector<EdgeId>& parent_edge,
-                        std::vector<NodeId>& path_nodes, std::vector<EdgeId>& path_edges);
+  static void traceBack(NodeId goal, const std::vector<NodeId>& parent,
+                        const std::vector<EdgeId>& parent_edge, std::vector<NodeId>& path_nodes,
+                        std::vector<EdgeId>& path_edges);
   // The path through path_nodes (start first) along path_edges, with dense waypoints and length.
   Path assemblePath(const std::vector<NodeId>& path_nodes, const std::vector<EdgeId>& path_edges) const;
   NodeId insertNode(const Pose2& q);
@@ -205,7 +208,8 @@ class Roadmap {
   // The search from `source` of the current sample (started on first use).
   IncrementalDijkstra& cycleSearchFrom(NodeId source);
   Pose2 sample();
-  bool poseFreeOf(const Pose2& p, const geometry::PlacedBody& other, bool allow_overlap, QueryStats* stats) const;
+  bool poseFreeOf(const Pose2& p, const geometry::PlacedBody& other, bool allow_overlap,
+                  QueryStats* stats) const;
   bool allowOverlap(BodyId other, std::span<const BodyId> allow_overlap_with) const;
 
   std::shared_ptr<const geometry::CollisionWorld> world_;
@@ -213,7 +217,7 @@ class Roadmap {
   RoadmapType type_;
   RoadmapSettings settings_;
   SteeringSpace steering_;
-  double body_radius_;  // bounding radius of the body in the plane (inf if unknown shapes)
+  double body_radius_;              // bounding radius of the body in the plane (inf if unknown shapes)
   std::vector<double> body_radii_;  // same for every body of the world (others)
   std::vector<Pose2> nodes_;
   std::vector<std::vector<std::pair<NodeId, EdgeId>>> adjacency_;
@@ -227,7 +231,7 @@ class Roadmap {
   std::unique_ptr<ompl::RNG> rng_;
   std::uint64_t samples_drawn_ = 0;
   mutable CheckCache cache_;
-  bool clearance_march_ = true;       // staticEdgeValid certifies runs of poses by clearance
+  bool clearance_march_ = true;      // staticEdgeValid certifies runs of poses by clearance
   std::vector<double> edge_length_;  // edges_[e].length, flat for the graph searches
   // closesUsefulCycle's searches of the current sample, one per accepted neighbour (pool reused).
   std::vector<IncrementalDijkstra> cycle_searches_;

@@ -30,7 +30,8 @@ class SteeringSpace {
   double distance(const geometry::Pose2& a, const geometry::Pose2& b) const;
   // Appends the poses of the curve from a to b to `out`, a and b included, consecutive poses at most
   // resolution() apart in position and max_yaw_step apart in yaw. Thread safe.
-  void interpolate(const geometry::Pose2& a, const geometry::Pose2& b, std::vector<geometry::Pose2>& out) const;
+  void interpolate(const geometry::Pose2& a, const geometry::Pose2& b,
+                   std::vector<geometry::Pose2>& out) const;
   std::vector<geometry::Pose2> interpolate(const geometry::Pose2& a, const geometry::Pose2& b) const {
     std::vector<geometry::Pose2> out;
     interpolate(a, b, out);

@@ -13,9 +13,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "asymov/core/deadline.h"
 #include "asymov/hybrid/world_model.h"
@@ -54,11 +53,13 @@ class DistributedRoadmapBackend : public hybrid::RoadmapBackend {
     bool local = false;              // grown locally from now on (no worker could serve)
     std::shared_ptr<WorkerPool::Ticket> prefetch;
   };
-  PoolRequest growRequest(const hybrid::RoadmapSpec& spec, const BodyState& state, const roadmap::Roadmap* map,
-                          int n_nodes, Priority priority, const Deadline& deadline) const;
+  PoolRequest growRequest(const hybrid::RoadmapSpec& spec, const BodyState& state,
+                          const roadmap::Roadmap* map, int n_nodes, Priority priority,
+                          const Deadline& deadline) const;
   // Decodes a grow reply into a roadmap and records its state; error statuses when it cannot.
   StatusOr<std::unique_ptr<roadmap::Roadmap>> accept(const hybrid::RoadmapSpec& spec, BodyState& state,
-                                                     const PoolResponse& response, std::uint32_t* nodes_added);
+                                                     const PoolResponse& response,
+                                                     std::uint32_t* nodes_added);
   Deadline limit(const Deadline& deadline) const;
 
   std::shared_ptr<WorkerPool> pool_;
@@ -70,7 +71,7 @@ class DistributedRoadmapBackend : public hybrid::RoadmapBackend {
   std::map<std::string, std::uint64_t> per_worker_;
   std::uint64_t grow_requests_ = 0, local_fallbacks_ = 0, prefetched_ = 0;
   std::uint64_t resent_ = 0;  // attempts beyond the first, over this request's pool requests
-  double wait_seconds_ = 0;  // time the search waited for workers
+  double wait_seconds_ = 0;   // time the search waited for workers
 };
 
 }  // namespace asymov::roadmap_rpc

@@ -1,8 +1,8 @@
 // RoadmapClient: the caller's side of one roadmap worker (asymov-roadmap-worker) over DDS — typed
-// calls for load_scene, grow, validate_path, status, grasp_set and placement_set (idl/roadmap.idl). Every call takes a deadline
-// and returns the worker's status (UNAVAILABLE when it is lost, DEADLINE_EXCEEDED, or its own error
-// such as INVALID_ARGUMENT with the scene diagnostics). The WorkerPool drives many workers; this
-// client is for tools and tests that talk to one.
+// calls for load_scene, grow, validate_path, status, grasp_set and placement_set (idl/roadmap.idl). Every
+// call takes a deadline and returns the worker's status (UNAVAILABLE when it is lost, DEADLINE_EXCEEDED, or
+// its own error such as INVALID_ARGUMENT with the scene diagnostics). The WorkerPool drives many workers;
+// this client is for tools and tests that talk to one.
 #pragma once
 
 #include <memory>

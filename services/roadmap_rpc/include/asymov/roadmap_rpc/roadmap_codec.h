@@ -45,13 +45,13 @@ Status checkSettings(const roadmap::RoadmapSettings& settings);
 // The roadmap in the persistence format (Roadmap::save).
 StatusOr<Bytes> snapshotBytes(const roadmap::Roadmap& map);
 // The roadmap of a snapshot (Roadmap::load: stale -> FAILED_PRECONDITION, corrupt -> DATA_LOSS).
-StatusOr<std::unique_ptr<roadmap::Roadmap>> roadmapFromSnapshot(const Bytes& snapshot,
-                                                                std::shared_ptr<const geometry::CollisionWorld> world,
-                                                                geometry::BodyId body, roadmap::RoadmapType type,
-                                                                const roadmap::RoadmapSettings& settings);
+StatusOr<std::unique_ptr<roadmap::Roadmap>> roadmapFromSnapshot(
+    const Bytes& snapshot, std::shared_ptr<const geometry::CollisionWorld> world, geometry::BodyId body,
+    roadmap::RoadmapType type, const roadmap::RoadmapSettings& settings);
 
 // The state reached from `base` (a history hash, or the persistence key of a new roadmap) by adding
 // `inserted` (addNode, in order) then extending by n_nodes.
-std::uint64_t nextHistoryHash(std::uint64_t base, std::span<const geometry::Pose2> inserted, std::uint32_t n_nodes);
+std::uint64_t nextHistoryHash(std::uint64_t base, std::span<const geometry::Pose2> inserted,
+                              std::uint32_t n_nodes);
 
 }  // namespace asymov::roadmap_rpc

@@ -13,10 +13,9 @@
 #include <cstdint>
 #include <future>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
@@ -44,7 +43,7 @@ struct PoolRequest {
   transport::Bytes payload_elsewhere;
   std::string affinity;  // body name whose roadmap the serving worker then holds; empty: any worker
   Priority priority = Priority::kUrgent;
-  Deadline deadline;      // of the whole request, over all attempts
+  Deadline deadline;        // of the whole request, over all attempts
   bool needs_scene = true;  // the worker must have loaded the pool's scene first
 };
 

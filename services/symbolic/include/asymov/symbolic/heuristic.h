@@ -33,14 +33,16 @@ enum class CostType {
 class RelaxedHeuristic {
  public:
   enum class Kind { kAdd, kMax, kFF };
-  RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind, CostType cost_type = CostType::kActionCost);
+  RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind,
+                   CostType cost_type = CostType::kActionCost);
   virtual ~RelaxedHeuristic() = default;
 
   // `cost_override` (size = number of actions, or empty) replaces each action's cost for this
   // evaluation (before cost_type is applied); +inf makes an action unusable.
   HeuristicResult evaluate(const State& s, std::span<const double> cost_override = {});
   // Many states at once (same override for all).
-  std::vector<HeuristicResult> evaluateBatch(std::span<const State> states, std::span<const double> cost_override = {});
+  std::vector<HeuristicResult> evaluateBatch(std::span<const State> states,
+                                             std::span<const double> cost_override = {});
   // h value only (no relaxed plan vector copies); kInfinity on dead end.
   double value(const State& s, std::span<const double> cost_override = {});
   // h_add / h_max cost of fact f in the last evaluated state (same cost override); kInfinity if
@@ -80,9 +82,9 @@ class RelaxedHeuristic {
   std::vector<FactId> goal_;
   // Scratch.
   std::vector<double> fact_cost_;
-  std::vector<std::int32_t> supporter_;   // best achieving op per fact, -1 for initial facts
+  std::vector<std::int32_t> supporter_;  // best achieving op per fact, -1 for initial facts
   std::vector<std::int32_t> unsatisfied_;
-  std::vector<double> op_cost_acc_;       // accumulated precondition cost per op
+  std::vector<double> op_cost_acc_;  // accumulated precondition cost per op
   std::vector<std::pair<double, FactId>> heap_;
   std::vector<std::vector<FactId>> buckets_;
   std::vector<std::int32_t> op_pre_count_;

@@ -16,9 +16,9 @@ namespace asymov::symbolic {
 
 struct SearchOptions {
   enum class Algorithm { kEhc, kGbfs, kWAstar } algorithm = Algorithm::kEhc;
-  double weight = 2.0;            // weighted A*: f = g + weight * h
-  bool helpful_actions = true;    // EHC: only helpful successors; GBFS: helpful-first queue
-  bool ehc_fallback = true;       // EHC failed -> GBFS from the initial state
+  double weight = 2.0;          // weighted A*: f = g + weight * h
+  bool helpful_actions = true;  // EHC: only helpful successors; GBFS: helpful-first queue
+  bool ehc_fallback = true;     // EHC failed -> GBFS from the initial state
   // EHC gives up (and falls back) when one breadth-first plateau search exceeds this many expansions.
   std::uint64_t ehc_plateau_limit = 5000;
   std::vector<double> cost_override;  // empty, or one cost per action (+inf = unusable)
@@ -34,7 +34,8 @@ struct SearchResult {
   bool used_fallback = false;  // EHC failed and GBFS found the plan
 };
 
-SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options, const Deadline& deadline);
+SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
+                    const Deadline& deadline);
 
 // Parses "ehc" | "gbfs" | "wastar".
 StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name);

@@ -31,8 +31,8 @@ struct ConditionalEffect {
 };
 
 struct GroundAction {
-  std::string name;               // schema name, lower-case
-  std::vector<std::string> args;  // the schema parameters' objects
+  std::string name;                            // schema name, lower-case
+  std::vector<std::string> args;               // the schema parameters' objects
   std::vector<FactId> pre, neg_pre, add, del;  // fluent facts only
   std::vector<ConditionalEffect> cond;
   std::vector<std::int32_t> static_pre;  // indices into GroundTask::staticFacts() the action relied on
@@ -110,9 +110,9 @@ class GroundTask {
   std::unordered_map<std::string, std::int32_t> static_index_;
   std::unordered_map<std::string, std::int32_t> object_index_;
   // Applicability index: each action watches one precondition fact (the one with fewest watchers).
-  std::vector<std::int32_t> watch_start_;   // size facts+1, CSR into watch_actions_
+  std::vector<std::int32_t> watch_start_;  // size facts+1, CSR into watch_actions_
   std::vector<ActionId> watch_actions_;
-  std::vector<ActionId> no_pre_actions_;    // actions without positive precondition
+  std::vector<ActionId> no_pre_actions_;  // actions without positive precondition
   std::vector<std::int32_t> achiever_start_;
   std::vector<ActionId> achiever_actions_;
 };

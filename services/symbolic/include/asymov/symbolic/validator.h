@@ -14,9 +14,9 @@ namespace asymov::symbolic {
 
 struct ValidationResult {
   bool valid = false;
-  std::string message;  // first failing step and why, or "plan valid"
-  double cost = 0;      // total-cost metric (number of steps without :action-costs)
-  int failed_step = -1; // 0-based, -1 when none
+  std::string message;   // first failing step and why, or "plan valid"
+  double cost = 0;       // total-cost metric (number of steps without :action-costs)
+  int failed_step = -1;  // 0-based, -1 when none
 };
 
 // `plan_steps` like "(goto f1 a b ti)". Input errors go into `diagnostics` (valid = false).

@@ -38,9 +38,9 @@ struct ProblemInfo {
 class TaskServiceClient {
  public:
   // A client of worker `worker_id` (options.server_id is overwritten with it).
-  static StatusOr<std::unique_ptr<TaskServiceClient>> create(std::shared_ptr<transport::Participant> participant,
-                                                             const std::string& worker_id,
-                                                             transport::RpcClientOptions options = {});
+  static StatusOr<std::unique_ptr<TaskServiceClient>> create(
+      std::shared_ptr<transport::Participant> participant, const std::string& worker_id,
+      transport::RpcClientOptions options = {});
   TaskServiceClient(const TaskServiceClient&) = delete;
   TaskServiceClient& operator=(const TaskServiceClient&) = delete;
 
@@ -65,13 +65,17 @@ class TaskServiceClient {
   };
   std::future<StatusOr<std::vector<Evaluation>>> evaluateWithFactCosts(
       const std::string& problem_id, HeuristicKind kind, std::span<const symbolic::State> states,
-      std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of, Deadline deadline);
+      std::span<const double> cost_override, std::span<const symbolic::FactId> fact_costs_of,
+      Deadline deadline);
   std::future<StatusOr<std::vector<symbolic::ActionId>>> applicable(const std::string& problem_id,
-                                                                    const symbolic::State& state, Deadline deadline);
+                                                                    const symbolic::State& state,
+                                                                    Deadline deadline);
   // FAILED_PRECONDITION when `action` is not applicable in `state`.
-  std::future<StatusOr<symbolic::State>> successor(const std::string& problem_id, const symbolic::State& state,
-                                                   symbolic::ActionId action, Deadline deadline);
-  std::future<StatusOr<bool>> goal(const std::string& problem_id, const symbolic::State& state, Deadline deadline);
+  std::future<StatusOr<symbolic::State>> successor(const std::string& problem_id,
+                                                   const symbolic::State& state, symbolic::ActionId action,
+                                                   Deadline deadline);
+  std::future<StatusOr<bool>> goal(const std::string& problem_id, const symbolic::State& state,
+                                   Deadline deadline);
   // NOT_FOUND when the problem is not loaded.
   std::future<Status> unload(const std::string& problem_id, Deadline deadline);
 
@@ -83,7 +87,8 @@ class TaskServiceClient {
   std::future<transport::RpcReply> sendEvaluate(const std::string& problem_id, HeuristicKind kind,
                                                 std::span<const symbolic::State> states,
                                                 std::span<const double> cost_override,
-                                                std::span<const symbolic::FactId> fact_costs_of, Deadline deadline);
+                                                std::span<const symbolic::FactId> fact_costs_of,
+                                                Deadline deadline);
   std::unique_ptr<transport::RpcClient> rpc_;
 };
 

@@ -2,7 +2,6 @@
 // Bytes and back, packed-state <-> word conversions, heuristic kind names, and the method names.
 #pragma once
 
-
 #include <cstdint>
 #include <span>
 #include <string>

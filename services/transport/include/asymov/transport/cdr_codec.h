@@ -35,7 +35,8 @@ StatusOr<T> decodeMessage(const Bytes& bytes, std::string_view what) {
     // FastBuffer wants a mutable pointer; the Cdr only reads from it here.
     eprosima::fastcdr::FastBuffer buffer(const_cast<char*>(reinterpret_cast<const char*>(bytes.data())),
                                          bytes.size());
-    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+    eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
+                               eprosima::fastcdr::Cdr::DDS_CDR);
     cdr.read_encapsulation();
     message.deserialize(cdr);
   } catch (const eprosima::fastcdr::exception::Exception& e) {

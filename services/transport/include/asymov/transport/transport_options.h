@@ -20,12 +20,12 @@ class App;
 namespace asymov::transport {
 
 enum class TransportMode {
-  kShmUdp,           // "shm+udp" (default): shared memory on this host, UDPv4 beyond
-  kUdpOnly,          // "udp-only"
-  kShmOnly,          // "shm-only"
-  kDiscoveryClient,  // "discovery-client": discovery through a Fast DDS discovery server
+  kShmUdp,              // "shm+udp" (default): shared memory on this host, UDPv4 beyond
+  kUdpOnly,             // "udp-only"
+  kShmOnly,             // "shm-only"
+  kDiscoveryClient,     // "discovery-client": discovery through a Fast DDS discovery server
   kDiscoveryClientUdp,  // "discovery-client-udp": the same, data over UDPv4 only (no SHM)
-  kStaticPeers,      // "static-peers": UDPv4 only, discovery by unicast to listed hosts (--peers)
+  kStaticPeers,         // "static-peers": UDPv4 only, discovery by unicast to listed hosts (--peers)
 };
 
 // Highest domain id Fast DDS can map to UDP ports with the default port parameters.
@@ -38,7 +38,7 @@ struct TransportOptions {
   std::string discovery_server;
   // IPv4 addresses of the hosts to discover (kStaticPeers only): every host of the team.
   std::vector<std::string> peers;
-  // Directory holding the XML profiles; empty = ASYMOV_PROFILES_DIR compiled into the library.
+  // Directory holding the XML profiles; empty = ASYMOV_PROFILES, else <prefix>/share/asymov/profiles of an installed binary, else the source tree's deploy/profiles.
   std::string profiles_dir;
 };
 
