@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git clang-format dpkg-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libfcl-dev libccd-dev libompl-dev liboctomap-dev libassimp-dev liburdfdom-dev
   libboost-filesystem-dev libboost-system-dev libboost-serialization-dev

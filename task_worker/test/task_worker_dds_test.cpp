@@ -43,7 +43,8 @@ std::vector<ProblemFiles> problemFiles() {
       {"gripper01", ipc + "/gripper/domain.pddl", ipc + "/gripper/prob01.pddl"},
       {"logistics4", ipc + "/logistics00/domain.pddl", ipc + "/logistics00/problogistics-4-0.pddl"},
       {"briefcase1", ipc + "/briefcaseworld/domain.pddl", ipc + "/briefcaseworld/pfile1.pddl"},
-      {"b1", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/domain.pddl", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/problem.pddl"},
+      {"b1", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/domain.pddl",
+       std::string(ASYMOV_PROBLEMS_DIR) + "/b1/problem.pddl"},
   };
 }
 
@@ -320,7 +321,8 @@ TEST_F(TaskWorkerDdsTest, BadPddlGivesInvalidArgumentWithFileLine) {
       << info.status().toString();
   // Unbalanced parentheses in the problem text.
   auto truncated = client_
-                       ->load("bad2", "domain.pddl", readFile(std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/gripper/domain.pddl"),
+                       ->load("bad2", "domain.pddl",
+                              readFile(std::string(ASYMOV_PROBLEMS_DIR) + "/ipc/gripper/domain.pddl"),
                               "cut.pddl", problem.substr(0, problem.size() / 2), Deadline::in(kLong))
                        .get();
   EXPECT_EQ(truncated.status().code(), StatusCode::kInvalidArgument) << truncated.status().toString();

@@ -17,7 +17,8 @@ std::string installedDataDirectory(const std::string& relative, const std::strin
   const std::string exe_dir = executableDirectory();
   if (!exe_dir.empty()) {
     std::error_code ec;
-    std::filesystem::path candidate = std::filesystem::path(exe_dir).parent_path() / "share" / "asymov" / relative;
+    std::filesystem::path candidate =
+        std::filesystem::path(exe_dir).parent_path() / "share" / "asymov" / relative;
     if (std::filesystem::is_directory(candidate, ec)) return candidate.lexically_normal().string();
   }
   return build_tree_fallback;

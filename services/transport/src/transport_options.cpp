@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdlib>
+
 #include "asymov/core/data_paths.h"
 
 namespace asymov::transport {

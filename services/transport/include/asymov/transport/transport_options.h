@@ -38,7 +38,8 @@ struct TransportOptions {
   std::string discovery_server;
   // IPv4 addresses of the hosts to discover (kStaticPeers only): every host of the team.
   std::vector<std::string> peers;
-  // Directory holding the XML profiles; empty = ASYMOV_PROFILES, else <prefix>/share/asymov/profiles of an installed binary, else the source tree's deploy/profiles.
+  // Directory holding the XML profiles; empty = ASYMOV_PROFILES, else <prefix>/share/asymov/profiles of an
+  // installed binary, else the source tree's deploy/profiles.
   std::string profiles_dir;
 };
 
