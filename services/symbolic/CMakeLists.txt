@@ -9,6 +9,8 @@ add_library(asymov_symbolic
   src/search.cpp
   src/search_ehc.cpp
   src/search_best_first.cpp
+  src/landmarks.cpp
+  src/search_lama.cpp
   src/validator.cpp
   src/plan_file.cpp
 )
@@ -25,6 +27,7 @@ if(ASYMOV_BUILD_TESTS)
     test/grounding_test.cpp
     test/heuristic_test.cpp
     test/search_test.cpp
+    test/landmarks_test.cpp
     test/validator_test.cpp
     test/ipc_test.cpp
   )

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   auto* plan_cmd = app.add_subcommand("plan", "find, validate and print a plan (IPC format)");
   plan_cmd->add_option("domain", plan.domain, "domain file")->required();
   plan_cmd->add_option("problem", plan.problem, "problem file")->required();
-  plan_cmd->add_option("--search", plan.search, "ehc | gbfs | wastar")->default_val("ehc");
+  plan_cmd->add_option("--search", plan.search, "ehc | gbfs | wastar | lama")->default_val("ehc");
   plan_cmd->add_option("--time-limit", plan.time_limit, "seconds")->default_val(1800);
   plan_cmd->add_option("-o,--output", plan.plan_file, "also write the plan to this file");
 
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   bench.directory = asymov::installedDataDirectory("problems/ipc", ASYMOV_PROBLEMS_DIR "/ipc");
   auto* bench_cmd = app.add_subcommand("bench", "run every problem of an IPC benchmark tree, print a table");
   bench_cmd->add_option("directory", bench.directory, "benchmark root (one folder per domain)");
-  bench_cmd->add_option("--search", bench.search, "ehc | gbfs | wastar")->default_val("ehc");
+  bench_cmd->add_option("--search", bench.search, "ehc | gbfs | wastar | lama")->default_val("ehc");
   bench_cmd->add_option("--time-limit", bench.time_limit, "seconds per problem")->default_val(60);
   bench_cmd->add_option("--filter", bench.filter, "only problems whose domain/file contains this");
 

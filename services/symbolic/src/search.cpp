@@ -9,7 +9,8 @@ StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name) {
   if (name == "ehc") return SearchOptions::Algorithm::kEhc;
   if (name == "gbfs") return SearchOptions::Algorithm::kGbfs;
   if (name == "wastar") return SearchOptions::Algorithm::kWAstar;
-  return invalidArgument("unknown search '" + std::string(name) + "' (expected ehc, gbfs or wastar)");
+  if (name == "lama") return SearchOptions::Algorithm::kLama;
+  return invalidArgument("unknown search '" + std::string(name) + "' (expected ehc, gbfs, wastar or lama)");
 }
 
 SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
@@ -36,6 +37,8 @@ SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions&
     }
   } else if (options.algorithm == SearchOptions::Algorithm::kGbfs) {
     internal::runGreedyBestFirst(ctx);
+  } else if (options.algorithm == SearchOptions::Algorithm::kLama) {
+    internal::runLandmarkGreedy(ctx);
   } else {
     internal::runWeightedAStar(ctx);
   }

@@ -48,5 +48,7 @@ EhcOutcome runEnforcedHillClimbing(SearchContext& ctx);
 void runGreedyBestFirst(SearchContext& ctx);
 // Eager weighted A* with re-opening.
 void runWeightedAStar(SearchContext& ctx);
+// LAMA's first search: lazy GBFS alternating h_FF and landmark-count queues with preferred operators.
+void runLandmarkGreedy(SearchContext& ctx);
 
 }  // namespace asymov::symbolic::internal

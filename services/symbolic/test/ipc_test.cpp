@@ -77,7 +77,13 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"logistics00", "problogistics-4-0.pddl", A::kWAstar},
         Case{"miconic-simpleadl", "s15-0.pddl", A::kEhc}, Case{"miconic-simpleadl", "s5-0.pddl", A::kGbfs},
         Case{"rovers", "p10.pddl", A::kEhc}, Case{"rovers", "p01.pddl", A::kWAstar},
-        Case{"satellite", "p10-pfile10.pddl", A::kEhc}, Case{"satellite", "p01-pfile1.pddl", A::kGbfs}),
+        Case{"satellite", "p10-pfile10.pddl", A::kEhc}, Case{"satellite", "p01-pfile1.pddl", A::kGbfs},
+        // LAMA's first search on one problem of every domain (conditional effects and costs included).
+        Case{"blocks", "probBLOCKS-14-0.pddl", A::kLama}, Case{"briefcaseworld", "pfile8.pddl", A::kLama},
+        Case{"depot", "pfile10.pddl", A::kLama}, Case{"elevators-sat08-strips", "p10.pddl", A::kLama},
+        Case{"gripper", "prob20.pddl", A::kLama}, Case{"logistics00", "problogistics-30-0.pddl", A::kLama},
+        Case{"miconic-simpleadl", "s20-0.pddl", A::kLama}, Case{"rovers", "p20.pddl", A::kLama},
+        Case{"satellite", "p15-pfile15.pddl", A::kLama}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n =
           std::string(info.param.dir) + "_" + info.param.problem + "_" + std::to_string(info.index);

@@ -83,7 +83,8 @@ TEST_P(SearchAlgorithms, CancelledAndExpiredDeadlines) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, SearchAlgorithms,
-                         ::testing::Values(Algorithm::kEhc, Algorithm::kGbfs, Algorithm::kWAstar));
+                         ::testing::Values(Algorithm::kEhc, Algorithm::kGbfs, Algorithm::kWAstar,
+                                           Algorithm::kLama));
 
 TEST(Search, WeightedAStarWithWeightOneIsCostOptimalHere) {
   auto t = loadText(kDomain, kProblem);

@@ -1,6 +1,7 @@
 // Forward state-space search over a GroundTask: enforced hill-climbing with helpful actions falling
-// back to greedy best-first search (Hoffmann & Nebel 2001, FF, section 5), greedy best-first, and
-// weighted A*. All with duplicate detection; all stop at the deadline or on cancellation.
+// back to greedy best-first search (Hoffmann & Nebel 2001, FF, section 5), greedy best-first,
+// weighted A*, and LAMA's landmark-guided greedy search (Richter & Westphal 2010). All with duplicate
+// detection; all stop at the deadline or on cancellation.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,8 @@
 namespace asymov::symbolic {
 
 struct SearchOptions {
-  enum class Algorithm { kEhc, kGbfs, kWAstar } algorithm = Algorithm::kEhc;
+  // kLama: LAMA's first search (h_FF + landmark count, preferred operators, boosting; landmarks.h).
+  enum class Algorithm { kEhc, kGbfs, kWAstar, kLama } algorithm = Algorithm::kEhc;
   double weight = 2.0;          // weighted A*: f = g + weight * h
   bool helpful_actions = true;  // EHC: only helpful successors; GBFS: helpful-first queue
   bool ehc_fallback = true;     // EHC failed -> GBFS from the initial state
@@ -37,7 +39,7 @@ struct SearchResult {
 SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
                     const Deadline& deadline);
 
-// Parses "ehc" | "gbfs" | "wastar".
+// Parses "ehc" | "gbfs" | "wastar" | "lama".
 StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name);
 
 }  // namespace asymov::symbolic
