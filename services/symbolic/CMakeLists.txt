@@ -27,6 +27,7 @@ if(ASYMOV_BUILD_TESTS)
     test/search_test.cpp
     test/validator_test.cpp
     test/ipc_test.cpp
+    test/input_limits_test.cpp
   )
   target_include_directories(symbolic_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(symbolic_test PRIVATE

@@ -192,11 +192,9 @@ double GroundTask::planCost(std::span<const ActionId> plan) const {
   return c;
 }
 
-StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(const std::string& domain_text,
-                                                             const std::string& domain_name,
-                                                             const std::string& problem_text,
-                                                             const std::string& problem_name,
-                                                             Diagnostics& diagnostics) {
+StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(
+    const std::string& domain_text, const std::string& domain_name, const std::string& problem_text,
+    const std::string& problem_name, Diagnostics& diagnostics, const Deadline& deadline) {
   pddl::Domain domain;
   if (!pddl::parseDomain(domain_text, domain_name, domain, diagnostics))
     return invalidArgument("errors in domain file " + domain_name);
@@ -204,18 +202,19 @@ StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(const std::string& 
   if (!pddl::parseProblem(problem_text, problem_name, domain, problem, diagnostics))
     return invalidArgument("errors in problem file " + problem_name);
   GroundTaskData data;
-  if (!groundTask(domain, problem, data, diagnostics)) return invalidArgument("grounding failed");
+  if (Status grounded = groundTask(domain, problem, data, diagnostics, deadline); !grounded.isOk())
+    return grounded;
   return std::shared_ptr<const GroundTask>(std::make_shared<GroundTask>(std::move(data)));
 }
 
 StatusOr<std::shared_ptr<const GroundTask>> loadTask(const std::string& domain_path,
                                                      const std::string& problem_path,
-                                                     Diagnostics& diagnostics) {
+                                                     Diagnostics& diagnostics, const Deadline& deadline) {
   std::string d, p;
   bool ok_d = pddl::readFile(domain_path, d, diagnostics);
   bool ok_p = pddl::readFile(problem_path, p, diagnostics);
   if (!ok_d || !ok_p) return invalidArgument("cannot read input files");
-  return loadTaskFromText(d, domain_path, p, problem_path, diagnostics);
+  return loadTaskFromText(d, domain_path, p, problem_path, diagnostics, deadline);
 }
 
 }  // namespace asymov::symbolic

@@ -101,12 +101,33 @@ struct PendingClause {
 
 class Grounder {
  public:
-  Grounder(const pddl::Domain& d, const pddl::Problem& p, Diagnostics& diag)
-      : domain_(d), problem_(p), diag_(diag), types_(d) {}
+  Grounder(const pddl::Domain& d, const pddl::Problem& p, Diagnostics& diag, const Deadline& deadline,
+           const GroundingLimits& limits)
+      : domain_(d), problem_(p), diag_(diag), types_(d), deadline_(deadline), limits_(limits) {}
 
   bool run(GroundTaskData& out);
+  // Why run() stopped, when it was not an input error.
+  const Status& stop() const { return stop_; }
 
  private:
+  // --- limits ------------------------------------------------------------------------------------
+  // True once the deadline passed (looked at every 1024 calls) or a size bound was hit; every loop
+  // of the normaliser and the grounder asks, and unwinds with false.
+  bool stopped() {
+    if (!stop_.isOk()) return true;
+    if ((++ticks_ & 0x3ff) != 0) return false;
+    if (deadline_.expired())
+      stop_ = deadline_.cancelled() ? cancelled("grounding cancelled")
+                                    : deadlineExceeded("time limit reached while grounding");
+    return !stop_.isOk();
+  }
+  bool overBound(std::size_t size, std::size_t bound, const char* what) {
+    if (size <= bound) return false;
+    stop_ = resourceExhausted("grounding stopped: more than " + std::to_string(bound) + " " + what +
+                              " (the grounder's size bound)");
+    return true;
+  }
+
   // --- compilation ---------------------------------------------------------------------------
   const std::vector<int>* domainOf(const std::vector<std::string>& types) {
     std::string key;
@@ -175,7 +196,11 @@ class Grounder {
     return c;
   }
 
+  // The join only proposes bindings (every precondition is checked on each), so a few literals do;
+  // more would only deepen join()'s recursion.
+  static constexpr std::size_t kMaxJoinLiterals = 32;
   static void collectJoin(const CFormula& f, int num_params, std::vector<JoinLiteral>& out) {
+    if (out.size() >= kMaxJoinLiterals) return;
     if (f.kind == Formula::Kind::kAnd) {
       for (const auto& c : f.children) collectJoin(c, num_params, out);
     } else if (f.kind == Formula::Kind::kAtom) {
@@ -221,6 +246,7 @@ class Grounder {
     out.clear();
     for (const auto& x : a)
       for (const auto& y : b) {
+        if (stopped()) return false;
         Clause c = x;
         c.insert(c.end(), y.begin(), y.end());
         std::sort(c.begin(), c.end());
@@ -238,6 +264,7 @@ class Grounder {
   bool dnf(const CFormula& f, bool neg, std::vector<int>& binding, Dnf& out) {
     using K = Formula::Kind;
     out.clear();
+    if (stopped()) return false;
     switch (f.kind) {
       case K::kTrue:
         if (!neg) out.emplace_back();
@@ -320,16 +347,33 @@ class Grounder {
     return true;
   }
 
+  // Calls fn() with every assignment of `domains` to `slots` (the last slot varies fastest);
+  // iterative, so that a quantifier's many variables cost no stack.
   template <typename Fn>
   void forEachAssignment(const std::vector<int>& slots, const std::vector<const std::vector<int>*>& domains,
-                         std::vector<int>& binding, Fn&& fn, std::size_t i = 0) {
-    if (i == slots.size()) {
-      fn();
-      return;
+                         std::vector<int>& binding, Fn&& fn) {
+    const std::size_t n = slots.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (domains[i]->empty()) return;
+      binding[static_cast<std::size_t>(slots[i])] = domains[i]->front();
     }
-    for (int o : *domains[i]) {
-      binding[static_cast<std::size_t>(slots[i])] = o;
-      forEachAssignment(slots, domains, binding, fn, i + 1);
+    std::vector<std::size_t> index(n, 0);
+    while (true) {
+      if (stopped()) return;
+      fn();
+      std::size_t i = n;
+      while (true) {
+        if (i == 0) return;  // every assignment done (or there were no slots)
+        --i;
+        const auto& domain = *domains[i];
+        auto& slot = binding[static_cast<std::size_t>(slots[i])];
+        if (++index[i] < domain.size()) {
+          slot = domain[index[i]];
+          break;
+        }
+        index[i] = 0;
+        slot = domain.front();
+      }
     }
   }
 
@@ -401,7 +445,7 @@ class Grounder {
         forEachAssignment(e.slots, e.domains, binding, [&]() {
           if (ok) ok = flattenEffect(e.children[0], binding, group, groups, act);
         });
-        return ok;
+        return ok && stop_.isOk();
       }
       case Effect::Kind::kWhen: {
         Dnf cond, merged;
@@ -454,12 +498,15 @@ class Grounder {
 
   bool processBinding(int s, std::vector<int>& binding) {
     CSchema& sc = schemas_[static_cast<std::size_t>(s)];
+    if (stopped()) return false;
     std::vector<int> params(binding.begin(), binding.begin() + sc.num_params);
     if (!sc.done.insert(params).second) return true;
+    if (overBound(++bindings_, limits_.max_bindings, "action parameter bindings")) return false;
     Dnf pre;
     if (!dnf(sc.pre, false, binding, pre)) {
-      diag_.error(domain_.file, sc.loc.line, sc.loc.col,
-                  "precondition of action '" + sc.name + "' is too large to normalise");
+      if (stop_.isOk())
+        diag_.error(domain_.file, sc.loc.line, sc.loc.col,
+                    "precondition of action '" + sc.name + "' is too large to normalise");
       return false;
     }
     for (auto& clause : pre) {
@@ -495,6 +542,7 @@ class Grounder {
       for (auto& c : g.cond) act.cond.push_back({std::move(c), g.add, g.del, false});
     }
     if (!domain_.uses_action_costs) act.cost = 1;
+    if (overBound(actions_.size() + 1, limits_.max_actions, "ground actions")) return false;
     int idx = static_cast<int>(actions_.size());
     actions_.push_back(std::move(act));
     RawAction& a = actions_.back();
@@ -535,6 +583,7 @@ class Grounder {
     std::size_t n = atoms.size();
     std::vector<int> assigned;
     for (std::size_t k = 0; k < n; ++k) {
+      if (stopped()) return false;
       int atom = atoms[k];
       assigned.clear();
       if (unify(sc, lit, atom, binding, assigned)) {
@@ -572,6 +621,7 @@ class Grounder {
     while (param < sc.num_params && binding[static_cast<std::size_t>(param)] >= 0) ++param;
     if (param >= sc.num_params) return processBinding(s, binding);
     for (int o : *sc.param_domains[static_cast<std::size_t>(param)]) {
+      if (stopped()) return false;
       binding[static_cast<std::size_t>(param)] = o;
       if (!enumerateFree(s, param + 1, binding)) return false;
     }
@@ -649,6 +699,12 @@ class Grounder {
   std::vector<std::pair<int, int>> pending_conds_;
   std::vector<RawAction> actions_;
   std::vector<int> key_, args_scratch_;
+
+  Deadline deadline_;
+  GroundingLimits limits_;
+  Status stop_;
+  std::uint64_t ticks_ = 0;
+  std::size_t bindings_ = 0;
 };
 
 bool Grounder::run(GroundTaskData& out) {
@@ -722,6 +778,7 @@ bool Grounder::run(GroundTaskData& out) {
     if (!enumerateFree(s, 0, binding)) return false;
   }
   while (!queue_.empty()) {
+    if (stopped() || overBound(atom_key_.size(), limits_.max_atoms, "atoms")) return false;
     int atom = queue_.front();
     queue_.pop_front();
     if (!popAtom(atom)) return false;
@@ -820,8 +877,9 @@ bool Grounder::run(GroundTaskData& out) {
     std::vector<int> binding(static_cast<std::size_t>(max_slot), -1);
     Dnf clauses;
     if (!dnf(goal, false, binding, clauses)) {
-      diag_.error(problem_.file, problem_.goal.loc.line, problem_.goal.loc.col,
-                  "goal is too large to normalise");
+      if (stop_.isOk())
+        diag_.error(problem_.file, problem_.goal.loc.line, problem_.goal.loc.col,
+                    "goal is too large to normalise");
       return false;
     }
     std::vector<std::pair<std::vector<FactId>, std::vector<FactId>>> usable;
@@ -866,10 +924,12 @@ bool Grounder::run(GroundTaskData& out) {
 
 }  // namespace
 
-bool groundTask(const pddl::Domain& domain, const pddl::Problem& problem, GroundTaskData& out,
-                Diagnostics& diagnostics) {
-  Grounder g(domain, problem, diagnostics);
-  return g.run(out);
+Status groundTask(const pddl::Domain& domain, const pddl::Problem& problem, GroundTaskData& out,
+                  Diagnostics& diagnostics, const Deadline& deadline, const GroundingLimits& limits) {
+  Grounder g(domain, problem, diagnostics, deadline, limits);
+  if (g.run(out)) return Status::ok();
+  if (!g.stop().isOk()) return g.stop();
+  return invalidArgument("grounding failed");
 }
 
 }  // namespace asymov::symbolic

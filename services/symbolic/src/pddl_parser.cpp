@@ -84,6 +84,11 @@ class Parser {
         pending_from = out.size();
         continue;
       }
+      if (vars && out.size() >= kMaxVariables) {
+        error(e, std::string("more than ") + std::to_string(kMaxVariables) + " variables in " + what +
+                     " (the PDDL reader's limit)");
+        break;
+      }
       if (vars ? !isVar(e) : !isName(e)) {
         error(e, std::string("expected ") + (vars ? "a ?variable" : "a name") + " in " + what + ", got '" +
                      toString(e) + "'");

@@ -65,6 +65,13 @@ bool readSexps(const std::string& text, const std::string& file, Diagnostics& di
       continue;
     }
     if (c == '(') {
+      if (stack.size() >= kMaxNestingDepth) {
+        diagnostics.error(file, line, col,
+                          "expressions nest deeper than " + std::to_string(kMaxNestingDepth) +
+                              " levels (the PDDL reader's limit)");
+        out.clear();
+        return false;
+      }
       Sexp e;
       e.is_list = true;
       e.line = line;

@@ -9,6 +9,15 @@
 
 namespace asymov::symbolic::pddl {
 
+// The PDDL reader's limits (services/symbolic/README.md, "Limits"): lists nest at most this
+// deep. Deeper input is refused with a diagnostic at the first '(' beyond it, before any tree is
+// built, so everything that recurses over expressions (the parser, the normaliser, DNF, the
+// expression destructor) recurses at most this deep.
+constexpr std::size_t kMaxNestingDepth = 512;
+// At most this many variables in one list (action or predicate parameters, a quantifier's
+// variables): the grounder enumerates them recursively.
+constexpr std::size_t kMaxVariables = 256;
+
 struct Sexp {
   bool is_list = false;
   std::string atom;  // lower-case, when !is_list
@@ -22,7 +31,7 @@ struct Sexp {
 };
 
 // Reads every top-level expression of `text`; errors go to `diagnostics` with `file`.
-// Returns false if any error was found.
+// Returns false if any error was found (reading stops at nesting deeper than kMaxNestingDepth).
 bool readSexps(const std::string& text, const std::string& file, Diagnostics& diagnostics,
                std::vector<Sexp>& out);
 

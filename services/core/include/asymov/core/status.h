@@ -19,6 +19,7 @@ enum class StatusCode : std::int32_t {
   kDeadlineExceeded = 4,
   kNotFound = 5,
   kAlreadyExists = 6,
+  kResourceExhausted = 8,  // a size bound (memory) was hit
   kFailedPrecondition = 9,
   kUnimplemented = 12,
   kInternal = 13,
@@ -57,6 +58,7 @@ inline Status unavailable(std::string m) { return {StatusCode::kUnavailable, std
 inline Status internalError(std::string m) { return {StatusCode::kInternal, std::move(m)}; }
 inline Status failedPrecondition(std::string m) { return {StatusCode::kFailedPrecondition, std::move(m)}; }
 inline Status cancelled(std::string m) { return {StatusCode::kCancelled, std::move(m)}; }
+inline Status resourceExhausted(std::string m) { return {StatusCode::kResourceExhausted, std::move(m)}; }
 
 // A value or the Status explaining why there is none.
 template <typename T>

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "asymov/core/deadline.h"
 #include "asymov/core/diagnostics.h"
 #include "asymov/core/status.h"
 #include "asymov/symbolic/state.h"
@@ -118,15 +119,16 @@ class GroundTask {
 };
 
 // Parse + normalise + ground. Every error of the files goes into `diagnostics`
-// (file:line:col: message); the returned status is INVALID_ARGUMENT then.
+// (file:line:col: message); the returned status is INVALID_ARGUMENT then. Normalising and grounding
+// stop at `deadline` (DEADLINE_EXCEEDED / CANCELLED) and at the grounder's size bounds
+// (RESOURCE_EXHAUSTED; services/symbolic/README.md, "Limits").
 StatusOr<std::shared_ptr<const GroundTask>> loadTask(const std::string& domain_path,
                                                      const std::string& problem_path,
-                                                     Diagnostics& diagnostics);
+                                                     Diagnostics& diagnostics,
+                                                     const Deadline& deadline = Deadline::never());
 // Same from in-memory text (names used in diagnostics).
-StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(const std::string& domain_text,
-                                                             const std::string& domain_name,
-                                                             const std::string& problem_text,
-                                                             const std::string& problem_name,
-                                                             Diagnostics& diagnostics);
+StatusOr<std::shared_ptr<const GroundTask>> loadTaskFromText(
+    const std::string& domain_text, const std::string& domain_name, const std::string& problem_text,
+    const std::string& problem_name, Diagnostics& diagnostics, const Deadline& deadline = Deadline::never());
 
 }  // namespace asymov::symbolic
