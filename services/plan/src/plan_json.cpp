@@ -2,7 +2,9 @@
 // problem with its JSON pointer, all at once.
 #include "asymov/plan/plan_json.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -114,7 +116,12 @@ class Reader {
       return 0.0;
     }
     const double d = v.get<double>();
-    if (!std::isfinite(d)) error(path, "expected a finite number");
+    if (!std::isfinite(d)) {
+      error(path, "expected a finite number");
+    } else if (std::fabs(d) > kMaxPlanMagnitude) {
+      error(path, "must be within ±1e9 (the plan format's limit)");
+      return 0.0;
+    }
     return d;
   }
 
@@ -490,6 +497,65 @@ Status writePlanJson(const PlanFile& plan, const std::string& path) {
   return Status::ok();
 }
 
+namespace {
+
+// Line and column (1-based) of byte `offset` of `text`.
+std::pair<int, int> lineColumnOf(const std::string& text, std::size_t offset) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// One pass over the text before nlohmann sees it: nesting beyond kMaxJsonDepth and numbers beyond
+// double range are reported at their line and column (nlohmann's own errors for them have no
+// position, and deep documents exhaust the stack of whatever recurses over them later).
+bool checkJsonLimits(const std::string& text, const std::string& path, Diagnostics& diagnostics) {
+  int depth = 0;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '"') {  // skip the string, escapes included
+      for (++i; i < n && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        auto [line, column] = lineColumnOf(text, i);
+        diagnostics.error(path, line, column,
+                          "arrays and objects nest deeper than " + std::to_string(kMaxJsonDepth) +
+                              " levels (the plan format's limit)");
+        return false;
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t end = i + 1;
+      while (end < n && (std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '.' ||
+                         text[end] == 'e' || text[end] == 'E' || text[end] == '+' || text[end] == '-'))
+        ++end;
+      const std::string token = text.substr(i, end - i);
+      const double v = std::strtod(token.c_str(), nullptr);
+      if (std::isinf(v)) {
+        auto [line, column] = lineColumnOf(text, i);
+        diagnostics.error(path, line, column, "number " + token + " is out of the range of a double");
+        return false;
+      }
+      i = end - 1;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 StatusOr<PlanFile> readPlanJson(const std::string& path, Diagnostics& diagnostics) {
   std::ifstream in(path);
   if (!in) {
@@ -499,6 +565,8 @@ StatusOr<PlanFile> readPlanJson(const std::string& path, Diagnostics& diagnostic
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  if (!checkJsonLimits(text, path, diagnostics))
+    return invalidArgument(path + ": beyond the plan format's limits");
   json doc;
   try {
     doc = json::parse(text);
@@ -519,6 +587,9 @@ StatusOr<PlanFile> readPlanJson(const std::string& path, Diagnostics& diagnostic
     // ..."
     if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
     diagnostics.error(path, line, column, "invalid JSON: " + what);
+    return invalidArgument(path + ": invalid JSON");
+  } catch (const json::exception& e) {  // anything the pre-scan did not foresee: still bad input
+    diagnostics.error(path, 0, 0, std::string("invalid JSON: ") + e.what());
     return invalidArgument(path + ": invalid JSON");
   }
   auto plan = planFromJson(doc, path, diagnostics);

@@ -257,6 +257,15 @@ class Checker {
       add(label(action) + ": the motion of " + who + " has no waypoints");
       return;
     }
+    // The rule is the shapes' footprint inside the workspace (checked at every sample); the reference
+    // point may lie outside (a body box offset from it) but never farther than the body reaches,
+    // which also keeps absurd waypoints from being sampled at 2 cm steps.
+    double reach = 0;
+    for (const auto& shape : body_shapes_[static_cast<std::size_t>(r)]) {
+      const auto fp = internal::footprintBounds(shape, Pose2{});
+      reach = std::max({reach, std::hypot(fp.xmin, fp.ymin), std::hypot(fp.xmin, fp.ymax),
+                        std::hypot(fp.xmax, fp.ymin), std::hypot(fp.xmax, fp.ymax)});
+    }
     bool ok = true;
     for (std::size_t k = 0; k < m.waypoints.size(); ++k) {
       const auto& w = m.waypoints[k];
@@ -272,9 +281,10 @@ class Checker {
         ok = false;
         break;
       }
-      if (w.x < plan_.xmin || w.x > plan_.xmax || w.y < plan_.ymin || w.y > plan_.ymax) {
+      if (!(w.x >= plan_.xmin - reach && w.x <= plan_.xmax + reach && w.y >= plan_.ymin - reach &&
+            w.y <= plan_.ymax + reach)) {
         add(label(action) + ": waypoint " + std::to_string(k) + " of " + who + " at " + poseText(toPose(w)) +
-            " is outside the workspace");
+            " is outside the workspace (its shapes cannot be inside)");
         ok = false;
         break;
       }

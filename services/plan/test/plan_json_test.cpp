@@ -140,5 +140,64 @@ TEST(PlanJsonTest, ValidatePlanFileReadsAndChecks) {
   EXPECT_EQ(d2.size(), 1u);
 }
 
+// Issue 17: a plan file nested ~130,000 levels deep in `statistics` crashed `asymov validate`; a
+// number beyond double range gave exit 50 "number overflow" without a position.
+std::string planTextWith(const std::string& statistic) {
+  nlohmann::json doc = planToJson(testing::makeRoomPlan(true));
+  doc["statistics"]["hostile"] = "PLACEHOLDER";
+  std::string text = doc.dump();
+  text.replace(text.find("\"PLACEHOLDER\""), 13, statistic);
+  return text;
+}
+
+TEST(PlanJsonLimits, StatisticsNestedHundredThirtyThousandDeepIsAnInputError) {
+  const std::size_t depth = 130000;
+  const std::string text = planTextWith(std::string(depth, '[') + std::string(depth, ']'));
+  const std::string path = tempFile("deep.json", text);
+  Diagnostics diagnostics;
+  auto plan = readPlanJson(path, diagnostics);
+  ASSERT_FALSE(plan.isOk());
+  EXPECT_EQ(plan.status().code(), StatusCode::kInvalidArgument);
+  ASSERT_EQ(diagnostics.size(), 1u) << diagnostics.toString();
+  // Root object and statistics take two levels: the 255th '[' is one too many.
+  const std::size_t column = text.find('[' + std::string(100, '[')) + 255;
+  EXPECT_EQ(diagnostics.items()[0].toString(),
+            path + ":1:" + std::to_string(column) +
+                ": arrays and objects nest deeper than 256 levels (the plan format's limit)");
+}
+
+TEST(PlanJsonLimits, NestingAtTheLimitIsRead) {
+  const std::size_t depth = kMaxJsonDepth - 2;
+  const std::string path =
+      tempFile("limit.json", planTextWith(std::string(depth, '[') + std::string(depth, ']')));
+  Diagnostics diagnostics;
+  auto plan = readPlanJson(path, diagnostics);
+  EXPECT_TRUE(plan.isOk()) << diagnostics.toString();
+}
+
+TEST(PlanJsonLimits, NumberBeyondDoubleRangeNamesItsPosition) {
+  const std::string text = planTextWith("{\n\"big\": 1e309}");
+  const std::string path = tempFile("overflow.json", text);
+  Diagnostics diagnostics;
+  auto plan = readPlanJson(path, diagnostics);
+  ASSERT_FALSE(plan.isOk());
+  EXPECT_EQ(plan.status().code(), StatusCode::kInvalidArgument);
+  ASSERT_EQ(diagnostics.size(), 1u) << diagnostics.toString();
+  EXPECT_EQ(diagnostics.items()[0].toString(), path + ":2:8: number 1e309 is out of the range of a double");
+}
+
+TEST(PlanJsonLimits, HugeShapeSizeIsASchemaError) {
+  nlohmann::json doc = planToJson(testing::makeRoomPlan(true));
+  doc["bodies"][0]["shapes"][0]["size"][0] = 1e200;
+  const std::string path = tempFile("huge_shape.json", doc.dump(1));
+  Diagnostics diagnostics;
+  auto plan = readPlanJson(path, diagnostics);
+  ASSERT_FALSE(plan.isOk());
+  EXPECT_NE(
+      diagnostics.toString().find("/bodies/0/shapes/0/size/0: must be within ±1e9 (the plan format's limit)"),
+      std::string::npos)
+      << diagnostics.toString();
+}
+
 }  // namespace
 }  // namespace asymov::plan

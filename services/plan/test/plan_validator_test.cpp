@@ -311,3 +311,48 @@ TEST(PlanValidatorTest, MalformedPlansGiveErrorsNotCrashes) {
 
 }  // namespace
 }  // namespace asymov::plan
+
+namespace asymov::plan {
+namespace {
+
+// Issue 17: a robot whose body box is offset from its reference point, so that the point is outside
+// the workspace while every shape is inside, made the validator refuse the planner's own plan
+// (exit 50). The rule (docs/plan-format.md) is the shapes' footprint.
+PlanFile offsetBodyPlan(double reference_x) {
+  PlanFile plan;
+  plan.xmin = 0, plan.xmax = 10, plan.ymin = 0, plan.ymax = 10;
+  geometry::Shape box;
+  box.kind = geometry::Shape::Kind::kBox;
+  box.size_x = box.size_y = box.size_z = 1.0;
+  box.offset = {2.0, 0, 0.5, 0};  // the box is 2 m in front of the reference point
+  const geometry::Pose2 start{reference_x, 5, 0}, goal{reference_x, 6, 0};
+  plan.bodies.push_back({"r", "robot", {box}, start, goal});
+  PlanAction a;
+  a.pddl = "(goto r p1 p2)";
+  a.kind = "goto";
+  a.start = 0, a.end = 1;
+  a.motions.push_back({"r", "r", {}, {{0, start.x, start.y, 0}, {1, goal.x, goal.y, 0}}});
+  plan.actions.push_back(a);
+  return plan;
+}
+
+TEST(PlanValidatorTest, BodyOffsetFromItsReferencePointIsJudgedByItsShapes) {
+  ValidationOptions o;
+  o.check_symbolic = false;
+  // Reference point at x = -1.4: outside, but the box spans x in [0.1, 1.1].
+  auto report = validatePlan(offsetBodyPlan(-1.4), o);
+  EXPECT_TRUE(report.valid) << report.toString();
+  // At x = -2.3 the box spans [-0.8, 0.2]: partly outside the workspace.
+  report = validatePlan(offsetBodyPlan(-2.3), o);
+  EXPECT_FALSE(report.valid);
+  EXPECT_NE(report.toString().find("the workspace bounds"), std::string::npos) << report.toString();
+  // Far beyond the body's reach: refused at once, not sampled every 2 cm.
+  report = validatePlan(offsetBodyPlan(-1e8), o);
+  EXPECT_FALSE(report.valid);
+  EXPECT_NE(report.toString().find("is outside the workspace (its shapes cannot be inside)"),
+            std::string::npos)
+      << report.toString();
+}
+
+}  // namespace
+}  // namespace asymov::plan
