@@ -4,9 +4,11 @@
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "asymov/geometry/scene_limits.h"
 #include "mesh_reader.h"
 
 namespace asymov::geometry {
@@ -93,6 +95,14 @@ StatusOr<std::shared_ptr<fcl::CollisionGeometryd>> makeFclGeometry(const Shape& 
     }
   }
   geometry->computeLocalAABB();
+  // Meshes, octrees and URDF links do not pass the YAML reader's number check: every shape is held
+  // to the scene format's extent here, before FCL squares anything (1e154 overflows).
+  const auto& box = geometry->aabb_local;
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::fabs(box.min_[k]) <= kMaxSceneMagnitude && std::fabs(box.max_[k]) <= kMaxSceneMagnitude))
+      return invalidArgument(
+          "the shape extends beyond ±1e6 m of its reference point (the scene format's limit)");
+  }
   return geometry;
 }
 

@@ -11,6 +11,7 @@
 
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/fcl_shapes.h"
+#include "asymov/geometry/scene_limits.h"
 #include "urdf_robot.h"
 #include "yaml_reader.h"
 
@@ -390,11 +391,11 @@ class SceneParser {
       reader_.error(node, "missing field 'turning_radius' in " + what + " (needed by reeds_shepp steering)");
     }
     if (const YAML::Node n = node["max_speed"]; n) {
-      auto v = reader_.positive(n, what + " max_speed");
+      auto v = reader_.inRange(n, kMinSpeed, kMaxSpeed, what + " max_speed");
       robot.max_speed = v.value_or(1);
     }
     if (const YAML::Node n = node["max_yaw_rate"]; n) {
-      auto v = reader_.positive(n, what + " max_yaw_rate");
+      auto v = reader_.inRange(n, kMinSpeed, kMaxSpeed, what + " max_yaw_rate");
       robot.max_yaw_rate = v.value_or(1);
     }
     auto initial = reader_.pose(reader_.required(node, "initial", what), what + " initial");

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+
+#include "asymov/geometry/scene_limits.h"
 
 namespace asymov::geometry::internal {
 namespace {
@@ -37,6 +40,17 @@ std::string kindName(const YAML::Node& n) {
     default:
       return "undefined";
   }
+}
+
+// "1e+06" -> "1e6", "0.001" as is.
+std::string formatLimit(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  std::string s = buffer;
+  if (auto e = s.find("e+0"); e != std::string::npos) s.replace(e, 3, "e");
+  if (auto e = s.find("e+"); e != std::string::npos) s.replace(e, 2, "e");
+  if (auto e = s.find("e-0"); e != std::string::npos) s.replace(e, 3, "e-");
+  return s;
 }
 
 }  // namespace
@@ -107,10 +121,26 @@ YAML::Node YamlReader::required(const YAML::Node& map, std::string_view key, std
 std::optional<double> YamlReader::number(const YAML::Node& node, std::string_view what) {
   if (!node.IsDefined()) return std::nullopt;
   if (node.IsScalar()) {
-    if (auto v = parseNumber(node.Scalar())) return v;
+    if (auto v = parseNumber(node.Scalar())) {
+      if (std::isfinite(*v) && std::fabs(*v) <= kMaxSceneMagnitude) return v;
+      error(node, std::string(what) + " must be a finite number within ±" + formatLimit(kMaxSceneMagnitude) +
+                      " (the scene format's limit), got " + node.Scalar());
+      return std::nullopt;
+    }
   }
   error(node, std::string(what) + " must be a number, got " + kindName(node));
   return std::nullopt;
+}
+
+std::optional<double> YamlReader::inRange(const YAML::Node& node, double min, double max,
+                                          std::string_view what) {
+  auto v = number(node, what);
+  if (v && !(*v >= min && *v <= max)) {
+    error(node, std::string(what) + " must be in [" + formatLimit(min) + ", " + formatLimit(max) + "], got " +
+                    node.Scalar());
+    return std::nullopt;
+  }
+  return v;
 }
 
 std::optional<double> YamlReader::positive(const YAML::Node& node, std::string_view what) {

@@ -37,7 +37,9 @@ class YamlReader {
   // map[key]; reports "missing field 'key' in <what>" and returns an undefined node when absent.
   YAML::Node required(const YAML::Node& map, std::string_view key, std::string_view what);
 
+  // Finite and within ±kMaxSceneMagnitude (asymov/geometry/scene_limits.h), else an error.
   std::optional<double> number(const YAML::Node& node, std::string_view what);
+  std::optional<double> inRange(const YAML::Node& node, double min, double max, std::string_view what);
   std::optional<double> positive(const YAML::Node& node, std::string_view what);  // > 0
   std::optional<double> nonNegative(const YAML::Node& node, std::string_view what);
   std::optional<std::string> string(const YAML::Node& node, std::string_view what);

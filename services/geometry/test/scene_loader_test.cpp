@@ -327,5 +327,61 @@ TEST(SceneLoader, MutatedScenesNeverThrowAndAlwaysNameALine) {
   EXPECT_GT(failed, 50);  // most mutations break the scene
 }
 
+// Issue 17: numbers FCL squares (1e154 overflows), pi expressions that overflow and speeds the time
+// parameterisation divides by are refused by the loader (file:line:col), before FCL sees them.
+TEST(SceneLimits, WallThickness1e155IsAnInputError) {
+  auto r = load(replaced(kBase, "bounds: {x: [0, 10], y: [0, 6]}\n",
+                         "bounds: {x: [0, 10], y: [0, 6]}\ndefaults: {wall_thickness: 1e155}\n"));
+  ASSERT_FALSE(r.scene.isOk());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(
+      r.diagnostics.items()[0].toString(),
+      "test.yaml:3:28: wall_thickness must be a finite number within ±1e6 (the scene format's limit), got "
+      "1e155");
+}
+
+TEST(SceneLimits, HugeBoxSizeIsAnInputError) {
+  auto r = load(replaced(kBase, "box: [0.6, 0.6, 0.5]", "box: [0.6, 1e154, 0.5]"));
+  ASSERT_FALSE(r.scene.isOk());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 19, "must be a finite number within ±1e6")) << r.text();
+}
+
+TEST(SceneLimits, WallEndOverflowingThroughPiIsAnInputError) {
+  // The literal .inf was refused; 1e308*pi overflowed to infinity after parsing.
+  auto r = load(replaced(kBase, "from: 0, to: 6,", "from: 0, to: 1e308*pi,"));
+  ASSERT_FALSE(r.scene.isOk());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 5, "wall to must be a finite number within ±1e6")) << r.text();
+}
+
+TEST(SceneLimits, CoordinatesBeyondTheLimitAreInputErrors) {
+  auto r = load(replaced(kBase, "bounds: {x: [0, 10]", "bounds: {x: [-2e6, 10]"));
+  ASSERT_FALSE(r.scene.isOk());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 2, "bounds x must be a finite number within ±1e6")) << r.text();
+}
+
+TEST(SceneLimits, MaxSpeedOutsideItsRangeIsAnInputError) {
+  for (const char* speed : {"1000", "1e-300"}) {
+    auto r = load(replaced(kBase, "    turning_radius: 1.5\n",
+                           std::string("    turning_radius: 1.5\n    max_speed: ") + speed + "\n"));
+    ASSERT_FALSE(r.scene.isOk()) << speed;
+    EXPECT_TRUE(
+        hasDiagnostic(r.diagnostics, 10, "max_speed must be in [0.001, 100], got " + std::string(speed)))
+        << r.text();
+  }
+  // 1e9 (issue 17's exit 50) is beyond every number's limit already.
+  auto huge =
+      load(replaced(kBase, "    turning_radius: 1.5\n", "    turning_radius: 1.5\n    max_speed: 1e9\n"));
+  EXPECT_TRUE(hasDiagnostic(huge.diagnostics, 10, "max_speed must be a finite number within ±1e6"))
+      << huge.text();
+  auto ok =
+      load(replaced(kBase, "    turning_radius: 1.5\n", "    turning_radius: 1.5\n    max_speed: 100\n"));
+  EXPECT_TRUE(ok.scene.isOk()) << ok.text();
+}
+
+TEST(SceneLimits, NumbersAtTheLimitLoad) {
+  auto r = load(replaced(kBase, "bounds: {x: [0, 10], y: [0, 6]}", "bounds: {x: [-1e6, 1e6], y: [0, 6]}"));
+  EXPECT_TRUE(r.scene.isOk()) << r.text();
+}
+
 }  // namespace
 }  // namespace asymov::geometry
