@@ -2,6 +2,7 @@
 // asymov-coordinator) or validate a plan file.
 #include <CLI/CLI.hpp>
 
+#include "asymov/core/deadline.h"
 #include "asymov/core/exit_codes.h"
 #include "asymov/core/version.h"
 #include "bench_command.h"
@@ -20,7 +21,8 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", po.output, "plan file (JSON)");
   plan->add_option("--svg", po.svg, "write a picture of the plan (SVG)");
   plan->add_option("--seed", po.seed, "random seed");
-  plan->add_option("--time-limit", po.time_limit, "seconds");
+  plan->add_option("--time-limit", po.time_limit, "seconds (> 0; inf = no limit)")
+      ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
   plan->add_option("--initial-nodes", po.initial_nodes, "nodes grown per roadmap when it is created");
   plan->add_flag("--trace", po.trace, "print every geometric validation on stderr");
   plan->add_flag("--quiet", po.quiet, "no progress lines, no plan on stdout");

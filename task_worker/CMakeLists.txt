@@ -99,6 +99,6 @@ if(ASYMOV_BUILD_TESTS)
                    "-DARGS=plan|${_ipc}/gripper/domain.pddl|${_fixtures}/gripper_unsolvable.pddl" -P ${_expect})
   add_test(NAME asymov_task_time_limit_exit_code
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=20
-                   "-DARGS=plan|${_ipc}/blocks/domain.pddl|${_ipc}/blocks/probBLOCKS-14-0.pddl|--time-limit|0"
+                   "-DARGS=plan|${_ipc}/blocks/domain.pddl|${_ipc}/blocks/probBLOCKS-14-0.pddl|--time-limit|0.001"
                    -P ${_expect})
 endif()

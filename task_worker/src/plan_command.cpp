@@ -21,6 +21,19 @@ std::string formatCost(double c) {
   return s.str();
 }
 
+// Exit code of a task that did not load: bad input, the time limit or a size bound of grounding.
+int exitCodeOfLoad(const Status& status) {
+  switch (status.code()) {
+    case StatusCode::kDeadlineExceeded:
+    case StatusCode::kCancelled:
+      return kExitTimeLimit;
+    case StatusCode::kResourceExhausted:
+      return kExitMemoryLimit;
+    default:
+      return kExitInputError;
+  }
+}
+
 }  // namespace
 
 SolveReport solve(const PlanOptions& options) {
@@ -36,9 +49,9 @@ SolveReport solve(const PlanOptions& options) {
   }
   Deadline deadline = Deadline::in(std::chrono::duration<double>(options.time_limit));
   Diagnostics diagnostics;
-  auto task = symbolic::loadTask(options.domain, options.problem, diagnostics);
+  auto task = symbolic::loadTask(options.domain, options.problem, diagnostics, deadline);
   if (!task.isOk()) {
-    rep.exit_code = kExitInputError;
+    rep.exit_code = exitCodeOfLoad(task.status());
     rep.message = diagnostics.empty() ? task.status().message() : diagnostics.items()[0].toString();
     std::fprintf(stderr, "%s", diagnostics.toString().c_str());
     std::fprintf(stderr, "error: %s\n", task.status().message().c_str());

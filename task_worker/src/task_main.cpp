@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "asymov/core/data_paths.h"
+#include "asymov/core/deadline.h"
 #include "asymov/core/exit_codes.h"
 #include "asymov/core/version.h"
 #include "bench_command.h"
@@ -17,7 +18,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("domain", plan.domain, "domain file")->required();
   plan_cmd->add_option("problem", plan.problem, "problem file")->required();
   plan_cmd->add_option("--search", plan.search, "ehc | gbfs | wastar")->default_val("ehc");
-  plan_cmd->add_option("--time-limit", plan.time_limit, "seconds")->default_val(1800);
+  plan_cmd->add_option("--time-limit", plan.time_limit, "seconds (> 0; inf = no limit)")
+      ->default_val(1800)
+      ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
   plan_cmd->add_option("-o,--output", plan.plan_file, "also write the plan to this file");
 
   std::string v_domain, v_problem, v_plan;
@@ -31,7 +34,9 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "run every problem of an IPC benchmark tree, print a table");
   bench_cmd->add_option("directory", bench.directory, "benchmark root (one folder per domain)");
   bench_cmd->add_option("--search", bench.search, "ehc | gbfs | wastar")->default_val("ehc");
-  bench_cmd->add_option("--time-limit", bench.time_limit, "seconds per problem")->default_val(60);
+  bench_cmd->add_option("--time-limit", bench.time_limit, "seconds per problem")
+      ->default_val(60)
+      ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
   bench_cmd->add_option("--filter", bench.filter, "only problems whose domain/file contains this");
 
   try {

@@ -96,7 +96,7 @@ StatusOr<std::shared_ptr<LoadedProblem>> TaskWorkerApp::find(const std::string& 
   return it->second;
 }
 
-StatusOr<Bytes> TaskWorkerApp::handleLoad(const RequestContext&, const Bytes& payload) {
+StatusOr<Bytes> TaskWorkerApp::handleLoad(const RequestContext& context, const Bytes& payload) {
   auto request = decodeMessage<task::LoadRequest>(payload, "load request");
   if (!request.isOk()) return request.status();
   if (request->problem_id().empty()) return invalidArgument("load: empty problem id");
@@ -104,7 +104,7 @@ StatusOr<Bytes> TaskWorkerApp::handleLoad(const RequestContext&, const Bytes& pa
   std::string problem_name = request->problem_name().empty() ? "problem.pddl" : request->problem_name();
   Diagnostics diagnostics;
   auto loaded = symbolic::loadTaskFromText(request->domain_text(), domain_name, request->problem_text(),
-                                           problem_name, diagnostics);
+                                           problem_name, diagnostics, context.deadline);
   if (!loaded.isOk()) {
     std::string message = diagnostics.empty() ? loaded.status().message() : diagnostics.toString();
     while (!message.empty() && message.back() == '\n') message.pop_back();

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -407,6 +408,60 @@ TEST_F(DistributedTest, InputErrorNamesTheClientsFile) {
   EXPECT_EQ(finish(plan), 30) << plan.log();
   EXPECT_NE(plan.log().find("problem.pddl:"), std::string::npos) << plan.log();
   EXPECT_EQ(plan.log().find("asymov-coordinator-"), std::string::npos) << plan.log();
+}
+
+// Issue 17: poisonous requests (a goal nested 10,000 `(not` deep, a wall 1e155 thick) once crashed
+// the shared coordinator (stack overflow, FCL); now each gets an input-error reply naming the
+// client's file, and the same coordinator process then plans a valid request.
+TEST_F(DistributedTest, PoisonousRequestsLeaveTheCoordinatorServing) {
+  const fs::path bad = dir_ / "bad";
+  fs::create_directories(bad);
+  const std::string b5 = std::string(ASYMOV_PROBLEMS_DIR) + "/b5/";
+  auto readText = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  std::string problem = readText(b5 + "problem.pddl");
+  const std::string goal = "(on box1 p_goal_box1)";
+  std::string nots, closing;
+  for (int i = 0; i < 10000; ++i) {
+    nots += "(not ";
+    closing += ")";
+  }
+  problem.replace(problem.find("(:goal " + goal), 7 + goal.size(), "(:goal " + nots + goal + closing);
+  std::ofstream(bad / "deep-problem.pddl") << problem;
+  std::string scene = readText(b5 + "scene.yaml");
+  scene.replace(scene.find("wall_thickness: 0.2"), 19, "wall_thickness: 1e155");
+  std::ofstream(bad / "huge-wall.yaml") << scene;
+
+  auto& coordinator = startCoordinator("c", {"--embedded-roadmaps"});
+  auto request = [&](const std::string& name, const std::string& scene_file,
+                     const std::string& problem_file) {
+    auto& plan = spawn(ASYMOV_BIN,
+                       {"plan", scene_file, b5 + "domain.pddl", problem_file, "-o", planPath(name),
+                        "--distributed", "--domain", std::to_string(domain_), "--quiet"},
+                       name);
+    const int code = finish(plan);  // before reading the log (argument order is unspecified)
+    return std::make_pair(code, plan.log());
+  };
+  auto [deep_code, deep_log] = request("deep", b5 + "scene.yaml", (bad / "deep-problem.pddl").string());
+  EXPECT_EQ(deep_code, 30) << deep_log.substr(0, 600);
+  EXPECT_NE(deep_log.find("deep-problem.pddl:"), std::string::npos) << deep_log.substr(0, 600);
+  EXPECT_NE(deep_log.find("expressions nest deeper than 512 levels"), std::string::npos)
+      << deep_log.substr(0, 600);
+  auto [wall_code, wall_log] = request("wall", (bad / "huge-wall.yaml").string(), b5 + "problem.pddl");
+  EXPECT_EQ(wall_code, 30) << wall_log;
+  EXPECT_NE(wall_log.find("huge-wall.yaml:7:"), std::string::npos) << wall_log;
+  EXPECT_NE(wall_log.find("wall_thickness must be a finite number within ±1e6"), std::string::npos)
+      << wall_log;
+  // The very same coordinator process answers a valid request.
+  EXPECT_FALSE(coordinator.waitExit(std::chrono::milliseconds(10))) << coordinator.log();
+  auto [ok_code, ok_log] = request("valid", b5 + "scene.yaml", b5 + "problem.pddl");
+  ASSERT_EQ(ok_code, 0) << ok_log << "\ncoordinator:\n" << coordinator.log();
+  EXPECT_EQ(validate("valid"), 0);
+  EXPECT_FALSE(coordinator.waitExit(std::chrono::milliseconds(10))) << coordinator.log();
 }
 
 // asymov-coordinator --ros2 against a ROS 2 node of another DDS vendor (tests/ros2_interop's Cyclone

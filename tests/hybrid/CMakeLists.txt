@@ -6,12 +6,14 @@ target_compile_definitions(hybrid_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE
                                                ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(hybrid_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(asymov_cli_test asymov_cli_test.cpp)
+# hostile_input_cli_test.cpp: issue 17's hostile inputs given to `asymov` and `asymov-task`.
+add_executable(asymov_cli_test asymov_cli_test.cpp hostile_input_cli_test.cpp)
 target_link_libraries(asymov_cli_test PRIVATE asymov::plan asymov::core asymov::warnings GTest::gtest_main)
 target_compile_definitions(asymov_cli_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                    ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                                   ASYMOV_BIN="$<TARGET_FILE:asymov>")
-add_dependencies(asymov_cli_test asymov)
+                                                   ASYMOV_BIN="$<TARGET_FILE:asymov>"
+                                                   ASYMOV_TASK_BIN="$<TARGET_FILE:asymov-task>")
+add_dependencies(asymov_cli_test asymov asymov-task)
 gtest_discover_tests(asymov_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The benchmark suite for one fixed seed each (B4, B7, a generated B6 (2, 4, 2)); B6 needs the

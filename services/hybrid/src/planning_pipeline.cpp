@@ -39,6 +39,10 @@ int exitCodeOf(const Status& status) {
     case StatusCode::kDeadlineExceeded:
     case StatusCode::kCancelled:
       return kExitTimeLimit;
+    case StatusCode::kResourceExhausted:
+      return kExitMemoryLimit;
+    case StatusCode::kInvalidArgument:
+      return kExitInputError;
     default:
       return kExitInternalError;
   }
@@ -47,11 +51,19 @@ int exitCodeOf(const Status& status) {
 }  // namespace
 
 PlanningResult runPlanningPipeline(const PlanningRequest& request, const ProgressFn& progress) {
+  // The time limit covers grounding as well as the search.
+  const Deadline deadline = Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel);
   Diagnostics diagnostics;
   auto scene = geometry::loadScene(request.scene_file, diagnostics);
   if (!scene.isOk()) return inputError(diagnostics, scene.status());
-  auto task = symbolic::loadTask(request.domain_file, request.problem_file, diagnostics);
-  if (!task.isOk()) return inputError(diagnostics, task.status());
+  auto task = symbolic::loadTask(request.domain_file, request.problem_file, diagnostics, deadline);
+  if (!task.isOk()) {
+    if (task.status().code() == StatusCode::kInvalidArgument) return inputError(diagnostics, task.status());
+    PlanningResult r;
+    r.status = task.status();
+    r.exit_code = exitCodeOf(task.status());
+    return r;
+  }
   auto world = geometry::CollisionWorld::create(*scene);
   if (!world.isOk()) return inputError(diagnostics, world.status());
   auto binding = DomainBinding::create(**task, *scene, **world, request.problem_file, diagnostics);
@@ -64,9 +76,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   if (request.heuristic) {
     if (auto service = request.heuristic(**task)) search.heuristic = std::move(service);
   }
-  auto outcome =
-      hybridSearch(model, search,
-                   Deadline::in(std::chrono::duration<double>(request.time_limit), request.cancel), progress);
+  auto outcome = hybridSearch(model, search, deadline, progress);
   result.stats = outcome.stats;
   if (!outcome.status.isOk()) {
     result.status = outcome.status;

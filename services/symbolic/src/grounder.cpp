@@ -341,7 +341,7 @@ class Grounder {
             if (out.size() > kMaxClauses) ok = false;
           }
         });
-        return ok;
+        return ok && stop_.isOk();  // a stop mid-enumeration leaves `out` incomplete
       }
     }
     return true;
@@ -927,8 +927,9 @@ bool Grounder::run(GroundTaskData& out) {
 Status groundTask(const pddl::Domain& domain, const pddl::Problem& problem, GroundTaskData& out,
                   Diagnostics& diagnostics, const Deadline& deadline, const GroundingLimits& limits) {
   Grounder g(domain, problem, diagnostics, deadline, limits);
-  if (g.run(out)) return Status::ok();
-  if (!g.stop().isOk()) return g.stop();
+  const bool done = g.run(out);
+  if (!g.stop().isOk()) return g.stop();  // never a task built from a partial enumeration
+  if (done) return Status::ok();
   return invalidArgument("grounding failed");
 }
 

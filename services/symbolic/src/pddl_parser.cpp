@@ -484,7 +484,7 @@ std::vector<std::string> TypeTable::closure(const std::vector<std::string>& type
 bool parseDomain(const std::string& text, const std::string& file, Domain& out, Diagnostics& diagnostics) {
   std::size_t before = diagnostics.size();
   std::vector<Sexp> top;
-  readSexps(text, file, diagnostics, top);
+  if (!readSexps(text, file, diagnostics, top) && top.empty()) return false;  // nothing left to check
   Parser p(file, diagnostics);
   out.file = file;
   const Sexp* def = defineBody(p, top, text, "domain", file, diagnostics);
@@ -634,7 +634,7 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
                   Diagnostics& diagnostics) {
   std::size_t before = diagnostics.size();
   std::vector<Sexp> top;
-  readSexps(text, file, diagnostics, top);
+  if (!readSexps(text, file, diagnostics, top) && top.empty()) return false;  // nothing left to check
   Parser p(file, diagnostics);
   out.file = file;
   const Sexp* def = defineBody(p, top, text, "problem", file, diagnostics);

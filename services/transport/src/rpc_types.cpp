@@ -25,8 +25,10 @@ Deadline deadlineFromWireNs(std::int64_t deadline_ns, CancelToken token) {
   auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                     std::chrono::system_clock::now().time_since_epoch())
                     .count();
-  auto left = std::chrono::nanoseconds(deadline_ns - now_ns);
-  return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(left), std::move(token));
+  // A hostile or garbled deadline must not overflow: far away = none, in the past = passed.
+  if (deadline_ns <= now_ns) return Deadline(Clock::now(), std::move(token));
+  const double left_s = static_cast<double>(deadline_ns - now_ns) * 1e-9;
+  return Deadline::in(std::chrono::duration<double>(left_s), std::move(token));
 }
 
 common::Status statusToWire(const Status& status) {

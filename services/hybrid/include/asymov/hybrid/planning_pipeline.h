@@ -23,7 +23,7 @@ struct PlanningRequest {
   std::string scene_file, domain_file, problem_file;
   WorldSettings world;
   SearchSettings search;
-  double time_limit = 60;  // seconds, for the search
+  double time_limit = 60;  // seconds, for grounding and the search (inf = no limit)
   CancelToken cancel;      // cancels the search (the requester went away)
   // Where the roadmaps grow: null = in this process; the coordinator service passes the roadmap
   // workers (roadmap_rpc::DistributedRoadmapBackend). Its initial roadmaps are prefetched.
