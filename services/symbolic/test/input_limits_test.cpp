@@ -38,7 +38,8 @@ TEST(ParserErrors, GoalNestedTenThousandNotsIsAnInputError) {
   // The nots start at line 2, column 8, two levels deep: the 511th "(not " is one level too many.
   const std::string where =
       "problem.pddl:2:" + std::to_string(8 + 5 * static_cast<int>(pddl::kMaxNestingDepth - 2)) + ": ";
-  EXPECT_EQ(e, where + "expressions nest deeper than 512 levels (the PDDL reader's limit)\n") << e.substr(0, 300);
+  EXPECT_EQ(e, where + "expressions nest deeper than 512 levels (the PDDL reader's limit)\n")
+      << e.substr(0, 300);
 }
 
 TEST(ParserErrors, GoalNestedTwentyThousandAndsIsAnInputError) {
