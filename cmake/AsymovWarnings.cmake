@@ -15,6 +15,11 @@ if(ASYMOV_SANITIZE)
                                                    -fno-sanitize-recover=undefined)
   target_link_options(asymov_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+if(ASYMOV_BUILD_FUZZERS)  # every library instrumented for libFuzzer; the harnesses add its main
+  target_compile_options(asymov_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                   -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(asymov_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 # Exported with the libraries (they link it PRIVATE, so consumers only see its link options).
 set_target_properties(asymov_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS asymov_warnings EXPORT asymov-targets COMPONENT development)

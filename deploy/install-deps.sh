@@ -14,6 +14,11 @@ PACKAGES=(
   iproute2 procps
 )
 
+# --fuzz: also clang and libFuzzer (deploy/fuzz.sh; not needed by the default build).
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang-14 libclang-rt-14-dev)
+fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (tests/fuzz) in build-fuzz/ with clang and runs one or all of them:
+#   deploy/fuzz.sh pddl|scene|plan|all SECONDS
+# Corpora live in build-fuzz/corpus/<target> (seeded from problems/), crashes in
+# build-fuzz/crashes/<target>. Exit status 1 when a harness found a crash.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:-all}
+seconds=${2:-60}
+"$(dirname "$0")/install-deps.sh" --fuzz
+if [ "$target" = all ]; then targets=(pddl scene plan); else targets=("$target"); fi
+for t in "${targets[@]}"; do
+  case "$t" in pddl|scene|plan) ;; *) echo "fuzz.sh: unknown target '$t' (pddl, scene, plan, all)" >&2; exit 2 ;; esac
+done
+
+if [ ! -f build-fuzz/build.ninja ]; then
+  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASYMOV_BUILD_FUZZERS=ON \
+    -DASYMOV_BUILD_TESTS=OFF -DASYMOV_BUILD_BENCHMARKS=OFF
+fi
+cmake --build build-fuzz --target "${targets[@]/#/fuzz_}"
+
+seed() {  # seed corpus of a target, from the shipped problems
+  local t=$1 dir=build-fuzz/corpus/$1
+  mkdir -p "$dir"
+  [ -n "$(ls -A "$dir")" ] && return 0
+  case "$t" in
+    pddl)
+      for d in problems/*/domain.pddl problems/ipc/*/domain.pddl; do
+        for p in "$(dirname "$d")"/*.pddl; do
+          [ "$p" = "$d" ] && continue
+          { cat "$d"; printf '\0'; cat "$p"; } > "$dir/$(echo "$p" | tr / _)"
+        done
+      done ;;
+    scene)
+      for f in problems/*/scene*.yaml; do cp "$f" "$dir/$(echo "$f" | tr / _)"; done ;;
+    plan)
+      if [ -x build/bin/asymov ]; then
+        build/bin/asymov plan problems/b5/scene.yaml problems/b5/domain.pddl problems/b5/problem.pddl \
+          -o "$dir/b5.json" --quiet --time-limit 60 || true
+      fi
+      printf '{"format": "asymov-plan", "version": 1}' > "$dir/minimal.json" ;;
+  esac
+}
+
+status=0
+for t in "${targets[@]}"; do
+  seed "$t"
+  mkdir -p "build-fuzz/crashes/$t"
+  echo "fuzz.sh: $t for $seconds s"
+  if ! build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 -artifact_prefix="build-fuzz/crashes/$t/" \
+      2>&1 | tee "build-fuzz/$t.log" | grep -E "^#[0-9]+.*(DONE|pulse)|ERROR|SUMMARY|stat::"; then
+    :
+  fi
+  if ls "build-fuzz/crashes/$t"/crash-* "build-fuzz/crashes/$t"/timeout-* >/dev/null 2>&1; then
+    echo "fuzz.sh: $t found crashes: $(ls "build-fuzz/crashes/$t")"
+    status=1
+  fi
+done
+exit $status
