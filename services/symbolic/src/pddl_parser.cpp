@@ -135,6 +135,20 @@ class BodyParser : public Parser {
 
   std::vector<std::vector<TypedName>> scope;
 
+  // Pushes a quantifier's variables; false (and an error) past kMaxVariables in scope at once, which
+  // bounds the grounder's and the validator's enumeration over nested quantifiers.
+  bool enterScope(const Sexp& at, const std::vector<TypedName>& vars) {
+    std::size_t n = vars.size();
+    for (const auto& s : scope) n += s.size();
+    if (n > kMaxVariables) {
+      error(at,
+            "more than " + std::to_string(kMaxVariables) + " variables in scope (the PDDL reader's limit)");
+      return false;
+    }
+    scope.push_back(vars);
+    return true;
+  }
+
   const TypedName* lookupVar(const std::string& name) const {
     for (auto it = scope.rbegin(); it != scope.rend(); ++it)
       for (const auto& v : *it)
@@ -278,8 +292,7 @@ class BodyParser : public Parser {
     }
     if (head.isAtom("exists") || head.isAtom("forall")) {
       out.kind = head.atom == "exists" ? Formula::Kind::kExists : Formula::Kind::kForall;
-      if (!quantVars(e, out.vars)) return false;
-      scope.push_back(out.vars);
+      if (!quantVars(e, out.vars) || !enterScope(e, out.vars)) return false;
       out.children.emplace_back();
       bool ok = formula(e.items[2], out.children.back());
       scope.pop_back();
@@ -387,8 +400,7 @@ class BodyParser : public Parser {
     }
     if (head.isAtom("forall")) {
       out.kind = Effect::Kind::kForall;
-      if (!quantVars(e, out.vars)) return false;
-      scope.push_back(out.vars);
+      if (!quantVars(e, out.vars) || !enterScope(e, out.vars)) return false;
       out.children.emplace_back();
       bool ok = effect(e.items[2], out.children.back());
       scope.pop_back();

@@ -15,7 +15,8 @@ namespace asymov::symbolic::pddl {
 // expression destructor) recurses at most this deep.
 constexpr std::size_t kMaxNestingDepth = 512;
 // At most this many variables in one list (action or predicate parameters, a quantifier's
-// variables): the grounder enumerates them recursively.
+// variables) and in scope at once (an action's parameters and the quantifiers around a formula):
+// the grounder and the validator enumerate them.
 constexpr std::size_t kMaxVariables = 256;
 
 struct Sexp {

@@ -74,6 +74,22 @@ TEST(ParserErrors, ActionWithThousandParametersIsAnInputError) {
   EXPECT_NE(e.find("more than 256 variables in action parameters"), std::string::npos) << e.substr(0, 300);
 }
 
+TEST(ParserErrors, NestedQuantifiersWithTooManyVariablesInScopeAreAnInputError) {
+  // Ten nested foralls of 30 variables each: 300 in scope at the innermost.
+  std::string goal = "(at a)", open;
+  for (int level = 0; level < 10; ++level) {
+    std::string vars;
+    for (int i = 0; i < 30; ++i) vars += " ?v" + std::to_string(level) + "_" + std::to_string(i);
+    open += "(forall (" + vars + " - loc) ";
+    goal += ")";
+  }
+  std::string e =
+      loadErrors(kDomain, "(define (problem p) (:domain d) (:objects a - loc) (:init (at a))\n(:goal " +
+                              open + goal + "))");
+  EXPECT_NE(e.find("more than 256 variables in scope (the PDDL reader's limit)"), std::string::npos)
+      << e.substr(0, 300);
+}
+
 TEST(GroundingLimits, QuantifierWithManyVariablesNeedsNoStack) {
   // forall over 200 variables of the one object: 200 nested levels of enumeration, done iteratively.
   std::string vars;
