@@ -378,6 +378,15 @@ TEST(SceneLimits, MaxSpeedOutsideItsRangeIsAnInputError) {
   EXPECT_TRUE(ok.scene.isOk()) << ok.text();
 }
 
+TEST(SceneLimits, DeeplyNestedYamlIsASyntaxErrorNotACrash) {
+  // yaml-cpp's own depth guard refuses it; the loader reports it with its position.
+  auto r = load("format: 1\nbounds: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  ASSERT_FALSE(r.scene.isOk());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics.items()[0].line, 2) << r.text();
+  EXPECT_NE(r.text().find("YAML syntax error"), std::string::npos) << r.text();
+}
+
 TEST(SceneLimits, NumbersAtTheLimitLoad) {
   auto r = load(replaced(kBase, "bounds: {x: [0, 10], y: [0, 6]}", "bounds: {x: [-1e6, 1e6], y: [0, 6]}"));
   EXPECT_TRUE(r.scene.isOk()) << r.text();
