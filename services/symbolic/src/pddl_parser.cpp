@@ -84,6 +84,11 @@ class Parser {
         pending_from = out.size();
         continue;
       }
+      if (vars && out.size() >= kMaxVariables) {
+        error(e, std::string("more than ") + std::to_string(kMaxVariables) + " variables in " + what +
+                     " (the PDDL reader's limit)");
+        break;
+      }
       if (vars ? !isVar(e) : !isName(e)) {
         error(e, std::string("expected ") + (vars ? "a ?variable" : "a name") + " in " + what + ", got '" +
                      toString(e) + "'");
@@ -129,6 +134,20 @@ class BodyParser : public Parser {
       : Parser(file, d), domain_(domain), objects_(objects), types_(domain) {}
 
   std::vector<std::vector<TypedName>> scope;
+
+  // Pushes a quantifier's variables; false (and an error) past kMaxVariables in scope at once, which
+  // bounds the grounder's and the validator's enumeration over nested quantifiers.
+  bool enterScope(const Sexp& at, const std::vector<TypedName>& vars) {
+    std::size_t n = vars.size();
+    for (const auto& s : scope) n += s.size();
+    if (n > kMaxVariables) {
+      error(at,
+            "more than " + std::to_string(kMaxVariables) + " variables in scope (the PDDL reader's limit)");
+      return false;
+    }
+    scope.push_back(vars);
+    return true;
+  }
 
   const TypedName* lookupVar(const std::string& name) const {
     for (auto it = scope.rbegin(); it != scope.rend(); ++it)
@@ -273,8 +292,7 @@ class BodyParser : public Parser {
     }
     if (head.isAtom("exists") || head.isAtom("forall")) {
       out.kind = head.atom == "exists" ? Formula::Kind::kExists : Formula::Kind::kForall;
-      if (!quantVars(e, out.vars)) return false;
-      scope.push_back(out.vars);
+      if (!quantVars(e, out.vars) || !enterScope(e, out.vars)) return false;
       out.children.emplace_back();
       bool ok = formula(e.items[2], out.children.back());
       scope.pop_back();
@@ -382,8 +400,7 @@ class BodyParser : public Parser {
     }
     if (head.isAtom("forall")) {
       out.kind = Effect::Kind::kForall;
-      if (!quantVars(e, out.vars)) return false;
-      scope.push_back(out.vars);
+      if (!quantVars(e, out.vars) || !enterScope(e, out.vars)) return false;
       out.children.emplace_back();
       bool ok = effect(e.items[2], out.children.back());
       scope.pop_back();
@@ -479,7 +496,7 @@ std::vector<std::string> TypeTable::closure(const std::vector<std::string>& type
 bool parseDomain(const std::string& text, const std::string& file, Domain& out, Diagnostics& diagnostics) {
   std::size_t before = diagnostics.size();
   std::vector<Sexp> top;
-  readSexps(text, file, diagnostics, top);
+  if (!readSexps(text, file, diagnostics, top) && top.empty()) return false;  // nothing left to check
   Parser p(file, diagnostics);
   out.file = file;
   const Sexp* def = defineBody(p, top, text, "domain", file, diagnostics);
@@ -629,7 +646,7 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
                   Diagnostics& diagnostics) {
   std::size_t before = diagnostics.size();
   std::vector<Sexp> top;
-  readSexps(text, file, diagnostics, top);
+  if (!readSexps(text, file, diagnostics, top) && top.empty()) return false;  // nothing left to check
   Parser p(file, diagnostics);
   out.file = file;
   const Sexp* def = defineBody(p, top, text, "problem", file, diagnostics);
