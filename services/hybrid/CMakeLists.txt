@@ -9,6 +9,7 @@ add_library(asymov_hybrid
   src/hybrid_search.cpp
   src/plan_builder.cpp
   src/plan_shortening.cpp
+  src/plan_relinking.cpp
   src/basic_problem.cpp
   src/team_schedule.cpp
   src/planning_pipeline.cpp

@@ -21,3 +21,11 @@ target_link_libraries(benchmark_problems_test PRIVATE asymov::hybrid asymov::pla
                                                       GTest::gtest_main)
 target_compile_definitions(benchmark_problems_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(benchmark_problems_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Plan quality of the benchmark suite through the whole pipeline (one fixed seed each): no motion
+# that goes nowhere, no object put back where it was taken from, every robot free at the end.
+add_executable(plan_quality_test plan_quality_test.cpp)
+target_link_libraries(plan_quality_test PRIVATE asymov::hybrid asymov::plan asymov::bench asymov::warnings
+                                                GTest::gtest_main)
+target_compile_definitions(plan_quality_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(plan_quality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -2,10 +2,19 @@
 #include "asymov/hybrid/plan_shortening.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "asymov/hybrid/plan_relinking.h"
 
 namespace asymov::hybrid {
 
 namespace {
+
+// Geometric replays one shortening may spend (a bound that does not depend on the clock, so the same
+// search gives the same plan).
+constexpr int kMaxShorteningReplays = 400;
 
 // End configurations of the motions of `steps` (nullopt for other actions).
 std::vector<std::optional<geometry::Pose2>> motionTargets(const std::vector<SolutionStep>& steps,
@@ -20,6 +29,98 @@ std::vector<std::optional<geometry::Pose2>> motionTargets(const std::vector<Solu
     }
   }
   return targets;
+}
+
+// The geometric replay of `actions` from (sym, gs): each motion to its end configuration in
+// `targets` when set, else the validator's lazy choice. nullopt when an action does not validate.
+std::optional<std::vector<SolutionStep>> replayTail(
+    const symbolic::GroundTask& task, ActionValidator& validator, symbolic::State s, GeometricState gs,
+    const std::vector<symbolic::ActionId>& actions,
+    const std::vector<std::optional<geometry::Pose2>>& targets, const Deadline& deadline) {
+  std::vector<SolutionStep> steps;
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    auto next = targets[i] ? validator.applyTo(s, actions[i], gs, *targets[i], deadline)
+                           : validator.apply(s, actions[i], gs, {}, 1, deadline, nullptr);
+    if (next.empty()) return std::nullopt;
+    s = task.successor(s, actions[i]);
+    gs = std::move(next.front());
+    steps.push_back({actions[i], gs});
+  }
+  return steps;
+}
+
+// Who acts in an action: the robot that moves, grasps or puts down ("" for a symbolic action).
+std::string agentOf(const ActionMeaning& m, const DomainBinding& binding) {
+  switch (m.kind) {
+    case ActionMeaning::Kind::kMotion: {
+      const SymbolicBody* b = binding.body(m.body);
+      return b == nullptr ? m.body : b->robot;
+    }
+    case ActionMeaning::Kind::kCompose:
+    case ActionMeaning::Kind::kDecompose:
+      return m.robot;
+    default:
+      return {};
+  }
+}
+
+// A shortening to try: the steps `removed` (sorted) are left out; when `merged_into` is set, that
+// step's motion is replaced by `merged` (the same body's motion on to where its next motion went,
+// the step removed), ending at the next motion's end configuration.
+struct Shortening {
+  std::vector<std::size_t> removed;
+  std::optional<std::size_t> merged_into;
+  symbolic::ActionId merged = 0;
+};
+
+// The shortenings tried, most actions removed first: runs of up to `max_window` consecutive actions
+// of the plan, and of one robot's own actions (an object picked up and put back while other robots
+// act in between; a motion and the same robot's next one); and each motion merged with the next
+// motion of the same body (one motion from where the first started to where the second ended).
+std::vector<Shortening> shorteningCandidates(const symbolic::GroundTask& task,
+                                             const std::vector<SolutionStep>& steps,
+                                             const std::vector<ActionMeaning>& meanings,
+                                             const DomainBinding& binding, int max_window) {
+  std::set<std::vector<std::size_t>> unique;
+  const std::size_t n = steps.size();
+  const auto w_max = static_cast<std::size_t>(std::max(max_window, 1));
+  for (std::size_t w = 1; w <= w_max; ++w) {
+    for (std::size_t i = 0; i + w <= n; ++i) {
+      std::vector<std::size_t> window(w);
+      for (std::size_t k = 0; k < w; ++k) window[k] = i + k;
+      unique.insert(std::move(window));
+    }
+  }
+  std::map<std::string, std::vector<std::size_t>> by_agent;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string agent = agentOf(meanings[static_cast<std::size_t>(steps[i].action)], binding);
+    if (!agent.empty()) by_agent[agent].push_back(i);
+  }
+  std::vector<Shortening> merges;
+  for (const auto& [agent, own] : by_agent) {
+    for (std::size_t w = 2; w <= w_max; ++w) {
+      for (std::size_t i = 0; i + w <= own.size(); ++i)
+        unique.insert(std::vector<std::size_t>(own.begin() + static_cast<std::ptrdiff_t>(i),
+                                               own.begin() + static_cast<std::ptrdiff_t>(i + w)));
+    }
+    for (std::size_t k = 0; k + 1 < own.size(); ++k) {
+      const ActionMeaning& first = meanings[static_cast<std::size_t>(steps[own[k]].action)];
+      const ActionMeaning& second = meanings[static_cast<std::size_t>(steps[own[k + 1]].action)];
+      if (first.kind != ActionMeaning::Kind::kMotion || second.kind != ActionMeaning::Kind::kMotion ||
+          first.body != second.body || first.to != second.from || first.from == second.to)
+        continue;
+      const symbolic::GroundAction& ga = task.actions()[static_cast<std::size_t>(steps[own[k]].action)];
+      std::vector<std::string> args = ga.args;
+      std::replace(args.begin(), args.end(), first.to, second.to);
+      if (auto merged = task.findAction(ga.name, args)) merges.push_back({{own[k + 1]}, own[k], *merged});
+    }
+  }
+  std::vector<Shortening> out;
+  for (const auto& removed : unique) out.push_back({removed, std::nullopt, 0});
+  out.insert(out.end(), merges.begin(), merges.end());
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.removed.size() > b.removed.size(); });
+  return out;
 }
 
 }  // namespace
@@ -206,32 +307,135 @@ std::optional<std::vector<SolutionStep>> repairApproaches(WorldModel& model, Act
   return replayed;
 }
 
-int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window) {
-  const auto meanings = classifyActions(model.task(), model.binding());
+int freeRobotsAtEnd(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline) {
+  const auto& task = model.task();
+  const auto& binding = model.binding();
+  const auto meanings = classifyActions(task, binding);
   ActionValidator validator(model, meanings);
-  int removed = 0;
-  bool changed = true;
-  while (changed && !deadline.expired()) {
-    changed = false;
-    const std::size_t n = outcome.steps.size();
-    for (int w = max_window; w >= 1 && !changed; --w) {
-      for (std::size_t i = 0; i + static_cast<std::size_t>(w) <= n && !changed && !deadline.expired(); ++i) {
-        std::vector<SolutionStep> kept;
-        for (std::size_t k = 0; k < n; ++k) {
-          if (k < i || k >= i + static_cast<std::size_t>(w)) kept.push_back(outcome.steps[k]);
-        }
-        std::vector<symbolic::ActionId> actions;
-        for (const auto& step : kept) actions.push_back(step.action);
-        if (auto steps = replayPlan(model, validator, outcome.initial, actions, motionTargets(kept, meanings),
-                                    deadline)) {
-          outcome.steps = std::move(*steps);
-          removed += w;
-          changed = true;
+  symbolic::State s = task.initialState();
+  for (const auto& step : outcome.steps) s = task.successor(s, step.action);
+  std::set<std::string> in_goal;  // bodies the goal names: left as the goal wants them
+  for (auto f : task.goalFacts()) {
+    for (const auto& a : task.facts()[static_cast<std::size_t>(f)].args) in_goal.insert(a);
+  }
+  int freed = 0;
+  for (const auto& [name, body] : binding.bodies()) {
+    if (body.kind != SymbolicBody::Kind::kComposed || in_goal.count(name) || deadline.expired()) continue;
+    // Put-downs of `name` from where it is: a put-down alone, else a motion to a put-down position
+    // first (action-id order, so the same plan gives the same put-down).
+    std::vector<std::vector<symbolic::ActionId>> options;
+    for (std::size_t u = 0; u < meanings.size(); ++u) {
+      if (meanings[u].kind == ActionMeaning::Kind::kDecompose && meanings[u].body == name &&
+          task.isApplicable(s, static_cast<symbolic::ActionId>(u)))
+        options.push_back({static_cast<symbolic::ActionId>(u)});
+    }
+    if (options.empty()) {
+      for (std::size_t v = 0; v < meanings.size(); ++v) {
+        if (meanings[v].kind != ActionMeaning::Kind::kMotion || meanings[v].body != name ||
+            !task.isApplicable(s, static_cast<symbolic::ActionId>(v)))
+          continue;
+        const symbolic::State after = task.successor(s, static_cast<symbolic::ActionId>(v));
+        for (std::size_t u = 0; u < meanings.size(); ++u) {
+          if (meanings[u].kind == ActionMeaning::Kind::kDecompose && meanings[u].body == name &&
+              task.isApplicable(after, static_cast<symbolic::ActionId>(u)))
+            options.push_back({static_cast<symbolic::ActionId>(v), static_cast<symbolic::ActionId>(u)});
         }
       }
     }
+    for (const auto& option : options) {
+      symbolic::State end = s;
+      for (auto a : option) end = task.successor(end, a);
+      if (!task.isGoal(end)) continue;
+      const GeometricState& gs = outcome.steps.empty() ? outcome.initial : outcome.steps.back().after;
+      auto replayed = replayTail(task, validator, s, gs, option,
+                                 std::vector<std::optional<geometry::Pose2>>(option.size()), deadline);
+      if (!replayed) continue;
+      for (auto& step : *replayed) outcome.steps.push_back(std::move(step));
+      s = std::move(end);
+      ++freed;
+      break;
+    }
   }
-  return removed;
+  return freed;
+}
+
+int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window) {
+  const auto meanings = classifyActions(model.task(), model.binding());
+  ActionValidator validator(model, meanings);
+  const PlanRelinker relinker(model.task(), model.binding(), meanings);
+  const auto& task = model.task();
+  const std::size_t found = outcome.steps.size();
+  int replays = 0;
+  int holding_at_end = 0;
+  {
+    symbolic::State s = task.initialState();
+    for (const auto& step : outcome.steps) s = task.successor(s, step.action);
+    holding_at_end = relinker.holding(s);
+  }
+  bool changed = true;
+  while (changed && !deadline.expired() && replays < kMaxShorteningReplays) {
+    changed = false;
+    const std::vector<SolutionStep>& steps = outcome.steps;
+    for (const Shortening& c : shorteningCandidates(task, steps, meanings, model.binding(), max_window)) {
+      if (deadline.expired() || replays >= kMaxShorteningReplays) break;
+      std::vector<symbolic::ActionId> kept;
+      std::vector<std::size_t> kept_index;  // the step each kept action stands for (its end configuration)
+      for (std::size_t k = 0, r = 0; k < steps.size(); ++k) {
+        if (r < c.removed.size() && c.removed[r] == k) {
+          ++r;
+          continue;
+        }
+        const bool merged = c.merged_into == k;
+        kept.push_back(merged ? c.merged : steps[k].action);
+        kept_index.push_back(merged ? c.removed.front() : k);
+      }
+      // Symbolic check first (cheap, prunes most candidates): the plan re-linked where the removal
+      // broke a body's chain of positions (a motion after a removed one starts where the body is).
+      auto relinked = relinker.relink(kept);
+      // A shorter plan may not leave more robots holding an object at the end (a final put-down
+      // the goal does not need is still kept: the robot is free for what comes next).
+      if (!relinked || relinked->holding > holding_at_end) continue;
+      // The actions before the first changed one are unchanged: their steps are kept as they are.
+      const std::size_t prefix = std::min(c.removed.front(), c.merged_into.value_or(c.removed.front()));
+      std::vector<symbolic::ActionId> tail;
+      std::vector<std::optional<geometry::Pose2>> targets;
+      for (std::size_t j = prefix; j < relinked->actions.size(); ++j) {
+        const symbolic::ActionId a = relinked->actions[j];
+        const SolutionStep& was = steps[kept_index[relinked->origin[j]]];
+        const ActionMeaning& m = meanings[static_cast<std::size_t>(a)];
+        tail.push_back(a);
+        // Each remaining motion keeps the end configuration it had.
+        if (m.kind == ActionMeaning::Kind::kMotion && was.after.poses.count(m.body)) {
+          targets.push_back(was.after.poses.at(m.body));
+        } else {
+          targets.push_back(std::nullopt);
+        }
+      }
+      ++replays;
+      symbolic::State s = task.initialState();
+      for (std::size_t k = 0; k < prefix; ++k) s = task.successor(s, steps[k].action);
+      const GeometricState& from = prefix == 0 ? outcome.initial : steps[prefix - 1].after;
+      auto replayed = replayTail(task, validator, s, from, tail, targets, deadline);
+      if (!replayed) continue;
+      std::vector<SolutionStep> shorter(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(prefix));
+      for (auto& step : *replayed) shorter.push_back(std::move(step));
+      if (!unjustifiedApproaches(shorter, meanings).empty()) {
+        // The removal left a robot with its forks under an object it no longer grasps (it had taken
+        // the object only to get out of another robot's way): its approach ends at a stand-off pose
+        // instead, when that still replays and the plan is still shorter (no re-placement at the end).
+        int regrasped = 0;
+        auto repaired =
+            repairApproaches(model, validator, meanings, outcome.initial, shorter, deadline, &regrasped);
+        ++replays;
+        if (!repaired || regrasped != 0 || repaired->size() >= steps.size()) continue;
+        shorter = std::move(*repaired);
+      }
+      outcome.steps = std::move(shorter);
+      changed = true;
+      break;
+    }
+  }
+  return static_cast<int>(found) - static_cast<int>(outcome.steps.size());
 }
 
 }  // namespace asymov::hybrid

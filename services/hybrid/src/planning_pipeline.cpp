@@ -74,10 +74,22 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     return result;
   }
   const std::size_t found = outcome.steps.size();
-  const int removed = shortenPlan(model, outcome, Deadline::in(std::chrono::seconds(10)));
   PlanInputs inputs{absolute(request.scene_file), absolute(request.domain_file),
                     absolute(request.problem_file), request.world.seed};
+  // Post-processing (shortening) is kept only when the independent validator accepts its plan; else
+  // the plan as the search found it.
+  const SearchOutcome as_found = outcome;
+  const Deadline post_processing = Deadline::in(std::chrono::seconds(10));
+  const int freed = freeRobotsAtEnd(model, outcome, post_processing);
+  int removed = shortenPlan(model, outcome, post_processing);
   plan::PlanFile plan = buildPlan(model, outcome, inputs);
+  bool shortening_rejected = false;
+  if ((removed != 0 || freed != 0) && !plan::validatePlan(plan).valid) {
+    shortening_rejected = true;
+    removed = 0;
+    outcome = as_found;
+    plan = buildPlan(model, outcome, inputs);
+  }
   // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
   // schedule is kept only if the independent validator accepts it (bodies moving together).
   const double sequential = plan.makespan();
@@ -98,6 +110,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   plan.statistics["validated"] = report.valid;
   plan.statistics["actions_found"] = found;
   plan.statistics["actions_removed_by_shortening"] = removed;
+  plan.statistics["shortening_rejected"] = shortening_rejected;
+  plan.statistics["robots_freed_at_end"] = shortening_rejected ? 0 : freed;
   plan.statistics["validation_samples"] = report.samples_checked;
   result.sequential_duration = sequential;
   if (!report.valid) {

@@ -11,8 +11,19 @@
 
 namespace asymov::hybrid {
 
-// Returns the number of actions removed; `outcome.steps` is replaced by the shorter plan.
+// Shortening (after the search, before extraction): removes runs of up to `max_window` actions of
+// the plan or of one robot (picked up and put back, a detour), merges a motion with the same body's
+// next motion, and re-links the symbolic plan where a removal broke a body's chain of positions
+// (PlanRelinker); each change is kept when the re-linked plan reaches the goal, every action after
+// the change re-validates geometrically (each motion to the end configuration it had) and no more
+// robots hold an object at the end. Returns the number of actions removed; `outcome.steps` is
+// replaced by the shorter plan. Deterministic: bounded by a count of replays, not only by `deadline`.
 int shortenPlan(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline, int max_window = 4);
+
+// Robots still holding an object at the end of the plan (and that the goal does not name) put it
+// down: a put-down where they stand, else a motion to a put-down position and the put-down, each
+// validated geometrically (the lazy choice) and keeping the goal. Returns the robots freed.
+int freeRobotsAtEnd(WorldModel& model, SearchOutcome& outcome, const Deadline& deadline);
 
 // Replays `actions` from `initial` (each motion to its end configuration in `targets` when set, else
 // the validator's lazy choice). The new steps when every action validates, the goal holds and every
