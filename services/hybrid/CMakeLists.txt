@@ -10,6 +10,7 @@ add_library(asymov_hybrid
   src/plan_builder.cpp
   src/plan_shortening.cpp
   src/plan_relinking.cpp
+  src/goal_reachability.cpp
   src/basic_problem.cpp
   src/team_schedule.cpp
   src/planning_pipeline.cpp

@@ -29,3 +29,11 @@ target_link_libraries(plan_quality_test PRIVATE asymov::hybrid asymov::plan asym
                                                 GTest::gtest_main)
 target_compile_definitions(plan_quality_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(plan_quality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Goals walled off from their object (B1 with its door walled up, tests/hybrid/data) said before
+# the search; every benchmark problem passes the check.
+add_executable(goal_reachability_test goal_reachability_test.cpp)
+target_link_libraries(goal_reachability_test PRIVATE asymov::hybrid asymov::plan asymov::warnings GTest::gtest_main)
+target_compile_definitions(goal_reachability_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                          ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(goal_reachability_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -7,6 +7,7 @@
 #include "asymov/core/diagnostics.h"
 #include "asymov/core/exit_codes.h"
 #include "asymov/geometry/scene_loader.h"
+#include "asymov/hybrid/goal_reachability.h"
 #include "asymov/hybrid/plan_builder.h"
 #include "asymov/hybrid/plan_shortening.h"
 #include "asymov/hybrid/team_schedule.h"
@@ -57,6 +58,16 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   auto binding = DomainBinding::create(**task, *scene, **world, request.problem_file, diagnostics);
   if (!binding.isOk()) return inputError(diagnostics, binding.status());
 
+  // Goals no sequence of actions can reach (an object walled off from its goal region) are said
+  // before the search, with the obstacles in the way.
+  if (Status reachable =
+          checkGoalRegionsReachable(*scene, **task, **binding, Deadline::in(std::chrono::seconds(5)));
+      !reachable.isOk()) {
+    PlanningResult r;
+    r.status = reachable;
+    r.exit_code = exitCodeOf(reachable);
+    return r;
+  }
   WorldModel model(*scene, *world, *task, *binding, request.world, request.roadmaps);
   model.prefetchRoadmaps();
   PlanningResult result;
