@@ -195,14 +195,10 @@ double Search::evaluate(const symbolic::State& s, std::vector<ActionId>* helpful
   subgoal_groups_.clear();
   if (settings_.blocker_subgoals) {
     for (const auto& [object, blocked_at] : blocking_objects_) {
-      // Met once the object stands somewhere else; while it is carried, putting it down is still to
-      // do (else the robot that took it out of the way ends the plan holding it: B1's F2 and BB).
-      const auto& on = on_facts_.at(object);
-      if (std::any_of(on.begin(), on.end(),
-                      [&](symbolic::FactId f) { return s.test(f) && !blocked_at.count(f); }))
+      if (std::none_of(blocked_at.begin(), blocked_at.end(), [&](symbolic::FactId f) { return s.test(f); }))
         continue;
       const std::size_t begin = query_facts_.size();
-      for (auto g : on) {
+      for (auto g : on_facts_.at(object)) {
         if (!blocked_at.count(g)) query_facts_.push_back(g);
       }
       subgoal_groups_.emplace_back(begin, query_facts_.size());
