@@ -23,3 +23,19 @@ target_link_libraries(benchmark_problems_test PRIVATE asymov::hybrid asymov::pla
                                                       GTest::gtest_main)
 target_compile_definitions(benchmark_problems_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(benchmark_problems_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Plan quality of the benchmark suite through the whole pipeline (one fixed seed each): no motion
+# that goes nowhere, no object put back where it was taken from, every robot free at the end.
+add_executable(plan_quality_test plan_quality_test.cpp)
+target_link_libraries(plan_quality_test PRIVATE asymov::hybrid asymov::plan asymov::bench asymov::warnings
+                                                GTest::gtest_main)
+target_compile_definitions(plan_quality_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(plan_quality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Goals walled off from their object (B1 with its door walled up, tests/hybrid/data) said before
+# the search; every benchmark problem passes the check.
+add_executable(goal_reachability_test goal_reachability_test.cpp)
+target_link_libraries(goal_reachability_test PRIVATE asymov::hybrid asymov::plan asymov::warnings GTest::gtest_main)
+target_compile_definitions(goal_reachability_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                          ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(goal_reachability_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
