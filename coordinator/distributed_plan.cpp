@@ -13,6 +13,7 @@
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/plan/plan_json.h"
+#include "asymov/plan/plan_validator.h"
 #include "asymov/transport/cdr_codec.h"
 #include "asymov/transport/presence.h"
 #include "asymov/transport/rpc_client.h"
@@ -173,6 +174,17 @@ int runPlanDistributed(const PlanCommandOptions& o) {
     plan->scene_file = absolute(o.scene);
     plan->domain_file = absolute(o.domain);
     plan->problem_file = absolute(o.problem);
+    // The coordinator validated the plan; this client checks it again against its own files before
+    // it writes anything (a plan from the wire is not trusted).
+    const plan::ValidationReport report = plan::validatePlan(*plan);
+    if (!report.valid) {
+      std::cerr << "internal error: the plan of coordinator " << coordinator
+                << " fails this client's validation:\n"
+                << report.toString() << "\n";
+      return kExitInternalError;
+    }
+    plan->statistics["client_validation"] = {
+        {"valid", true}, {"samples_checked", report.samples_checked}, {"pair_checks", report.pair_checks}};
     planning.plan = std::move(*plan);
   }
   return reportPlanningResult(o, planning);

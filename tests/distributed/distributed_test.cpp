@@ -174,6 +174,9 @@ TEST_F(DistributedTest, TwoWorkersPlanB1LikeEmbedded) {
   EXPECT_EQ(stats["roadmaps_by_worker"].size(), 2u) << stats.dump();
   EXPECT_GT(doc["statistics"]["remote_validation"]["valid"].get<int>(), 0);
   EXPECT_EQ(doc["statistics"]["remote_validation"]["invalid"], 0);
+  // The client re-validated the coordinator's plan before writing it.
+  EXPECT_TRUE(doc["statistics"]["client_validation"]["valid"].get<bool>()) << doc["statistics"].dump();
+  EXPECT_GT(doc["statistics"]["client_validation"]["samples_checked"].get<int>(), 0);
   for (const auto* w : {"w1", "w2"}) {
     auto s = status(w);
     ASSERT_TRUE(s.isOk()) << s.status().toString();

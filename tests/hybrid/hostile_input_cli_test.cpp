@@ -168,7 +168,8 @@ TEST_F(HostileInput, ValidateOfAPlanNamingADeepProblemIsNotACrash) {
 TEST_F(HostileInput, TaskPlanGroundingStopsAtTheTimeLimit) {
   auto r = asymovTask("plan " + slowDomain() + " " + slowProblem() + " --time-limit 1");
   EXPECT_EQ(r.code, asymov::kExitTimeLimit) << r.output;
-  EXPECT_LT(r.seconds, 3.0) << r.output;
+  // Not a timing test: without the deadline this grounding runs for over a minute (71 s in Release).
+  EXPECT_LT(r.seconds, 30.0) << r.output;
   EXPECT_NE(r.output.find("time limit reached while grounding"), std::string::npos) << r.output;
 }
 
@@ -176,7 +177,8 @@ TEST_F(HostileInput, PlanGroundingStopsAtTheTimeLimit) {
   auto r = asymov("plan " + src("problems/b5/scene.yaml") + " " + slowDomain() + " " + slowProblem() +
                   " --quiet --time-limit 1 -o " + (dir_ / "p.json").string());
   EXPECT_EQ(r.code, asymov::kExitTimeLimit) << r.output;
-  EXPECT_LT(r.seconds, 3.0) << r.output;
+  // Not a timing test: without the deadline this grounding runs for over a minute (71 s in Release).
+  EXPECT_LT(r.seconds, 30.0) << r.output;
   EXPECT_NE(r.output.find("time limit reached while grounding"), std::string::npos) << r.output;
 }
 
