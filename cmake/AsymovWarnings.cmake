@@ -23,3 +23,11 @@ endif()
 # Exported with the libraries (they link it PRIVATE, so consumers only see its link options).
 set_target_properties(asymov_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS asymov_warnings EXPORT asymov-targets COMPONENT development)
+
+# GCC 12 reports -Wmaybe-uninitialized false positives inside libstdc++'s <regex> (std::function in
+# the NFA) when building with the sanitizers; keep the warning, never fail the sanitizer build on it.
+# Applied by the targets that use <regex> (asymov_transport, plan_test), so that the rest keeps -Werror.
+set(ASYMOV_REGEX_WARNING_EXCEPTION "")
+if(ASYMOV_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(ASYMOV_REGEX_WARNING_EXCEPTION -Wno-error=maybe-uninitialized)
+endif()

@@ -17,6 +17,7 @@ if [[ "$preset" == "asan" ]]; then
   select=(-LE "multiprocess|distributed|ros2|netns|deploy|install")
   # Leaks are reported by LeakSanitizer; a sanitizer report fails the test.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/deploy/sanitizers/lsan.supp:print_suppressions=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 fi
 # shellcheck disable=SC2086

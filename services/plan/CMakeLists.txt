@@ -38,6 +38,7 @@ if(ASYMOV_BUILD_TESTS)
   )
   target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main octomap)
+  target_compile_options(plan_test PRIVATE ${ASYMOV_REGEX_WARNING_EXCEPTION})  # plan_svg_test.cpp
   target_compile_definitions(plan_test PRIVATE
     ASYMOV_PLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   gtest_discover_tests(plan_test)

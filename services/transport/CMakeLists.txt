@@ -17,6 +17,7 @@ target_link_libraries(asymov_transport
   PUBLIC asymov::core asymov::idl fastrtps fastcdr spdlog::spdlog Threads::Threads
   PRIVATE CLI11::CLI11 asymov::warnings)
 target_compile_definitions(asymov_transport PRIVATE ASYMOV_PROFILES_DIR="${ASYMOV_PROFILES_DIR}")
+target_compile_options(asymov_transport PRIVATE ${ASYMOV_REGEX_WARNING_EXCEPTION})  # shm_cleanup.cpp
 asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
