@@ -9,30 +9,6 @@
 #include "state_registry.h"
 
 namespace asymov::symbolic::internal {
-namespace {
-
-std::vector<ActionId> tracePlan(const std::vector<std::int32_t>& parent, const std::vector<ActionId>& via,
-                                std::int32_t id) {
-  std::vector<ActionId> plan;
-  while (parent[static_cast<std::size_t>(id)] >= 0) {
-    plan.push_back(via[static_cast<std::size_t>(id)]);
-    id = parent[static_cast<std::size_t>(id)];
-  }
-  std::reverse(plan.begin(), plan.end());
-  return plan;
-}
-
-struct LazyEntry {
-  double key;
-  std::uint64_t order;
-  std::int32_t parent;
-  ActionId action;
-  bool operator>(const LazyEntry& o) const { return key != o.key ? key > o.key : order > o.order; }
-};
-using LazyQueue = std::priority_queue<LazyEntry, std::vector<LazyEntry>, std::greater<>>;
-
-}  // namespace
-
 void runGreedyBestFirst(SearchContext& ctx) {
   const GroundTask& task = *ctx.task;
   FFHeuristic heuristic(ctx.task, ctx.heuristicCostType(false));

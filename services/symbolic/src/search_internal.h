@@ -1,10 +1,15 @@
 // Shared pieces of the search engines (private).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <queue>
 #include <span>
+#include <vector>
 
 #include "asymov/symbolic/search.h"
 
@@ -35,6 +40,29 @@ struct SearchContext {
     return for_wastar ? CostType::kActionCost : CostType::kPlusOne;
   }
 };
+
+// An open-list entry of the lazy engines (deferred evaluation): the successor of `parent` by
+// `action`, keyed by the parent's heuristic value, ties broken by insertion order (FIFO).
+struct LazyEntry {
+  double key;
+  std::uint64_t order;
+  std::int32_t parent;
+  ActionId action;
+  bool operator>(const LazyEntry& o) const { return key != o.key ? key > o.key : order > o.order; }
+};
+using LazyQueue = std::priority_queue<LazyEntry, std::vector<LazyEntry>, std::greater<>>;
+
+// The plan to state `id`, following parent ids back to the root (parent -1).
+inline std::vector<ActionId> tracePlan(const std::vector<std::int32_t>& parent,
+                                       const std::vector<ActionId>& via, std::int32_t id) {
+  std::vector<ActionId> plan;
+  while (parent[static_cast<std::size_t>(id)] >= 0) {
+    plan.push_back(via[static_cast<std::size_t>(id)]);
+    id = parent[static_cast<std::size_t>(id)];
+  }
+  std::reverse(plan.begin(), plan.end());
+  return plan;
+}
 
 enum class EhcOutcome {
   kSolved,   // result.plan / status set

@@ -16,15 +16,6 @@ namespace {
 // Added to a preferred list's priority advantage on progress (Fast Downward's boost=1000).
 constexpr int kPreferredBoost = 1000;
 
-struct Entry {
-  double key;
-  std::uint64_t order;
-  std::int32_t parent;
-  ActionId action;
-  bool operator>(const Entry& o) const { return key != o.key ? key > o.key : order > o.order; }
-};
-using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-
 enum QueueId : std::size_t { kFf = 0, kFfPreferred = 1, kLm = 2, kLmPreferred = 3, kNumQueues = 4 };
 
 }  // namespace
@@ -44,7 +35,7 @@ void runLandmarkGreedy(SearchContext& ctx) {
   std::vector<std::int32_t> parent;
   std::vector<ActionId> via;
   std::vector<std::uint64_t> reached_store;  // lm.words() words per registered state
-  std::array<Queue, kNumQueues> queues;
+  std::array<LazyQueue, kNumQueues> queues;
   std::array<int, kNumQueues> priority{};
   std::uint64_t order = 0;
   double best_ff = kInfinity, best_lm = kInfinity;
@@ -53,16 +44,6 @@ void runLandmarkGreedy(SearchContext& ctx) {
   State state, succ;
   const std::size_t words = std::max<std::size_t>(lm.words(), 1);
 
-  auto trace = [&](std::int32_t id) {
-    std::vector<ActionId> plan;
-    while (parent[static_cast<std::size_t>(id)] >= 0) {
-      plan.push_back(via[static_cast<std::size_t>(id)]);
-      id = parent[static_cast<std::size_t>(id)];
-    }
-    std::reverse(plan.begin(), plan.end());
-    return plan;
-  };
-
   queues[kFf].push({0, order++, -1, -1});
   while (true) {
     if (ctx.stopRequested()) return;
@@ -70,7 +51,7 @@ void runLandmarkGreedy(SearchContext& ctx) {
     for (std::size_t q = 0; q < kNumQueues; ++q)
       if (!queues[q].empty() && (pick == kNumQueues || priority[q] < priority[pick])) pick = q;
     if (pick == kNumQueues) break;
-    const Entry e = queues[pick].top();
+    const LazyEntry e = queues[pick].top();
     queues[pick].pop();
     ++priority[pick];
 
@@ -96,7 +77,7 @@ void runLandmarkGreedy(SearchContext& ctx) {
     reached.resize(lm.words());
 
     if (task.isGoal(state)) {
-      ctx.result.plan = trace(id);
+      ctx.result.plan = tracePlan(parent, via, id);
       ctx.result.status = Status::ok();
       ctx.result.states_stored = registry.size();
       return;
