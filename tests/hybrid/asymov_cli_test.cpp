@@ -10,25 +10,12 @@
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/plan/plan_json.h"
+#include "cli_run.h"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string output;
-};
-
-Run run(const std::string& args) {
-  std::string cmd = std::string(ASYMOV_BIN) + " " + args + " 2>&1";
-  Run r{-1, {}};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Run = asymov::testing::CliRun;
+Run run(const std::string& args) { return asymov::testing::runBinary(ASYMOV_BIN, args); }
 
 std::string src(const std::string& rel) { return std::string(ASYMOV_SOURCE_DIR) + "/" + rel; }
 

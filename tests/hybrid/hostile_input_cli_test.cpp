@@ -13,30 +13,14 @@
 #include <string>
 
 #include "asymov/core/exit_codes.h"
+#include "cli_run.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int code;  // exit code; -1 for a signal (a crash)
-  std::string output;
-  double seconds;
-};
-
-Run runBinary(const std::string& binary, const std::string& args) {
-  const std::string cmd = binary + " " + args + " 2>&1";
-  Run r{-1, {}, 0};
-  const auto t0 = std::chrono::steady_clock::now();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
-}
+using Run = asymov::testing::CliRun;
+using asymov::testing::runBinary;
 Run asymov(const std::string& args) { return runBinary(ASYMOV_BIN, args); }
 Run asymovTask(const std::string& args) { return runBinary(ASYMOV_TASK_BIN, args); }
 
