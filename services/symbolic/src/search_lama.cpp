@@ -42,7 +42,7 @@ void runLandmarkGreedy(SearchContext& ctx) {
   std::vector<ActionId> applicable, lm_preferred;
   std::vector<std::uint8_t> preferred(task.numActions(), 0);
   State state, succ;
-  const std::size_t words = std::max<std::size_t>(lm.words(), 1);
+  const std::size_t words = lm.words();
 
   queues[kFf].push({0, order++, -1, -1});
   while (true) {
@@ -68,13 +68,11 @@ void runLandmarkGreedy(SearchContext& ctx) {
     if (!is_new) continue;  // states enter the registry when expanded: seen = closed
     if (e.parent >= 0) {
       const auto* p = reached_store.data() + static_cast<std::size_t>(e.parent) * words;
-      reached = lm.reachedAfter(LandmarkSet(p, p + lm.words()), state);
+      reached = lm.reachedAfter(LandmarkSet(p, p + words), state);
     }
     parent.push_back(e.parent);
     via.push_back(e.action);
-    reached.resize(words, 0);
     reached_store.insert(reached_store.end(), reached.begin(), reached.end());
-    reached.resize(lm.words());
 
     if (task.isGoal(state)) {
       ctx.result.plan = tracePlan(parent, via, id);
