@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <asymov/idl/envelopePubSubTypes.h>
+
 #include <filesystem>
 #include <future>
 #include <string>
@@ -12,6 +14,9 @@
 
 #include "asymov/transport/participant.h"
 #include "asymov/transport/presence.h"
+#include "asymov/transport/publisher.h"
+#include "asymov/transport/rpc_types.h"
+#include "asymov/transport/subscriber.h"
 #include "asymov/transport/rpc_client.h"
 #include "asymov/transport/shm_cleanup.h"
 #include "child_process.h"
@@ -332,6 +337,63 @@ TEST_F(MultiProcessTest, RequestReplyWithStaticUnicastPeers) {
   auto client = connect(p, id("peers"));
   ASSERT_TRUE(client);
   expectEchoes(*client, 10);
+}
+
+// DDS discovery is not symmetric: a server can receive a request before its reply writer has
+// matched the client's reply reader. The reply waits for that match instead of being written to
+// nobody (the client would wait for its deadline). Here the reply reader is created only after the
+// server has handled the request.
+TEST_F(MultiProcessTest, ReplyWaitsForTheClientsReaderToBeMatched) {
+  const std::string server_id = id("late");
+  auto server = startServer(server_id);
+  auto raw = participant();
+  auto writer = Publisher<envelope::RequestBatchPubSubType>::create(raw, rpcRequestTopic(server_id),
+                                                                     kRpcWriterProfile);
+  ASSERT_TRUE(writer.isOk()) << writer.status().toString();
+  ASSERT_TRUE((*writer)->waitForMatch(1, Deadline::in(kDiscovery)));
+  envelope::Request request;
+  request.correlation_id(7);
+  request.method("echo");
+  request.deadline_ns(deadlineToWireNs(Deadline::in(kLong)));
+  request.payload(toBytes("late reader"));
+  envelope::RequestBatch batch;
+  batch.protocol_version(protocolVersion());
+  batch.client_id("raw-client");
+  batch.server_id(server_id);
+  batch.requests({request});
+  ASSERT_TRUE((*writer)->write(batch).isOk());
+
+  // Another participant's client watches the server until it has handled the raw request.
+  auto other = ParticipantFactory::create(options_, "watch-" + tag_);
+  ASSERT_TRUE(other.isOk()) << other.status().toString();
+  auto watcher = connect(*other, server_id);
+  ASSERT_TRUE(watcher);
+  bool handled = false;
+  for (int i = 0; i < 400 && !handled; ++i) {
+    RpcReply stats = watcher->call("stats", {}, Deadline::in(kLong)).get();
+    ASSERT_TRUE(stats.status.isOk()) << stats.status.toString();
+    // The raw request and this stats request (and the earlier ones) are all counted.
+    handled = toString(stats.payload).rfind("requests=" + std::to_string(i + 2), 0) == 0;
+    if (!handled) std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_TRUE(handled);
+
+  std::promise<envelope::ReplyBatch> got;
+  Subscriber<envelope::ReplyBatchPubSubType>::Callbacks callbacks;
+  callbacks.on_sample = [&got, done = false](envelope::ReplyBatch&& b, const fdds::SampleInfo&) mutable {
+    if (b.client_id() != "raw-client" || done) return;
+    done = true;
+    got.set_value(std::move(b));
+  };
+  auto reader = Subscriber<envelope::ReplyBatchPubSubType>::create(raw, rpcReplyTopic(server_id),
+                                                                    kRpcReaderProfile, std::move(callbacks));
+  ASSERT_TRUE(reader.isOk()) << reader.status().toString();
+  auto future = got.get_future();
+  ASSERT_EQ(future.wait_for(kLong), std::future_status::ready) << "the reply was written before the match and lost";
+  const auto reply = future.get();
+  ASSERT_EQ(reply.replies().size(), 1u);
+  EXPECT_EQ(reply.replies()[0].correlation_id(), 7u);
+  EXPECT_EQ(toString(reply.replies()[0].payload()), "late reader");
 }
 
 TEST_F(MultiProcessTest, CallWithoutServerIsUnavailableAtOnce) {

@@ -1,7 +1,12 @@
 // RpcServer: dispatches request batches to handlers on a thread pool and coalesces their replies.
+// A reply is written only once the reply writer has matched the requesting participant's reply
+// reader: DDS discovery is not symmetric, and a reply written to a volatile topic before the writer
+// knows the reader is never delivered (the client would wait for its deadline). Such replies are
+// parked and written when the match arrives.
 #include "asymov/transport/rpc_server.h"
 
 #include <asymov/idl/envelopePubSubTypes.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -10,6 +15,7 @@
 #include <map>
 #include <set>
 #include <shared_mutex>
+#include <thread>
 
 #include "asymov/transport/presence.h"
 #include "asymov/transport/publisher.h"
@@ -19,8 +25,27 @@
 
 namespace asymov::transport {
 
+namespace {
+
+using eprosima::fastrtps::rtps::GuidPrefix_t;
+// How long a reply waits for its client's reader to be matched before it is dropped.
+constexpr auto kParkLimit = std::chrono::seconds(120);
+
+void countMatch(std::map<GuidPrefix_t, int>& counts, const fdds::InstanceHandle_t& handle, int change) {
+  const auto prefix = eprosima::fastrtps::rtps::iHandle2GUID(handle).guidPrefix;
+  int& n = counts[prefix];
+  n += change;
+  if (n <= 0) counts.erase(prefix);
+}
+
+}  // namespace
+
 struct RpcServer::Impl {
   using CallKey = std::pair<std::string, std::uint64_t>;  // (client id, correlation id)
+  struct Parked {
+    std::vector<envelope::Reply> replies;
+    Clock::time_point since;
+  };
 
   std::shared_ptr<Participant> participant;
   RpcServerOptions options;
@@ -39,6 +64,18 @@ struct RpcServer::Impl {
   std::mutex out_mutex;
   std::map<std::string, std::vector<envelope::Reply>> outbox;
   bool writing = false;
+  // Under out_mutex: the participant each client's requests came from, the request writers and
+  // reply readers matched per remote participant, and the replies waiting for a reader match.
+  std::map<std::string, GuidPrefix_t> client_participant;
+  std::map<GuidPrefix_t, int> request_writers;
+  std::map<GuidPrefix_t, int> reply_readers;
+  std::map<std::string, Parked> parked;
+  // The flusher thread writes parked replies when a match arrives (a handler pool busy with long
+  // requests must not hold them back) and drops those parked longer than kParkLimit.
+  std::condition_variable match_changed;
+  bool match_dirty = false;
+  bool stopping = false;
+  std::thread flusher;
 
   std::mutex refused_mutex;
   std::set<std::string> refused_clients;
@@ -47,11 +84,29 @@ struct RpcServer::Impl {
   std::atomic<std::uint64_t> cancel_requests{0};
   std::atomic<std::uint64_t> refused{0};
 
+  // True when the reply writer has matched the reply reader of every client in `client`'s participant
+  // (as many readers as that participant has request writers), or the participant is unknown.
+  bool reachableLocked(const std::string& client) const {
+    auto it = client_participant.find(client);
+    if (it == client_participant.end()) return true;
+    auto readers = reply_readers.find(it->second);
+    auto writers = request_writers.find(it->second);
+    const int need = std::max(1, writers == request_writers.end() ? 0 : writers->second);
+    return readers != reply_readers.end() && readers->second >= need;
+  }
+
   // Queues a reply; whoever finds no write in progress writes everything queued, one sample per client.
   void enqueueReply(const std::string& client_id, envelope::Reply reply) {
     {
       std::lock_guard lock(out_mutex);
       outbox[client_id].push_back(std::move(reply));
+    }
+    drain();
+  }
+
+  void drain() {
+    {
+      std::lock_guard lock(out_mutex);
       if (writing) return;
       writing = true;
     }
@@ -59,6 +114,16 @@ struct RpcServer::Impl {
       std::map<std::string, std::vector<envelope::Reply>> take;
       {
         std::lock_guard lock(out_mutex);
+        for (auto it = outbox.begin(); it != outbox.end();) {
+          if (reachableLocked(it->first)) {
+            ++it;
+            continue;
+          }
+          auto& p = parked[it->first];
+          if (p.replies.empty()) p.since = Clock::now();
+          for (auto& r : it->second) p.replies.push_back(std::move(r));
+          it = outbox.erase(it);
+        }
         if (outbox.empty()) {
           writing = false;
           return;
@@ -77,6 +142,63 @@ struct RpcServer::Impl {
         }
       }
     }
+  }
+
+  // Stops the flusher and deletes the DDS entities before the members their callbacks use.
+  ~Impl() {
+    stopFlusher();
+    request_reader.reset();
+    cancel_reader.reset();
+    reply_writer.reset();
+  }
+  void stopFlusher() {
+    {
+      std::lock_guard lock(out_mutex);
+      stopping = true;
+    }
+    match_changed.notify_all();
+    if (flusher.joinable()) flusher.join();
+  }
+
+  void flushLoop() {
+    std::unique_lock lock(out_mutex);
+    while (!stopping) {
+      match_changed.wait_for(lock, std::chrono::seconds(1), [this] { return stopping || match_dirty; });
+      match_dirty = false;
+      if (parked.empty()) continue;
+      bool any = false;
+      const auto now = Clock::now();
+      for (auto it = parked.begin(); it != parked.end();) {
+        if (reachableLocked(it->first)) {
+          auto& out = outbox[it->first];
+          for (auto& r : it->second.replies) out.push_back(std::move(r));
+          it = parked.erase(it);
+          any = true;
+        } else if (now - it->second.since > kParkLimit) {
+          spdlog::warn("rpc server '{}': dropped {} replies to client '{}': its reply reader was never matched",
+                       options.server_id, it->second.replies.size(), it->first);
+          it = parked.erase(it);
+        } else {
+          ++it;
+        }
+      }
+      if (any) {
+        lock.unlock();
+        drain();
+        lock.lock();
+      }
+    }
+  }
+
+  // Called on DDS threads: records the match and wakes the flusher (never writes here).
+  void onMatchChange(std::map<GuidPrefix_t, int> Impl::*counts, const fdds::InstanceHandle_t& handle,
+                     int change) {
+    {
+      std::lock_guard lock(out_mutex);
+      countMatch(this->*counts, handle, change);
+      match_dirty = true;
+    }
+    match_changed.notify_all();
   }
 
   envelope::Reply makeReply(std::uint64_t id, const Status& status, Bytes payload = {}) {
@@ -130,8 +252,12 @@ struct RpcServer::Impl {
     enqueueReply(client_id, makeReply(request.correlation_id(), status, std::move(payload)));
   }
 
-  void onRequests(envelope::RequestBatch&& batch) {
+  void onRequests(envelope::RequestBatch&& batch, const fdds::SampleInfo& info) {
     if (batch.server_id() != options.server_id) return;  // not for us (shared topic misuse)
+    {
+      std::lock_guard lock(out_mutex);
+      client_participant[batch.client_id()] = info.sample_identity.writer_guid().guidPrefix;
+    }
     requests.fetch_add(batch.requests().size());
     if (batch.protocol_version() != options.protocol_version) {
       refused.fetch_add(batch.requests().size());
@@ -199,8 +325,12 @@ StatusOr<std::unique_ptr<RpcServer>> RpcServer::create(std::shared_ptr<Participa
   impl->participant = participant;
   impl->options = options;
   impl->pool = std::make_unique<internal::ThreadPool>(options.worker_threads);
+  impl->flusher = std::thread([raw] { raw->flushLoop(); });
   auto writer = Publisher<envelope::ReplyBatchPubSubType>::create(
-      participant, rpcReplyTopic(options.server_id), kRpcWriterProfile);
+      participant, rpcReplyTopic(options.server_id), kRpcWriterProfile,
+      [raw](const fdds::PublicationMatchedStatus& m) {
+        raw->onMatchChange(&Impl::reply_readers, m.last_subscription_handle, m.current_count_change);
+      });
   if (!writer.isOk()) return writer.status();
   impl->reply_writer = std::move(*writer);
 
@@ -214,8 +344,11 @@ StatusOr<std::unique_ptr<RpcServer>> RpcServer::create(std::shared_ptr<Participa
   impl->cancel_reader = std::move(*cancel);
 
   Subscriber<envelope::RequestBatchPubSubType>::Callbacks request_callbacks;
-  request_callbacks.on_sample = [raw](envelope::RequestBatch&& b, const fdds::SampleInfo&) {
-    raw->onRequests(std::move(b));
+  request_callbacks.on_sample = [raw](envelope::RequestBatch&& b, const fdds::SampleInfo& info) {
+    raw->onRequests(std::move(b), info);
+  };
+  request_callbacks.on_matched = [raw](const fdds::SubscriptionMatchedStatus& m) {
+    raw->onMatchChange(&Impl::request_writers, m.last_publication_handle, m.current_count_change);
   };
   auto reader = Subscriber<envelope::RequestBatchPubSubType>::create(
       participant, rpcRequestTopic(options.server_id), kRpcReaderProfile, std::move(request_callbacks));
@@ -243,6 +376,7 @@ RpcServer::~RpcServer() {
     for (auto& [key, token] : impl_->tokens) token.cancel();
   }
   impl_->pool->shutdown();  // queued requests finish quickly as CANCELLED
+  impl_->stopFlusher();     // replies still parked are dropped with the server
   impl_->reply_writer.reset();
 }
 

@@ -1,5 +1,5 @@
 // Publisher<PubSubT>: an RAII typed DataWriter over a fastddsgen PubSubType, with QoS from an XML
-// profile, a matched-reader count and waitForMatch().
+// profile, a matched-reader count, waitForMatch() and an optional match callback.
 #pragma once
 
 #include <chrono>
@@ -7,6 +7,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -23,10 +24,13 @@ class Publisher {
  public:
   using Data = typename PubSubT::type;
 
+  // Called on a DDS thread after the matched readers changed (keep it short; never write from it).
+  using OnMatched = std::function<void(const fdds::PublicationMatchedStatus&)>;
+
   // Creates a writer on `topic_name` with the data_writer profile `profile`.
   static StatusOr<std::unique_ptr<Publisher>> create(std::shared_ptr<Participant> participant,
-                                                     const std::string& topic_name,
-                                                     const std::string& profile) {
+                                                     const std::string& topic_name, const std::string& profile,
+                                                     OnMatched on_matched = {}) {
     auto topic = participant->topic<PubSubT>(topic_name);
     if (!topic.isOk()) return topic.status();
     fdds::DataWriterQos qos;
@@ -34,6 +38,7 @@ class Publisher {
       return failedPrecondition("data_writer profile '" + profile + "' not found in the loaded XML profiles");
     }
     std::unique_ptr<Publisher> self(new Publisher(std::move(participant)));
+    self->listener_.on_matched = std::move(on_matched);
     self->writer_ = self->participant_->publisher()->create_datawriter(
         *topic, qos, &self->listener_, fdds::StatusMask::publication_matched());
     if (self->writer_ == nullptr) {
@@ -83,13 +88,17 @@ class Publisher {
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   struct Listener : fdds::DataWriterListener {
     void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override {
-      std::lock_guard lock(mutex);
-      matched = info.current_count;
+      {
+        std::lock_guard lock(mutex);
+        matched = info.current_count;
+      }
       changed.notify_all();
+      if (on_matched) on_matched(info);
     }
     mutable std::mutex mutex;
     mutable std::condition_variable changed;
     int matched = 0;
+    OnMatched on_matched;
   };
 
   explicit Publisher(std::shared_ptr<Participant> participant) : participant_(std::move(participant)) {}
