@@ -2,10 +2,9 @@
 // separate processes with their own participants) over SHM and UDP-only. Each test uses its own
 // domain id and pid-unique worker ids, so tests never cross-talk. Generous deadlines throughout;
 // every wait is for an event (discovery, a log line), never a fixed sleep that must be long enough.
+#include <asymov/idl/envelopePubSubTypes.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
-
-#include <asymov/idl/envelopePubSubTypes.h>
 
 #include <filesystem>
 #include <future>
@@ -15,10 +14,10 @@
 #include "asymov/transport/participant.h"
 #include "asymov/transport/presence.h"
 #include "asymov/transport/publisher.h"
-#include "asymov/transport/rpc_types.h"
-#include "asymov/transport/subscriber.h"
 #include "asymov/transport/rpc_client.h"
+#include "asymov/transport/rpc_types.h"
 #include "asymov/transport/shm_cleanup.h"
+#include "asymov/transport/subscriber.h"
 #include "child_process.h"
 #include "peer_server.h"
 
@@ -347,8 +346,8 @@ TEST_F(MultiProcessTest, ReplyWaitsForTheClientsReaderToBeMatched) {
   const std::string server_id = id("late");
   auto server = startServer(server_id);
   auto raw = participant();
-  auto writer = Publisher<envelope::RequestBatchPubSubType>::create(raw, rpcRequestTopic(server_id),
-                                                                     kRpcWriterProfile);
+  auto writer =
+      Publisher<envelope::RequestBatchPubSubType>::create(raw, rpcRequestTopic(server_id), kRpcWriterProfile);
   ASSERT_TRUE(writer.isOk()) << writer.status().toString();
   ASSERT_TRUE((*writer)->waitForMatch(1, Deadline::in(kDiscovery)));
   envelope::Request request;
@@ -386,10 +385,11 @@ TEST_F(MultiProcessTest, ReplyWaitsForTheClientsReaderToBeMatched) {
     got.set_value(std::move(b));
   };
   auto reader = Subscriber<envelope::ReplyBatchPubSubType>::create(raw, rpcReplyTopic(server_id),
-                                                                    kRpcReaderProfile, std::move(callbacks));
+                                                                   kRpcReaderProfile, std::move(callbacks));
   ASSERT_TRUE(reader.isOk()) << reader.status().toString();
   auto future = got.get_future();
-  ASSERT_EQ(future.wait_for(kLong), std::future_status::ready) << "the reply was written before the match and lost";
+  ASSERT_EQ(future.wait_for(kLong), std::future_status::ready)
+      << "the reply was written before the match and lost";
   const auto reply = future.get();
   ASSERT_EQ(reply.replies().size(), 1u);
   EXPECT_EQ(reply.replies()[0].correlation_id(), 7u);

@@ -175,8 +175,9 @@ struct RpcServer::Impl {
           it = parked.erase(it);
           any = true;
         } else if (now - it->second.since > kParkLimit) {
-          spdlog::warn("rpc server '{}': dropped {} replies to client '{}': its reply reader was never matched",
-                       options.server_id, it->second.replies.size(), it->first);
+          spdlog::warn(
+              "rpc server '{}': dropped {} replies to client '{}': its reply reader was never matched",
+              options.server_id, it->second.replies.size(), it->first);
           it = parked.erase(it);
         } else {
           ++it;

@@ -29,8 +29,8 @@ class Publisher {
 
   // Creates a writer on `topic_name` with the data_writer profile `profile`.
   static StatusOr<std::unique_ptr<Publisher>> create(std::shared_ptr<Participant> participant,
-                                                     const std::string& topic_name, const std::string& profile,
-                                                     OnMatched on_matched = {}) {
+                                                     const std::string& topic_name,
+                                                     const std::string& profile, OnMatched on_matched = {}) {
     auto topic = participant->topic<PubSubT>(topic_name);
     if (!topic.isOk()) return topic.status();
     fdds::DataWriterQos qos;
