@@ -36,11 +36,16 @@ int main(int argc, char** argv) {
   spec.program = "asymov-coordinator";
   spec.description = "the aSyMov search as a service, roadmaps grown by roadmap workers";
   spec.id_prefix = "coordinator";
+  spec.duplicate_id_wait = std::chrono::milliseconds(800);
   spec.add_flags = [&](CLI::App& app) {
-    app.add_option("--min-workers", options.min_workers, "roadmap workers a request waits for (default 1)")
+    app.add_option(
+           "--min-workers", options.min_workers,
+           "roadmap workers the first requests wait for until the team has formed once; later requests go on "
+           "with the workers there are, or grow roadmaps in process with none (default 1)")
         ->check(CLI::Range(0, 1000));
-    app.add_option("--worker-wait", worker_wait,
-                   "seconds a request waits for --min-workers workers (default 10)")
+    app.add_option(
+           "--worker-wait", worker_wait,
+           "seconds a request waits for --min-workers workers before the team has formed (default 10)")
         ->check(CLI::Range(0.0, 3600.0));
     app.add_option("--worker-timeout", worker_timeout,
                    "seconds one roadmap request may take on one worker before it counts as hung (default 20)")

@@ -207,16 +207,34 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.world.share_roadmaps = request.shared_roadmaps();
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;
+  nlohmann::json team;  // how many roadmap workers this request had, when not what was asked for
+  bool local_roadmaps = false;
   if (pool_) {
-    if (Status st = pool_->waitForWorkers(options_.min_workers, Deadline::in(options_.worker_wait, cancel));
-        !st.isOk()) {
-      spdlog::error("coordinator {}: request {}: {}", options_.id, id, st.toString());
-      return resultOf(
-          id, kExitUnavailable,
-          unavailable("coordinator " + options_.id + ": " + st.message() + " within " +
-                      std::to_string(options_.worker_wait.count() / 1000.0) +
-                      " s (start asymov-roadmap-worker, or run the coordinator with --embedded-roadmaps)"));
+    // --min-workers is a start-up wait: until the team has formed once, a request waits up to
+    // worker_wait for it. Below it the request goes on with the workers there are, with none in
+    // this process.
+    // Once formed, it waits only for the workers that can come back (being re-admitted after a stall
+    // or a pause), never for a dead one.
+    const bool formed = team_formed_.load();
+    const std::size_t want =
+        formed ? std::min(options_.min_workers, std::max<std::size_t>(1, pool_->recoverableWorkers()))
+               : options_.min_workers;
+    const auto wait = options_.worker_wait;
+    (void)pool_->waitForWorkers(want, Deadline::in(wait, cancel));  // what it found is read below
+    if (cancel.isCancelled()) return resultOf(id, kExitUnavailable, cancelled("request cancelled"));
+    const std::size_t usable = pool_->usableWorkers().size();
+    local_roadmaps = usable == 0;
+    if (usable >= options_.min_workers) team_formed_ = true;
+    if (usable < options_.min_workers) {
+      team = {{"min_workers", options_.min_workers},
+              {"usable_workers", usable},
+              {"roadmaps",
+               usable == 0 ? "grown in the coordinator (no roadmap worker)" : "on the workers there are"}};
+      spdlog::warn("coordinator {}: request {}: {} of {} roadmap worker(s) usable{}", options_.id, id, usable,
+                   options_.min_workers, usable == 0 ? ": growing roadmaps in process" : "");
     }
+  }
+  if (pool_ && !local_roadmaps) {
     pool_->setScene(request.scene().name(), request.scene().text());
     backend = std::make_shared<roadmap_rpc::DistributedRoadmapBackend>(pool_, cancel);
     planning.roadmaps = backend;
@@ -271,6 +289,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   result.schedule_warning(outcome.schedule_warning);
   result.sequential_duration(outcome.sequential_duration);
   nlohmann::json statistics = backend ? backend->statistics() : nlohmann::json{{"embedded_roadmaps", true}};
+  if (!team.is_null()) statistics["team"] = team;
   // Input errors name the client's files, not the temporary copies.
   auto client_names = [&](std::string text) {
     for (const auto& [path, name] :

@@ -31,8 +31,11 @@ inline constexpr const char* kPlanProgressTopic = "asymov/plan_progress";
 
 struct CoordinatorOptions {
   std::string id = "coordinator";
-  std::size_t min_workers = 1;                      // roadmap workers a request waits for
-  std::chrono::milliseconds worker_wait{10000};     // how long it waits for them
+  // Roadmap workers the first requests wait for, up to worker_wait, until the team has formed once;
+  // later requests (and those that waited in vain) go on with the workers there are, or with
+  // roadmaps grown in process when there is none, and say so in their statistics ("team").
+  std::size_t min_workers = 1;
+  std::chrono::milliseconds worker_wait{10000};
   std::chrono::milliseconds worker_timeout{20000};  // one grow on one worker; past it: hung
   bool embedded_roadmaps = false;                   // grow roadmaps in this process (no workers)
   std::string work_dir;                             // temporary folders go here (default: system temp)
@@ -75,7 +78,8 @@ class CoordinatorService {
   std::unique_ptr<transport::Publisher<plan_service::PlanProgressPubSubType>> progress_;
   std::unique_ptr<transport::RpcServer> server_;
   std::atomic<bool> shutting_down_{false};
-  std::mutex plan_mutex_;  // one plan at a time
+  std::atomic<bool> team_formed_{false};  // min_workers were usable once
+  std::mutex plan_mutex_;                 // one plan at a time
   std::mutex observer_mutex_;
   Observer observer_;
   std::mutex running_mutex_;

@@ -1,6 +1,6 @@
 # Distributed planning with real processes (asymov-coordinator, asymov-roadmap-worker, asymov plan
 # --distributed) and the distributed benchmark script (run_benchmarks.sh, not a ctest).
-add_executable(distributed_test distributed_test.cpp)
+add_executable(distributed_test distributed_test.cpp team_recovery_test.cpp)
 target_include_directories(distributed_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
 target_link_libraries(distributed_test PRIVATE asymov::roadmap_rpc asymov::transport nlohmann_json::nlohmann_json
                       asymov::warnings GTest::gtest_main)

@@ -4,157 +4,10 @@
 // Faults: a worker SIGKILLed or SIGSTOPped mid-plan, a worker stuck in a request, a worker joining
 // late, the coordinator killed mid-request, no worker / no coordinator at all. Every wait is for an
 // event (a log line, an exit, a status) with a generous bound; no assertion on wall time.
-#include <gtest/gtest.h>
-#include <signal.h>
-#include <unistd.h>
+#include "distributed_fixture.h"
 
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <string>
-#include <vector>
-
-#include "asymov/roadmap_rpc/roadmap_client.h"
-#include "asymov/transport/participant.h"
-#include "asymov/transport/shm_cleanup.h"
-#include "child_process.h"
-
-namespace asymov {
+namespace asymov::distributed_test {
 namespace {
-
-using namespace std::chrono_literals;
-using transport::testing::ChildProcess;
-namespace fs = std::filesystem;
-
-constexpr auto kStart = 30s;  // a process printing READY on a loaded machine
-constexpr auto kPlan = 120s;  // a whole plan (B1 takes a few seconds)
-
-class DistributedTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tag_ = std::string(info->name()) + "-" + std::to_string(::getpid());
-    domain_ = 40 + static_cast<std::uint32_t>(::getpid() % 40);
-    dir_ = fs::temp_directory_path() / ("asymov_distributed_" + tag_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    clients_.clear();
-    children_.clear();
-    // Workers and coordinators killed with SIGKILL leave their shared memory behind.
-    transport::cleanStaleSharedMemory();
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  std::string id(const std::string& name) const { return name + "-" + std::to_string(::getpid()); }
-  std::vector<std::string> domainFlags() const { return {"--domain", std::to_string(domain_)}; }
-
-  ChildProcess& spawn(const std::string& bin, std::vector<std::string> args, const std::string& log) {
-    children_.push_back(std::make_unique<ChildProcess>(bin, args, (dir_ / (log + ".log")).string()));
-    EXPECT_GT(children_.back()->pid(), 0);
-    return *children_.back();
-  }
-  ChildProcess& startWorker(const std::string& name, std::vector<std::string> extra = {}) {
-    std::vector<std::string> args{"--id", id(name), "--threads", "2"};
-    for (auto& a : domainFlags()) args.push_back(a);
-    args.insert(args.end(), extra.begin(), extra.end());
-    auto& child = spawn(ROADMAP_WORKER_BIN, args, name);
-    EXPECT_TRUE(child.waitForLog("READY " + id(name), kStart)) << child.log();
-    // The test's status client discovers the worker now, not mid-plan: under CI load that first
-    // discovery took seconds, and a plan (3.2 s) could be over before waitForRoadmaps answered,
-    // so the worker or coordinator was killed or stopped too late to test anything.
-    auto s = status(name);
-    EXPECT_TRUE(s.isOk()) << s.status().toString();
-    return child;
-  }
-  ChildProcess& startCoordinator(const std::string& name, std::vector<std::string> extra = {}) {
-    std::vector<std::string> args{"--id", id(name)};
-    for (auto& a : domainFlags()) args.push_back(a);
-    args.insert(args.end(), extra.begin(), extra.end());
-    auto& child = spawn(COORDINATOR_BIN, args, name);
-    EXPECT_TRUE(child.waitForLog("READY " + id(name), kStart)) << child.log();
-    return child;
-  }
-  // `asymov plan PROBLEM... -o OUT [--distributed ...]`, started (not waited for).
-  ChildProcess& startPlan(const std::string& name, const std::string& problem, bool distributed,
-                          std::vector<std::string> extra = {}) {
-    const std::string p = std::string(ASYMOV_PROBLEMS_DIR) + "/" + problem;
-    std::vector<std::string> args{"plan", p + "/scene.yaml", p + "/domain.pddl", p + "/problem.pddl",
-                                  "-o",   planPath(name),    "--seed",           "3"};
-    if (distributed) {
-      args.push_back("--distributed");
-      for (auto& a : domainFlags()) args.push_back(a);
-    }
-    args.insert(args.end(), extra.begin(), extra.end());
-    return spawn(ASYMOV_BIN, args, name);
-  }
-  int finish(ChildProcess& child) {
-    EXPECT_TRUE(child.waitExit(kPlan)) << "did not exit in time:\n" << child.log();
-    return child.exitCode().value_or(-1);
-  }
-  std::string planPath(const std::string& name) const { return (dir_ / (name + ".json")).string(); }
-  nlohmann::json readPlan(const std::string& name) const {
-    std::ifstream in(planPath(name));
-    return nlohmann::json::parse(in, nullptr, false);
-  }
-  static std::vector<std::string> actions(const nlohmann::json& plan) {
-    std::vector<std::string> out;
-    if (plan.is_object() && plan.contains("actions")) {
-      for (const auto& a : plan["actions"]) out.push_back(a.value("pddl", ""));
-    }
-    return out;
-  }
-  int validate(const std::string& name) {
-    auto& child = spawn(ASYMOV_BIN, {"validate", planPath(name)}, name + "-validate");
-    return finish(child);
-  }
-  // The embedded plan of the same problem and seed (the reference).
-  std::vector<std::string> embeddedActions(const std::string& problem) {
-    EXPECT_EQ(finish(startPlan("embedded", problem, false)), 0);
-    return actions(readPlan("embedded"));
-  }
-
-  std::shared_ptr<transport::Participant> participant() {
-    if (!participant_) {
-      transport::TransportOptions options;
-      options.domain_id = domain_;
-      auto p = transport::ParticipantFactory::create(options, "test-" + tag_);
-      EXPECT_TRUE(p.isOk()) << p.status().toString();
-      if (p.isOk()) participant_ = *p;
-    }
-    return participant_;
-  }
-  // The worker's status through a client of its own (kept for the whole test).
-  StatusOr<roadmap_rpc::WorkerStatus> status(const std::string& name) {
-    auto& client = clients_[name];
-    if (!client) {
-      auto created = roadmap_rpc::RoadmapClient::create(participant(), id(name));
-      if (!created.isOk()) return created.status();
-      client = std::move(*created);
-    }
-    if (Status st = client->waitForWorker(Deadline::in(kStart)); !st.isOk()) return st;
-    return client->status(Deadline::in(kStart));
-  }
-  // Waits until the worker has served at least one roadmap.
-  bool waitForRoadmaps(const std::string& name) {
-    const auto until = std::chrono::steady_clock::now() + kPlan;
-    while (std::chrono::steady_clock::now() < until) {
-      auto s = status(name);
-      if (s.isOk() && s->grow_requests > 0 && !s->roadmaps.empty()) return true;
-      std::this_thread::sleep_for(50ms);
-    }
-    return false;
-  }
-
-  std::string tag_;
-  std::uint32_t domain_ = 0;
-  fs::path dir_;
-  std::vector<std::unique_ptr<ChildProcess>> children_;
-  std::shared_ptr<transport::Participant> participant_;
-  std::map<std::string, std::unique_ptr<roadmap_rpc::RoadmapClient>> clients_;
-};
 
 // 1. Coordinator + 2 workers: a valid plan, the same actions as the embedded plan of the seed,
 // roadmaps grown on both workers and the trajectories re-checked by them.
@@ -246,13 +99,12 @@ TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto reference = embeddedActions("b1");
   auto& w1 = startWorker("w1", {"--grow-delay-ms", "700"});
   startWorker("w2", {"--grow-delay-ms", "1500"});
-  startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
+  auto& coordinator = startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "3"});
   auto& plan = startPlan("distributed", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
   w1.signal(SIGSTOP);
   const int rc = finish(plan);
   w1.signal(SIGCONT);
-  w1.signal(SIGKILL);
   ASSERT_EQ(rc, 0) << plan.log();
   EXPECT_EQ(validate("distributed"), 0);
   const auto doc = readPlan("distributed");
@@ -260,6 +112,16 @@ TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto& dropped = doc["statistics"]["distributed"]["pool_since_start"]["dropped_workers"];
   ASSERT_GE(dropped.size(), 1u) << doc["statistics"].dump();
   EXPECT_EQ(dropped[0]["worker"], id("w1"));
+  // Resumed, w1 answers its probe and is re-admitted: the next request has both workers again.
+  ASSERT_TRUE(coordinator.waitForLog(id("w1") + " answers again: re-admitted", kStart)) << coordinator.log();
+  auto& again = startPlan("again", "b1", true);
+  ASSERT_EQ(finish(again), 0) << again.log();
+  const auto doc2 = readPlan("again");
+  EXPECT_EQ(actions(doc2), reference);
+  const auto& pool = doc2["statistics"]["distributed"]["pool_since_start"];
+  ASSERT_GE(pool["readmitted_workers"].size(), 1u) << pool.dump();
+  EXPECT_EQ(pool["readmitted_workers"][0]["worker"], id("w1"));
+  EXPECT_FALSE(doc2["statistics"]["distributed"].contains("team")) << doc2["statistics"].dump();
 }
 
 // 3b. A worker alive but stuck in its requests (DDS liveliness fine): detected by the attempt
@@ -274,10 +136,14 @@ TEST_F(DistributedTest, StuckWorkerDetectedByDeadline) {
   const auto doc = readPlan("distributed");
   EXPECT_EQ(actions(doc), reference);
   const auto& stats = doc["statistics"]["distributed"];
+  // The stuck worker may answer its probe (it has a free thread), be re-admitted on probation and
+  // dropped again: every drop is of the stuck worker, for its silence.
   const auto& dropped = stats["pool_since_start"]["dropped_workers"];
-  ASSERT_EQ(dropped.size(), 1u) << stats.dump();
-  EXPECT_EQ(dropped[0]["worker"], id("stuck"));
-  EXPECT_NE(dropped[0]["reason"].get<std::string>().find("no answer within"), std::string::npos);
+  ASSERT_GE(dropped.size(), 1u) << stats.dump();
+  for (const auto& d : dropped) {
+    EXPECT_EQ(d["worker"], id("stuck"));
+    EXPECT_NE(d["reason"].get<std::string>().find("no answer within"), std::string::npos);
+  }
   EXPECT_GE(stats["resent_requests"].get<int>(), 1);
 }
 
@@ -378,12 +244,18 @@ TEST_F(DistributedTest, NoCoordinatorFailsClearly) {
   EXPECT_NE(plan.log().find("no asymov coordinator answered within"), std::string::npos) << plan.log();
 }
 
-// 6b. A coordinator but no roadmap worker: the request fails with UNAVAILABLE (exit 40), bounded.
-TEST_F(DistributedTest, NoWorkerFailsClearly) {
+// 6b. A coordinator but no roadmap worker: after --worker-wait the request is planned with roadmaps
+// grown in the coordinator, and the statistics say so.
+TEST_F(DistributedTest, NoWorkerPlansInTheCoordinatorAndSaysSo) {
   startCoordinator("c", {"--min-workers", "1", "--worker-wait", "2"});
   auto& plan = startPlan("none", "b5", true);
-  EXPECT_EQ(finish(plan), 40);
-  EXPECT_NE(plan.log().find("waited for 1 roadmap worker(s)"), std::string::npos) << plan.log();
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(validate("none"), 0);
+  const auto doc = readPlan("none");
+  const auto& team = doc["statistics"]["distributed"]["team"];
+  EXPECT_EQ(team["usable_workers"], 0) << doc["statistics"].dump();
+  EXPECT_EQ(team["min_workers"], 1);
+  EXPECT_NE(team["roadmaps"].get<std::string>().find("grown in the coordinator"), std::string::npos);
 }
 
 // The coordinator with --embedded-roadmaps needs no worker and gives the embedded plan (B5).
@@ -481,4 +353,4 @@ TEST_F(DistributedTest, Ros2NodeGetsItsPlanFromTheCoordinator) {
 }
 
 }  // namespace
-}  // namespace asymov
+}  // namespace asymov::distributed_test

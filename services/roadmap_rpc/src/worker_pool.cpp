@@ -1,5 +1,7 @@
 // WorkerPool: presence-driven worker list, a priority queue dispatched onto free worker slots, one
-// thread per running attempt, bounded re-sends after a lost or hung worker.
+// thread per running attempt, bounded re-sends after a lost or hung worker, probes that re-admit a
+// dropped worker once it answers again, and pause detection (a coordinator resumed after SIGSTOP
+// does not blame its workers for the deadlines that passed while it was stopped).
 #include "asymov/roadmap_rpc/worker_pool.h"
 
 #include <spdlog/spdlog.h>
@@ -10,6 +12,7 @@
 #include <list>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -34,8 +37,18 @@ class WorkerPool::Ticket {
 
 namespace {
 
+// The dispatcher ticks every 50 ms; a gap longer than this means this process was paused.
+constexpr auto kPauseGap = std::chrono::milliseconds(1000);
+// After a pause, DDS rediscovers the peers whose leases lapsed meanwhile: faults within this window
+// after the pause are not blamed on the workers either.
+constexpr auto kAfterPause = std::chrono::milliseconds(5000);
+constexpr auto kProbeTimeout = std::chrono::milliseconds(3000);
+constexpr auto kFirstProbeDelay = std::chrono::milliseconds(500);
+constexpr auto kMaxProbeDelay = std::chrono::milliseconds(16000);
+
 struct Worker {
   std::string id;
+  transport::WorkerInfo info;  // as announced
   std::unique_ptr<transport::RpcClient> client;
   std::uint32_t slots = 1;
   std::uint32_t inflight = 0;
@@ -43,6 +56,11 @@ struct Worker {
   std::uint64_t scene_generation = 0;  // of the scene it loaded (0 = none)
   std::mutex scene_mutex;
   bool dropped = false;
+  // While dropped: a probe (a status request) is running, or when the next one may start.
+  bool probing = false;
+  Clock::time_point next_probe;
+  std::chrono::milliseconds probe_delay = kFirstProbeDelay;
+  std::uint32_t full_slots = 0;  // while on probation (re-admitted, no real request answered yet)
 };
 
 }  // namespace
@@ -62,15 +80,30 @@ struct WorkerPool::Impl {
   std::uint64_t scene_generation = 0;
   std::string scene_file, scene_text;
   Clock::time_point last_worker_seen = Clock::now();
+  // Pause detection: the dispatcher's last tick, and the end of the last pause it saw.
+  std::atomic<Clock::rep> last_tick{Clock::now().time_since_epoch().count()};
+  std::optional<Clock::time_point> last_pause_end;  // none seen yet
   // statistics
-  std::uint64_t submitted = 0, resent = 0, snapshot_resends = 0, failed = 0;
+  std::uint64_t submitted = 0, resent = 0, snapshot_resends = 0, failed = 0, pause_resends = 0;
   nlohmann::json dropped_log = nlohmann::json::array();
+  nlohmann::json readmitted_log = nlohmann::json::array();
+  nlohmann::json restarted_log = nlohmann::json::array();
 
   std::thread dispatcher;
   std::list<std::pair<std::thread, std::shared_ptr<std::atomic<bool>>>> runners;
 
   void run();
   void syncWorkers(std::unique_lock<std::mutex>& lock);
+  std::shared_ptr<Worker> makeWorker(const transport::WorkerInfo& info);
+  void probe(const std::shared_ptr<Worker>& worker, const transport::WorkerInfo& info);
+  void startProbe(const std::shared_ptr<Worker>& worker, const transport::WorkerInfo& info);  // under mutex
+  // True when this process was paused during [since, now] (or is resuming from a pause right now).
+  bool pausedSince(Clock::time_point since) const {
+    const auto tick = Clock::time_point(Clock::duration(last_tick.load()));
+    const auto now = Clock::now();
+    if (now - tick > kPauseGap) return true;
+    return last_pause_end && (*last_pause_end >= since || now - *last_pause_end < kAfterPause);
+  }
   std::shared_ptr<Worker> pickWorker(const Ticket& ticket) const;
   void execute(const std::shared_ptr<Ticket>& ticket, const std::shared_ptr<Worker>& worker);
   void dropWorker(const std::shared_ptr<Worker>& worker, const std::string& reason);
@@ -78,7 +111,7 @@ struct WorkerPool::Impl {
   Status ensureScene(const std::shared_ptr<Worker>& worker, const Deadline& deadline);
   std::size_t usableCount() const {
     std::size_t n = 0;
-    for (const auto& [id, w] : workers) n += w->dropped ? 0 : 1;
+    for (const auto& [id, w] : workers) n += !w->dropped && w->client->serverAvailable() ? 1 : 0;
     return n;
   }
 };
@@ -117,15 +150,100 @@ WorkerPool::~WorkerPool() {
   impl_->queue.clear();
 }
 
+std::shared_ptr<Worker> WorkerPool::Impl::makeWorker(const transport::WorkerInfo& info) {
+  transport::RpcClientOptions client_options;
+  client_options.server_id = info.worker_id;
+  client_options.flush_delay = std::chrono::microseconds(0);
+  auto client = transport::RpcClient::create(participant, client_options);
+  if (!client.isOk()) {
+    spdlog::warn("worker pool: cannot create a client for roadmap worker {}: {}", info.worker_id,
+                 client.status().toString());
+    return nullptr;
+  }
+  auto worker = std::make_shared<Worker>();
+  worker->id = info.worker_id;
+  worker->info = info;
+  worker->client = std::move(*client);
+  worker->slots = std::max<std::uint32_t>(1, info.capacity);
+  if (options.max_slots_per_worker > 0) worker->slots = std::min(worker->slots, options.max_slots_per_worker);
+  return worker;
+}
+
+// Probation: a dropped worker whose presence is live is sent one small request (status) through a
+// fresh client; when it answers it is re-admitted with a clean slate (it loads the scene again, its
+// roadmaps are sent with their snapshots). A failed probe doubles the delay to the next one.
+void WorkerPool::Impl::probe(const std::shared_ptr<Worker>& worker, const transport::WorkerInfo& info) {
+  auto fresh = makeWorker(info);
+  Status st = fresh ? Status::ok() : unavailable("no client");
+  if (fresh) st = fresh->client->waitForServer(Deadline::in(kProbeTimeout));
+  if (st.isOk()) {
+    StatusRequest request;
+    request.protocol_version(transport::protocolVersion());
+    st = fresh->client->call(kStatusMethod, encodeMessage(request), Deadline::in(kProbeTimeout)).get().status;
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  worker->probing = false;
+  auto it = workers.find(worker->id);
+  if (stopping || it == workers.end() || it->second != worker || !worker->dropped) return;
+  if (!st.isOk()) {
+    worker->probe_delay = std::min(kMaxProbeDelay, 2 * worker->probe_delay);
+    worker->next_probe = Clock::now() + worker->probe_delay;
+    spdlog::info("worker pool: probe of roadmap worker {} failed ({}); next in {} ms", worker->id,
+                 st.toString(), worker->probe_delay.count());
+    return;
+  }
+  // On probation: one slot until it has answered a real request; dropped again, it waits longer.
+  fresh->requests = worker->requests;
+  fresh->full_slots = fresh->slots;
+  fresh->slots = 1;
+  fresh->probe_delay = std::min(kMaxProbeDelay, 2 * worker->probe_delay);
+  it->second = fresh;
+  readmitted_log.push_back({{"worker", worker->id}, {"pid", info.pid}});
+  spdlog::info("worker pool: roadmap worker {} answers again: re-admitted ({} slots)", worker->id,
+               fresh->slots);
+  last_worker_seen = Clock::now();
+  changed.notify_all();
+}
+
+void WorkerPool::Impl::startProbe(const std::shared_ptr<Worker>& worker, const transport::WorkerInfo& info) {
+  worker->probing = true;
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  runners.emplace_back(std::thread([this, worker, info, done] {
+                         probe(worker, info);
+                         done->store(true);
+                       }),
+                       done);
+}
+
 void WorkerPool::Impl::syncWorkers(std::unique_lock<std::mutex>& lock) {
   auto live = monitor->liveWorkers();
   std::vector<transport::WorkerInfo> to_add;
+  const auto now = Clock::now();
   for (const auto& info : live) {
     if (info.role != kRoadmapRole) continue;
     auto it = workers.find(info.worker_id);
-    const bool back = rejoined.count(info.worker_id) != 0;
-    if (it == workers.end() || (it->second->dropped && back && it->second->inflight == 0))
+    if (it == workers.end()) {
       to_add.push_back(info);
+      continue;
+    }
+    auto& w = it->second;
+    const bool back = rejoined.count(info.worker_id) != 0;
+    if ((w->info.pid != info.pid || w->info.host != info.host) && w->inflight == 0 && !w->probing) {
+      // The same id, another process: a restart. What the old process held is gone.
+      spdlog::info("worker pool: roadmap worker {} restarted (pid {} -> {})", w->id, w->info.pid, info.pid);
+      restarted_log.push_back({{"worker", w->id}, {"old_pid", w->info.pid}, {"pid", info.pid}});
+      for (auto a = affinity.begin(); a != affinity.end();)
+        a = a->second == w->id ? affinity.erase(a) : std::next(a);
+      workers.erase(it);
+      to_add.push_back(info);
+      continue;
+    }
+    if (w->dropped && w->inflight == 0 && !w->probing && (back || now >= w->next_probe)) startProbe(w, info);
+  }
+  // A dropped worker that presence does not list but whose server its client sees again is probed too.
+  for (auto& [id, w] : workers) {
+    if (w->dropped && w->inflight == 0 && !w->probing && now >= w->next_probe && w->client->serverAvailable())
+      startProbe(w, w->info);
   }
   rejoined.clear();
   if (usableCount() > 0 || !to_add.empty()) last_worker_seen = Clock::now();
@@ -133,22 +251,7 @@ void WorkerPool::Impl::syncWorkers(std::unique_lock<std::mutex>& lock) {
   lock.unlock();  // creating DDS endpoints takes a while; the mutex is not needed for it
   std::vector<std::shared_ptr<Worker>> added;
   for (const auto& info : to_add) {
-    transport::RpcClientOptions client_options;
-    client_options.server_id = info.worker_id;
-    client_options.flush_delay = std::chrono::microseconds(0);
-    auto client = transport::RpcClient::create(participant, client_options);
-    if (!client.isOk()) {
-      spdlog::warn("worker pool: cannot create a client for roadmap worker {}: {}", info.worker_id,
-                   client.status().toString());
-      continue;
-    }
-    auto worker = std::make_shared<Worker>();
-    worker->id = info.worker_id;
-    worker->client = std::move(*client);
-    worker->slots = std::max<std::uint32_t>(1, info.capacity);
-    if (options.max_slots_per_worker > 0)
-      worker->slots = std::min(worker->slots, options.max_slots_per_worker);
-    added.push_back(std::move(worker));
+    if (auto worker = makeWorker(info)) added.push_back(std::move(worker));
   }
   lock.lock();
   for (auto& worker : added) {
@@ -197,6 +300,16 @@ void WorkerPool::Impl::run() {
   while (!stopping) {
     changed.wait_for(lock, std::chrono::milliseconds(50));
     if (stopping) break;
+    const auto now = Clock::now();
+    const auto previous = Clock::time_point(Clock::duration(last_tick.load()));
+    if (now - previous > kPauseGap) {
+      last_pause_end = now;
+      spdlog::warn(
+          "worker pool: this process was paused for {:.1f} s; deadlines that passed meanwhile "
+          "are not blamed on the workers",
+          std::chrono::duration<double>(now - previous).count());
+    }
+    last_tick.store(now.time_since_epoch().count());
     syncWorkers(lock);
     // Reap finished attempt threads.
     for (auto it = runners.begin(); it != runners.end();) {
@@ -289,6 +402,7 @@ void WorkerPool::Impl::dropWorker(const std::shared_ptr<Worker>& worker, const s
   // Under mutex.
   if (worker->dropped) return;
   worker->dropped = true;
+  worker->next_probe = Clock::now() + worker->probe_delay;
   std::vector<std::string> bodies;
   for (auto it = affinity.begin(); it != affinity.end();) {
     if (it->second == worker->id) {
@@ -310,6 +424,7 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
   const Deadline deadline = request.deadline;
   // The earlier of the request's deadline and the attempt timeout (keeps the cancel token).
   const Deadline attempt = deadline.within(options.attempt_timeout);
+  const auto started = Clock::now();
   Status st = Status::ok();
   transport::RpcReply reply;
   if (request.needs_scene) st = ensureScene(worker, attempt);
@@ -338,6 +453,10 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
   changed.notify_all();
   if (st.isOk()) {
     if (!request.affinity.empty()) affinity[request.affinity] = worker->id;
+    if (worker->full_slots > 0) {  // probation passed
+      worker->slots = worker->full_slots;
+      worker->full_slots = 0;
+    }
     lock.unlock();
     finish(ticket, std::move(reply.payload));
     return;
@@ -349,6 +468,18 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
   if (!worker_fault) {
     lock.unlock();
     finish(ticket, request_over && st.isOk() ? deadlineExceeded("request deadline expired") : st);
+    return;
+  }
+  if (pausedSince(started)) {
+    // This process was stopped while the attempt ran: the worker is not to blame. Run it again.
+    ++pause_resends;
+    --ticket->attempts;
+    spdlog::warn(
+        "worker pool: re-sending {} ({}) to any worker: this process was paused during the attempt "
+        "on {} ({})",
+        request.method, request.affinity.empty() ? "-" : request.affinity, worker->id, st.toString());
+    queue.push_front(ticket);
+    changed.notify_all();
     return;
   }
   dropWorker(worker,
@@ -385,11 +516,23 @@ Status WorkerPool::waitForWorkers(std::size_t n, const Deadline& deadline) {
   return Status::ok();
 }
 
+std::size_t WorkerPool::recoverableWorkers() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::set<std::string> live;
+  for (const auto& info : impl_->monitor->liveWorkers()) live.insert(info.worker_id);
+  std::size_t n = 0;
+  for (const auto& [id, w] : impl_->workers) {
+    const bool available = w->client->serverAvailable();
+    n += (!w->dropped && available) || (w->dropped && (w->probing || available || live.count(id))) ? 1 : 0;
+  }
+  return n;
+}
+
 std::vector<std::string> WorkerPool::usableWorkers() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   std::vector<std::string> out;
   for (const auto& [id, w] : impl_->workers) {
-    if (!w->dropped) out.push_back(id);
+    if (!w->dropped && w->client->serverAvailable()) out.push_back(id);
   }
   return out;
 }
@@ -440,6 +583,9 @@ nlohmann::json WorkerPool::statistics() const {
           {"snapshot_resends", impl_->snapshot_resends},
           {"failed_requests", impl_->failed},
           {"dropped_workers", impl_->dropped_log},
+          {"readmitted_workers", impl_->readmitted_log},
+          {"restarted_workers", impl_->restarted_log},
+          {"pause_resends", impl_->pause_resends},
           {"workers", per_worker}};
 }
 

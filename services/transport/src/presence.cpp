@@ -177,8 +177,12 @@ StatusOr<std::unique_ptr<PresenceMonitor>> PresenceMonitor::create(std::shared_p
     if (s.not_alive_count_change > 0) raw->setLive(handleKey(s.last_publication_handle), false, false);
     if (s.alive_count_change > 0) raw->setLive(handleKey(s.last_publication_handle), true, false);
   };
+  // An unmatched announcer (its participant's lease expired: dead or paused) is kept as not live, so
+  // that when the same writer is matched again (the process resumed) its workers are live again:
+  // the writer does not send its announcement a second time.
   callbacks.on_matched = [raw](const fdds::SubscriptionMatchedStatus& s) {
-    if (s.current_count_change < 0) raw->setLive(handleKey(s.last_publication_handle), false, true);
+    if (s.current_count_change < 0) raw->setLive(handleKey(s.last_publication_handle), false, false);
+    if (s.current_count_change > 0) raw->setLive(handleKey(s.last_publication_handle), true, false);
   };
   auto reader = Subscriber<presence::WorkerAnnouncementPubSubType>::create(
       participant, kPresenceTopic, kPresenceReaderProfile, std::move(callbacks));

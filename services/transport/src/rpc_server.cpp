@@ -2,7 +2,8 @@
 // A reply is written only once the reply writer has matched the requesting participant's reply
 // reader: DDS discovery is not symmetric, and a reply written to a volatile topic before the writer
 // knows the reader is never delivered (the client would wait for its deadline). Such replies are
-// parked and written when the match arrives.
+// parked and written when the match arrives. A client whose request writer loses liveliness or
+// unmatches (its process died or paused) has its running requests cancelled.
 #include "asymov/transport/rpc_server.h"
 
 #include <asymov/idl/envelopePubSubTypes.h>
@@ -66,7 +67,7 @@ struct RpcServer::Impl {
   bool writing = false;
   // Under out_mutex: the participant each client's requests came from, the request writers and
   // reply readers matched per remote participant, and the replies waiting for a reader match.
-  std::map<std::string, GuidPrefix_t> client_participant;
+  std::map<std::string, eprosima::fastrtps::rtps::GUID_t> client_writer;
   std::map<GuidPrefix_t, int> request_writers;
   std::map<GuidPrefix_t, int> reply_readers;
   std::map<std::string, Parked> parked;
@@ -87,10 +88,10 @@ struct RpcServer::Impl {
   // True when the reply writer has matched the reply reader of every client in `client`'s participant
   // (as many readers as that participant has request writers), or the participant is unknown.
   bool reachableLocked(const std::string& client) const {
-    auto it = client_participant.find(client);
-    if (it == client_participant.end()) return true;
-    auto readers = reply_readers.find(it->second);
-    auto writers = request_writers.find(it->second);
+    auto it = client_writer.find(client);
+    if (it == client_writer.end()) return true;
+    auto readers = reply_readers.find(it->second.guidPrefix);
+    auto writers = request_writers.find(it->second.guidPrefix);
     const int need = std::max(1, writers == request_writers.end() ? 0 : writers->second);
     return readers != reply_readers.end() && readers->second >= need;
   }
@@ -257,7 +258,7 @@ struct RpcServer::Impl {
     if (batch.server_id() != options.server_id) return;  // not for us (shared topic misuse)
     {
       std::lock_guard lock(out_mutex);
-      client_participant[batch.client_id()] = info.sample_identity.writer_guid().guidPrefix;
+      client_writer[batch.client_id()] = info.sample_identity.writer_guid();
     }
     requests.fetch_add(batch.requests().size());
     if (batch.protocol_version() != options.protocol_version) {
@@ -292,6 +293,25 @@ struct RpcServer::Impl {
       if (!queued) {
         enqueueReply(*client, makeReply(shared->correlation_id(), unavailable("server shutting down")));
       }
+    }
+  }
+
+  // The request writer `handle` is gone (liveliness lost or unmatched): cancels its clients' calls.
+  void onClientGone(const fdds::InstanceHandle_t& handle) {
+    const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(handle);
+    std::set<std::string> gone;
+    {
+      std::lock_guard lock(out_mutex);
+      for (const auto& [client, writer] : client_writer)
+        if (writer == guid) gone.insert(client);
+    }
+    if (gone.empty()) return;
+    std::lock_guard lock(tokens_mutex);
+    for (auto& [key, token] : tokens) {
+      if (gone.count(key.first) == 0 || token.isCancelled()) continue;
+      token.cancel();
+      spdlog::warn("rpc server '{}': client '{}' is gone; its request {} is cancelled", options.server_id,
+                   key.first, key.second);
     }
   }
 
@@ -350,6 +370,10 @@ StatusOr<std::unique_ptr<RpcServer>> RpcServer::create(std::shared_ptr<Participa
   };
   request_callbacks.on_matched = [raw](const fdds::SubscriptionMatchedStatus& m) {
     raw->onMatchChange(&Impl::request_writers, m.last_publication_handle, m.current_count_change);
+    if (m.current_count_change < 0) raw->onClientGone(m.last_publication_handle);
+  };
+  request_callbacks.on_liveliness = [raw](const fdds::LivelinessChangedStatus& l) {
+    if (l.not_alive_count_change > 0) raw->onClientGone(l.last_publication_handle);
   };
   auto reader = Subscriber<envelope::RequestBatchPubSubType>::create(
       participant, rpcRequestTopic(options.server_id), kRpcReaderProfile, std::move(request_callbacks));

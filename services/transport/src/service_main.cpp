@@ -5,14 +5,42 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <optional>
+#include <thread>
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/core/version.h"
 #include "asymov/transport/participant.h"
+#include "asymov/transport/presence.h"
 #include "asymov/transport/transport_options.h"
 
 namespace asymov::transport {
+namespace {
+
+// Another live process announcing `id` (a process of this host whose pid no longer runs is a stale
+// announcement of a crashed predecessor, not a duplicate). Watches presence for `wait`.
+StatusOr<std::optional<WorkerInfo>> findDuplicate(const std::shared_ptr<Participant>& participant,
+                                                  const std::string& id, std::chrono::milliseconds wait) {
+  auto monitor = PresenceMonitor::create(participant);
+  if (!monitor.isOk()) return monitor.status();
+  char host[64] = {};
+  ::gethostname(host, sizeof(host) - 1);
+  const auto until = Clock::now() + wait;
+  do {
+    if (auto info = (*monitor)->worker(id)) {
+      const bool same_host = info->host == host;
+      const bool stale =
+          same_host && info->pid > 0 && ::kill(static_cast<pid_t>(info->pid), 0) != 0 && errno == ESRCH;
+      if (!(same_host && info->pid == ::getpid()) && !stale) return std::optional<WorkerInfo>(*info);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } while (Clock::now() < until);
+  return std::optional<WorkerInfo>();
+}
+
+}  // namespace
 
 int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   // Block the termination signals before any thread starts, so that only sigwait sees them.
@@ -44,6 +72,22 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   if (!participant.isOk()) {
     std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), participant.status().toString().c_str());
     return kExitUnavailable;
+  }
+  if (spec.duplicate_id_wait.count() > 0) {
+    auto duplicate = findDuplicate(*participant, id, spec.duplicate_id_wait);
+    if (!duplicate.isOk()) {
+      std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), duplicate.status().toString().c_str());
+      return kExitUnavailable;
+    }
+    if (*duplicate) {
+      const auto& d = **duplicate;
+      std::fprintf(stderr,
+                   "%s: error: id '%s' is already used on domain %u by a %s (pid %lld on host %s); give this "
+                   "process another --id\n",
+                   spec.program.c_str(), id.c_str(), options->domain_id, d.role.c_str(),
+                   static_cast<long long>(d.pid), d.host.c_str());
+      return kExitInputError;
+    }
   }
   auto service = spec.start(*participant, id);
   if (!service.isOk()) {

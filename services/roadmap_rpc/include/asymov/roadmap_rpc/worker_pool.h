@@ -64,6 +64,8 @@ class WorkerPool {
   // Waits until at least n workers are usable; UNAVAILABLE naming how many were seen otherwise.
   Status waitForWorkers(std::size_t n, const Deadline& deadline);
   std::vector<std::string> usableWorkers() const;
+  // Usable workers plus dropped ones that may be re-admitted soon (being probed, or seen live again).
+  std::size_t recoverableWorkers() const;
   // The scene every worker loads (load_scene) before serving a request that needs it.
   void setScene(const std::string& file_name, const std::string& yaml_text);
 

@@ -1,11 +1,13 @@
 // serviceMain: the start-up and shutdown every asymov DDS process shares (the task worker, the
 // roadmap worker, the coordinator): block SIGTERM/SIGINT before any thread starts, parse the
 // service's flags plus the transport flags, create the participant, start the service, print
-// "READY <id>" on stdout, wait for a termination signal, stop the service, exit 0.
+// "READY <id>" on stdout, wait for a termination signal, stop the service, exit 0. Optionally it
+// refuses an id that another live process already announces.
 // Exit codes: 0 after a signal, 30 on bad flags (or a start-up INVALID_ARGUMENT), 40 when DDS or the
 // service cannot be set up.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -35,6 +37,9 @@ struct ServiceMainSpec {
   std::function<void(CLI::App&)> add_flags;
   // Starts the service on the participant under `id`.
   std::function<StatusOr<RunningService>(const std::shared_ptr<Participant>&, const std::string& id)> start;
+  // When > 0: before starting, watch worker presence this long and refuse (exit 30) an id another
+  // live process already announces (two servers on one id would both answer every request).
+  std::chrono::milliseconds duplicate_id_wait{0};
 };
 
 int serviceMain(int argc, char** argv, const ServiceMainSpec& spec);
