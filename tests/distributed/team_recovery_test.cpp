@@ -40,13 +40,18 @@ TEST_F(DistributedTest, KilledWorkerThenRestartedUnderItsIdServesAgain) {
 // The coordinator SIGSTOPped mid-plan for longer than the worker timeout, then resumed: it does not
 // blame its healthy workers for the deadlines that passed while it was stopped, and the next request
 // is planned with both. (The paused request itself may be lost: its client sees the coordinator's
-// liveliness lapse, as it would for a dead one.)
+// liveliness lapse, as it would for a dead one.) Over UDP: with Fast DDS 2.9's shared-memory
+// transport the workers' ports to a process paused for seconds stay inoperative after it resumes
+// (its listener missed the ports' health checks) and the team cannot talk again; see
+// docs/transport.md.
 TEST_F(DistributedTest, PausedCoordinatorKeepsItsWorkers) {
+  const std::vector<std::string> udp{"--transport", "udp-only"};
   const auto reference = embeddedActions("b1");
-  startWorker("w1", {"--grow-delay-ms", "500"});
-  startWorker("w2", {"--grow-delay-ms", "500"});
-  auto& coordinator = startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "2"});
-  auto& plan = startPlan("paused", "b1", true);
+  startWorker("w1", {"--grow-delay-ms", "500", "--transport", "udp-only"});
+  startWorker("w2", {"--grow-delay-ms", "500", "--transport", "udp-only"});
+  auto& coordinator =
+      startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "2", "--transport", "udp-only"});
+  auto& plan = startPlan("paused", "b1", true, udp);
   ASSERT_TRUE(waitForRoadmaps("w1"));
   coordinator.signal(SIGSTOP);
   std::this_thread::sleep_for(4s);  // the pause itself (longer than --worker-timeout)
@@ -54,7 +59,7 @@ TEST_F(DistributedTest, PausedCoordinatorKeepsItsWorkers) {
   const int paused_rc = finish(plan);
   EXPECT_TRUE(paused_rc == 0 || paused_rc == 40) << plan.log();
   EXPECT_TRUE(coordinator.waitForLog("this process was paused for", kStart)) << coordinator.log();
-  auto& next = startPlan("next", "b1", true);
+  auto& next = startPlan("next", "b1", true, udp);
   ASSERT_EQ(finish(next), 0) << next.log() << coordinator.log();
   EXPECT_EQ(validate("next"), 0);
   const auto doc = readPlan("next");
