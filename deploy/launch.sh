@@ -1,16 +1,28 @@
 #!/usr/bin/env bash
 # deploy/launch.sh — starts a local asymov team (one coordinator, N roadmap workers, optionally task
-# workers) as separate processes on one DDS domain, waits until each says READY, and stops all of them
-# cleanly on Ctrl-C / SIGTERM (SIGTERM, then SIGKILL after a bounded wait). Then plan with
+# workers) as separate processes on one DDS domain, waits until each says READY, supervises them (a
+# process that exits is restarted under its id with back-off 1, 2, 4 ... 30 s, at most
+# --max-restarts times each; the back-off resets after 60 s up), and stops all of them cleanly on
+# SIGINT / SIGTERM however it was started (SIGTERM, then SIGKILL after a bounded wait). Then plan with
 #   build/bin/asymov plan --distributed --domain D scene.yaml domain.pddl problem.pddl
 #
 # Usage: deploy/launch.sh [--workers N] [--task-workers M] [--domain D] [--bin DIR] [--log-dir DIR]
-#                         [--roadmap-dir DIR] [--ros2] [-- extra transport flags for every process]
+#                         [--roadmap-dir DIR] [--ros2] [--max-restarts K]
+#                         [-- extra transport flags for every process]
 # Extra transport flags (after --) are passed to every process, e.g. -- --transport udp-only, or
 # -- --discovery-server 10.0.0.1:11811, or -- --peers 10.0.0.1,10.0.0.2.
 # Exit status: 0 after a clean stop, 40 if a process did not become ready, 1 on bad arguments or when
-# the coordinator exits on its own.
+# the coordinator exited more than --max-restarts times.
 set -euo pipefail
+
+# A script started with `cmd &` from another script gets SIGINT and SIGQUIT ignored, and bash cannot
+# trap a signal ignored on entry: re-exec once through perl (Essential in Debian) with them reset.
+if [[ -z "${ASYMOV_LAUNCH_REEXEC:-}" ]]; then
+  export ASYMOV_LAUNCH_REEXEC=1
+  exec perl -e '$SIG{INT} = "DEFAULT"; $SIG{QUIT} = "DEFAULT"; exec {$ARGV[0]} @ARGV or die "launch.sh: cannot re-exec: $!\n"' \
+    -- "$BASH" "${BASH_SOURCE[0]}" "$@"
+fi
+unset ASYMOV_LAUNCH_REEXEC
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 workers=2
@@ -21,9 +33,10 @@ log_dir=""
 roadmap_dir=""
 ros2=0
 ready_timeout=30
+max_restarts=10
 extra=()
 
-usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -35,6 +48,7 @@ while [[ $# -gt 0 ]]; do
     --roadmap-dir) roadmap_dir="$2"; shift 2 ;;
     --ros2) ros2=1; shift ;;
     --ready-timeout) ready_timeout="$2"; shift 2 ;;
+    --max-restarts) max_restarts="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "launch.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
@@ -42,6 +56,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$workers" =~ ^[0-9]+$ ]] || { echo "launch.sh: --workers needs a number, got '$workers'" >&2; exit 1; }
 [[ "$task_workers" =~ ^[0-9]+$ ]] || { echo "launch.sh: --task-workers needs a number" >&2; exit 1; }
+[[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "launch.sh: --max-restarts needs a number" >&2; exit 1; }
 needed=(asymov-coordinator asymov-roadmap-worker)
 [[ $task_workers == 0 ]] || needed+=(asymov-task-worker)
 for exe in "${needed[@]}"; do
@@ -84,12 +99,29 @@ on_signal() {
 }
 trap on_signal INT TERM
 
-# start NAME EXE ARGS... — runs one process with its log, remembers its pid.
+# start NAME EXE ARGS... — runs one process with its log (appended to on restarts), remembers its
+# pid and its command line (for restarts).
+declare -A cmdline=() restarts=() started_at=() next_start=() backoff=()
 start() {
   local name="$1"; shift
-  "$@" >"$log_dir/$name.log" 2>&1 &
+  cmdline[$name]="$(printf '%q ' "$@")"
+  restarts[$name]=0
+  backoff[$name]=1
+  "$@" >>"$log_dir/$name.log" 2>&1 &
   pids+=("$!")
   names+=("$name")
+  started_at[$name]=$SECONDS
+}
+
+# restart IDX — starts process IDX again with its command line.
+restart() {
+  local idx="$1" name="${names[$1]}"
+  restarts[$name]=$((restarts[$name] + 1))
+  echo "launch.sh: restarting $name (restart ${restarts[$name]}/$max_restarts)" >&2
+  eval "${cmdline[$name]}" '>>"$log_dir/$name.log" 2>&1 &'
+  pids[$idx]=$!
+  started_at[$name]=$SECONDS
+  echo "  $name pid ${pids[$idx]}"
 }
 
 wait_ready() {
@@ -129,25 +161,37 @@ echo "launch.sh: team ready on domain $domain: coordinator + $workers roadmap wo
      "worker(s); logs in $log_dir; Ctrl-C stops it"
 for idx in "${!pids[@]}"; do echo "  ${names[$idx]} pid ${pids[$idx]}"; done
 
-# Watch the team: a worker that dies is reported (the coordinator re-assigns its roadmaps); the
-# coordinator dying ends the team.
-coordinator_pid="${pids[-1]}"
-declare -A reported=()
+# Supervise: a process that exits is reported and restarted after its back-off (1, 2, 4 ... 30 s; back
+# to 1 s once it has run for 60 s); past --max-restarts a worker is left down, the coordinator ends
+# the team.
 while true; do
   sleep 0.5 &
   wait $! || true
   [[ $stopping == 0 ]] || break
   for idx in "${!pids[@]}"; do
     pid="${pids[$idx]}"
-    if ! kill -0 "$pid" 2>/dev/null && [[ -z "${reported[$pid]:-}" ]]; then
-      reported[$pid]=1
-      echo "launch.sh: ${names[$idx]} (pid $pid) exited; see $log_dir/${names[$idx]}.log" >&2
+    name="${names[$idx]}"
+    kill -0 "$pid" 2>/dev/null && { (( SECONDS - started_at[$name] < 60 )) || backoff[$name]=1; continue; }
+    if [[ -z "${next_start[$name]:-}" ]]; then
+      rc=0; wait "$pid" 2>/dev/null || rc=$?
+      echo "launch.sh: $name (pid $pid) exited with status $rc; see $log_dir/$name.log" >&2
+      if (( restarts[$name] >= max_restarts )); then
+        if [[ $name == coordinator ]]; then
+          echo "launch.sh: the coordinator exited $max_restarts times, stopping the team" >&2
+          trap - INT TERM
+          stop_all
+          exit 1
+        fi
+        echo "launch.sh: $name restarted $max_restarts times; leaving it down" >&2
+        next_start[$name]=never
+        continue
+      fi
+      next_start[$name]=$((SECONDS + backoff[$name]))
+      backoff[$name]=$(( backoff[$name] * 2 > 30 ? 30 : backoff[$name] * 2 ))
+    fi
+    if [[ ${next_start[$name]} != never ]] && (( SECONDS >= next_start[$name] )); then
+      unset "next_start[$name]"
+      restart "$idx"
     fi
   done
-  if ! kill -0 "$coordinator_pid" 2>/dev/null; then
-    echo "launch.sh: the coordinator exited, stopping the team" >&2
-    trap - INT TERM
-    stop_all
-    exit 1
-  fi
 done

@@ -4,8 +4,12 @@ if(TARGET asymov-coordinator)
   add_test(NAME deploy.LaunchScriptTeamPlansAndStops
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
                    ${CMAKE_SOURCE_DIR}/problems/b5 211)
+  add_test(NAME deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_supervision_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
+                   ${CMAKE_SOURCE_DIR}/problems/b5 213)
   add_test(NAME deploy.SystemdUnitsStartTheRealProcesses
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov> 212)
-  set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.SystemdUnitsStartTheRealProcesses
+  set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
+                       deploy.SystemdUnitsStartTheRealProcesses
                        PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")
 endif()

@@ -447,6 +447,23 @@ void WorkerPool::Impl::execute(const std::shared_ptr<Ticket>& ticket, const std:
       reply = worker->client->call(request.method, request.payload_elsewhere, attempt).get();
     }
     st = reply.status;
+    if (request.needs_scene && st.code() == StatusCode::kFailedPrecondition &&
+        st.message().find("no scene loaded") != std::string::npos) {
+      // The process behind this id restarted since it loaded the scene (before presence said so).
+      {
+        std::lock_guard<std::mutex> scene_lock(worker->scene_mutex);
+        worker->scene_generation = 0;
+      }
+      st = ensureScene(worker, attempt);
+      if (st.isOk()) {
+        reply = worker->client
+                    ->call(request.method,
+                           request.payload_elsewhere.empty() ? request.payload : request.payload_elsewhere,
+                           attempt)
+                    .get();
+        st = reply.status;
+      }
+    }
   }
   std::unique_lock<std::mutex> lock(mutex);
   --worker->inflight;
