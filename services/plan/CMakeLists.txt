@@ -8,6 +8,7 @@ add_library(asymov_plan
   src/fcl_body.cpp
   src/fact_timeline.cpp
   src/world_timeline.cpp
+  src/motion_limits.cpp
   src/plan_validator.cpp
   src/plan_builder.cpp
 )
@@ -24,6 +25,15 @@ target_include_directories(asymov_plan PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 if(TARGET asymov::symbolic)
   target_link_libraries(asymov_plan PRIVATE asymov::symbolic)
   target_compile_definitions(asymov_plan PRIVATE ASYMOV_PLAN_HAVE_SYMBOLIC=1)
+  target_sources(asymov_plan PRIVATE src/plan_steps.cpp src/action_kind_check.cpp src/symbolic_place_check.cpp
+                                     src/causal_order_check.cpp)
+endif()
+# The plan's world is compared with its scene file (asymov::geometry's loader; the validator's
+# collision checks still use its own FCL objects).
+if(TARGET asymov::geometry)
+  target_link_libraries(asymov_plan PRIVATE asymov::geometry)
+  target_compile_definitions(asymov_plan PRIVATE ASYMOV_PLAN_HAVE_SCENE=1)
+  target_sources(asymov_plan PRIVATE src/world_match.cpp)
 endif()
 asymov_install_library(asymov_plan plan ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

@@ -12,6 +12,7 @@ add_library(asymov_symbolic
   src/landmarks.cpp
   src/search_lama.cpp
   src/validator.cpp
+  src/on_effects.cpp
   src/plan_file.cpp
 )
 add_library(asymov::symbolic ALIAS asymov_symbolic)

@@ -1,21 +1,26 @@
 // Plan extraction: shortcut + time parameterisation of each motion, PlanFile assembly.
 #include "asymov/hybrid/plan_builder.h"
 
+#include "asymov/plan/plan_builder.h"
 #include "asymov/roadmap/path_processing.h"
 
 namespace asymov::hybrid {
 
 namespace {
 
-plan::BodyInfo bodyInfo(const std::string& name, const std::string& kind,
-                        const std::vector<geometry::Shape>& shapes, const geometry::Pose2& initial) {
-  plan::BodyInfo b;
-  b.name = name;
-  b.kind = kind;
-  b.shapes = shapes;
-  b.initial = initial;
-  b.final_pose = initial;
-  return b;
+// A symbolic action's places: the parameters that are a robot's specific positions in a scene region
+// (is-specific-pos P REGION), and that robot.
+void setPlaces(plan::PlanAction& a, const symbolic::GroundAction& ground, const DomainBinding& binding,
+               const geometry::Scene& scene) {
+  for (const auto& arg : ground.args) {
+    const PositionMeaning* pm = binding.position(arg);
+    if (pm == nullptr || pm->kind != PositionKind::kInRegion) continue;
+    const geometry::Region* r = scene.region(pm->region);
+    const SymbolicBody* sb = binding.body(pm->body);
+    if (r == nullptr || sb == nullptr || sb->kind != SymbolicBody::Kind::kRobot) continue;
+    a.robot = sb->robot;
+    a.places.push_back({arg, r->name, r->xmin, r->xmax, r->ymin, r->ymax});
+  }
 }
 
 }  // namespace
@@ -25,19 +30,8 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
   const auto& binding = model.binding();
   const auto& task = model.task();
   const auto meanings = classifyActions(task, binding);
-  plan::PlanFile p;
+  plan::PlanFile p = plan::planSkeleton(scene, inputs.domain_file, inputs.problem_file);
   p.scene_file = inputs.scene_file;
-  p.domain_file = inputs.domain_file;
-  p.problem_file = inputs.problem_file;
-  p.xmin = scene.bounds.xmin;
-  p.xmax = scene.bounds.xmax;
-  p.ymin = scene.bounds.ymin;
-  p.ymax = scene.bounds.ymax;
-  for (const auto& o : scene.obstacles) p.obstacles.push_back({o.name, o.shapes, o.absent_when});
-  for (const auto& r : scene.robots) p.bodies.push_back(bodyInfo(r.name, "robot", r.shapes, r.initial));
-  for (const auto& o : scene.objects) p.bodies.push_back(bodyInfo(o.name, "object", o.shapes, o.initial));
-  for (const auto& g : scene.grasps)
-    p.grasps.push_back({g.robot, g.object, g.object_in_robot, g.both_ends, g.overlap_parts});
 
   double t = 0;
   std::uint64_t seed = inputs.seed;
@@ -90,6 +84,7 @@ plan::PlanFile buildPlan(WorldModel& model, const SearchOutcome& outcome, const 
         break;
       default:
         a.kind = "symbolic";
+        setPlaces(a, task.actions()[static_cast<std::size_t>(step.action)], binding, scene);
         t += 1.0;
         break;
     }

@@ -14,7 +14,14 @@ PlanFile planSkeleton(const geometry::Scene& scene, const std::string& domain_fi
   plan.xmin = scene.bounds.xmin, plan.xmax = scene.bounds.xmax;
   plan.ymin = scene.bounds.ymin, plan.ymax = scene.bounds.ymax;
   for (const auto& o : scene.obstacles) plan.obstacles.push_back({o.name, o.shapes, o.absent_when});
-  for (const auto& r : scene.robots) plan.bodies.push_back({r.name, "robot", r.shapes, r.initial, r.initial});
+  for (const auto& r : scene.robots) {
+    BodyInfo b{r.name, "robot", r.shapes, r.initial, r.initial};
+    b.max_speed = r.max_speed;
+    b.max_yaw_rate = r.max_yaw_rate;
+    b.steering = r.steering == geometry::Steering::kReedsShepp ? "reeds_shepp" : "holonomic";
+    if (r.steering == geometry::Steering::kReedsShepp) b.turning_radius = r.turning_radius;
+    plan.bodies.push_back(std::move(b));
+  }
   for (const auto& o : scene.objects)
     plan.bodies.push_back({o.name, "object", o.shapes, o.initial, o.initial});
   for (const auto& g : scene.grasps)

@@ -132,6 +132,14 @@ class Reader {
     return number(*v, path + "/" + key);
   }
 
+  // A positive number; 0 when absent and not required.
+  double positive(const json& j, const std::string& path, const char* key, bool required) {
+    if (!j.contains(key) && !required) return 0.0;
+    const double d = number(j, path, key, required);
+    if (d <= 0.0 && j.contains(key) && j[key].is_number()) error(path + "/" + key, "must be positive");
+    return d;
+  }
+
   // Non-negative size.
   double size(const json& j, const std::string& path, const char* key) {
     const double d = number(j, path, key);
@@ -277,12 +285,18 @@ nlohmann::json planToJson(const PlanFile& plan) {
     j["obstacles"].push_back(std::move(oj));
   }
   j["bodies"] = json::array();
-  for (const auto& b : plan.bodies)
-    j["bodies"].push_back({{"name", b.name},
-                           {"kind", b.kind},
-                           {"shapes", shapesJson(b.shapes)},
-                           {"initial", poseJson(b.initial)},
-                           {"final", poseJson(b.final_pose)}});
+  for (const auto& b : plan.bodies) {
+    json bj{{"name", b.name},
+            {"kind", b.kind},
+            {"shapes", shapesJson(b.shapes)},
+            {"initial", poseJson(b.initial)},
+            {"final", poseJson(b.final_pose)}};
+    if (b.max_speed > 0) bj["max_speed"] = b.max_speed;
+    if (b.max_yaw_rate > 0) bj["max_yaw_rate"] = b.max_yaw_rate;
+    if (!b.steering.empty()) bj["steering"] = b.steering;
+    if (b.steering == "reeds_shepp") bj["turning_radius"] = b.turning_radius;
+    j["bodies"].push_back(std::move(bj));
+  }
   j["grasps"] = json::array();
   for (const auto& g : plan.grasps)
     j["grasps"].push_back({{"robot", g.robot},
@@ -304,6 +318,16 @@ nlohmann::json planToJson(const PlanFile& plan) {
     }
     if (!a.robot.empty()) aj["robot"] = a.robot;
     if (!a.object.empty()) aj["object"] = a.object;
+    if (!a.places.empty()) {
+      aj["places"] = json::array();
+      for (const auto& pl : a.places)
+        aj["places"].push_back({{"position", pl.position},
+                                {"region", pl.region},
+                                {"xmin", pl.xmin},
+                                {"xmax", pl.xmax},
+                                {"ymin", pl.ymin},
+                                {"ymax", pl.ymax}});
+    }
     j["actions"].push_back(std::move(aj));
   }
   j["goals"] = json::array();
@@ -335,9 +359,12 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
   if (doc.contains("format") && doc["format"].is_string() && format != "asymov-plan")
     r.error("/format", "expected \"asymov-plan\", got \"" + format + "\"");
   plan.version = r.integer(doc, "", "version");
-  if (doc.contains("version") && doc["version"].is_number_integer() && plan.version != kPlanFormatVersion)
+  if (doc.contains("version") && doc["version"].is_number_integer() &&
+      (plan.version < kOldestPlanFormatVersion || plan.version > kPlanFormatVersion))
     r.error("/version", "unsupported version " + std::to_string(plan.version) +
-                            " (this reader knows version " + std::to_string(kPlanFormatVersion) + ")");
+                            " (this reader knows versions " + std::to_string(kOldestPlanFormatVersion) +
+                            " to " + std::to_string(kPlanFormatVersion) + ")");
+  const bool limits_required = plan.version >= 2;
   plan.scene_file = r.string(doc, "", "scene_file", false);
   plan.domain_file = r.string(doc, "", "domain_file", false);
   plan.problem_file = r.string(doc, "", "problem_file", false);
@@ -371,7 +398,10 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string p = "/bodies/" + std::to_string(i);
       const json& b = (*a)[i];
-      if (!r.object(b, p, {"name", "kind", "shapes", "initial", "final"})) continue;
+      if (!r.object(b, p,
+                    {"name", "kind", "shapes", "initial", "final", "max_speed", "max_yaw_rate", "steering",
+                     "turning_radius"}))
+        continue;
       BodyInfo info;
       info.name = r.string(b, p, "name");
       if (!info.name.empty() && !body_names.insert(info.name).second)
@@ -382,6 +412,23 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
       info.shapes = r.shapes(b, p, true);
       info.initial = r.pose(b, p, "initial");
       info.final_pose = r.pose(b, p, "final");
+      const bool robot = info.kind == "robot";
+      if (!robot) {
+        for (const char* key : {"max_speed", "max_yaw_rate", "steering", "turning_radius"})
+          if (b.contains(key)) r.error(p + "/" + key, "only robots have motion limits");
+      } else {
+        info.max_speed = r.positive(b, p, "max_speed", limits_required);
+        info.max_yaw_rate = r.positive(b, p, "max_yaw_rate", limits_required);
+        info.steering = r.string(b, p, "steering", limits_required);
+        if (b.contains("steering") && b["steering"].is_string() && info.steering != "holonomic" &&
+            info.steering != "reeds_shepp")
+          r.error(p + "/steering",
+                  "expected \"holonomic\" or \"reeds_shepp\", got \"" + info.steering + "\"");
+        if (info.steering == "reeds_shepp")
+          info.turning_radius = r.positive(b, p, "turning_radius", true);
+        else if (b.contains("turning_radius"))
+          r.error(p + "/turning_radius", "only a reeds_shepp robot has a turning radius");
+      }
       plan.bodies.push_back(std::move(info));
     }
   }
@@ -407,7 +454,8 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string p = "/actions/" + std::to_string(i);
       const json& aj = (*a)[i];
-      if (!r.object(aj, p, {"index", "pddl", "kind", "start", "end", "motions", "robot", "object"})) continue;
+      if (!r.object(aj, p, {"index", "pddl", "kind", "start", "end", "motions", "robot", "object", "places"}))
+        continue;
       PlanAction act;
       act.index = r.integer(aj, p, "index");
       if (aj.contains("index") && aj["index"].is_number_integer() && act.index != static_cast<int>(i))
@@ -444,6 +492,27 @@ StatusOr<PlanFile> planFromJson(const nlohmann::json& doc, const std::string& fi
       if (act.kind == "goto" && act.motions.empty()) r.error(p + "/motions", "a goto needs one motion");
       act.robot = r.string(aj, p, "robot", act.kind == "grasp" || act.kind == "ungrasp");
       act.object = r.string(aj, p, "object", act.kind == "grasp" || act.kind == "ungrasp");
+      if (act.kind == "symbolic" && !act.object.empty())
+        r.error(p + "/object", "a symbolic action names its robot only");
+      if (const json* pls = r.array(aj, p, "places", false)) {
+        if (act.kind != "symbolic") r.error(p + "/places", "only symbolic actions have places");
+        if (act.robot.empty() && !pls->empty())
+          r.error(p + "/robot", "an action with places needs its robot");
+        for (std::size_t k = 0; k < pls->size(); ++k) {
+          const std::string pp = p + "/places/" + std::to_string(k);
+          const json& pj = (*pls)[k];
+          if (!r.object(pj, pp, {"position", "region", "xmin", "xmax", "ymin", "ymax"})) continue;
+          ActionPlace place;
+          place.position = r.string(pj, pp, "position");
+          place.region = r.string(pj, pp, "region");
+          place.xmin = r.number(pj, pp, "xmin");
+          place.xmax = r.number(pj, pp, "xmax");
+          place.ymin = r.number(pj, pp, "ymin");
+          place.ymax = r.number(pj, pp, "ymax");
+          if (place.xmin > place.xmax || place.ymin > place.ymax) r.error(pp, "empty region (min > max)");
+          act.places.push_back(std::move(place));
+        }
+      }
       plan.actions.push_back(std::move(act));
     }
   }

@@ -15,10 +15,18 @@
 #include "asymov/plan/trajectory.h"
 #include "fact_timeline.h"
 #include "fcl_body.h"
+#include "motion_limits.h"
 #include "world_timeline.h"
 
 #ifdef ASYMOV_PLAN_HAVE_SYMBOLIC
 #include "asymov/symbolic/validator.h"
+#include "task_checks.h"
+#endif
+#ifdef ASYMOV_PLAN_HAVE_SCENE
+#include <filesystem>
+
+#include "asymov/geometry/scene_loader.h"
+#include "world_match.h"
 #endif
 
 namespace asymov::plan {
@@ -84,8 +92,12 @@ class Checker {
     presence_ = internal::trackObstaclePresence(plan_, conditional_errors_);
     for (auto& e : conditional_errors_) add(e);
     simulate();
+    checkAgainstTask();
+    checkPlaces();
     for (auto& check : checks_) sampleMotion(check);
+    checkBodiesAtRest();
     checkFinal();
+    checkWorld();
     report_.valid = report_.errors.empty();
     return std::move(report_);
   }
@@ -231,6 +243,13 @@ class Checker {
         simulateGrasp(action, a);
       } else if (a.kind == "symbolic") {
         if (!a.motions.empty()) add(label(action) + ": only goto actions have motions");
+        if (!a.robot.empty()) {
+          const int r = robotNamed(a.robot, action, "acting robot");
+          if (r >= 0) {
+            checkRobotFree(r, a.start, action);
+            busy_until_[r] = {a.end, action};
+          }
+        }
       } else {
         add(label(action) + ": unknown kind '" + a.kind + "' (goto, grasp, ungrasp or symbolic)");
       }
@@ -296,6 +315,10 @@ class Checker {
       }
     }
     if (!ok) return;
+    internal::LimitTolerances limit_tolerances;
+    limit_tolerances.relative = options_.limit_tolerance;
+    for (const auto& e : internal::checkMotionLimits(timeline_.body(r), m, limit_tolerances))
+      add(label(action) + ": " + e);
     const double t0 = m.waypoints.front().t, t1 = m.waypoints.back().t;
     checkRobotFree(r, t0, action);
     const Pose2 here = timeline_.poseAt(r, t0);
@@ -486,6 +509,186 @@ class Checker {
     return out;
   }
 
+  // --- against the ground task: kinds, places of symbolic actions, causal order ------------------
+#ifdef ASYMOV_PLAN_HAVE_SYMBOLIC
+  // The plan's ground task, loaded once (nullptr when it cannot be: the symbolic check says why).
+  const symbolic::GroundTask* task() {
+    if (!task_loaded_) {
+      task_loaded_ = true;
+      if (!plan_.domain_file.empty() && !plan_.problem_file.empty()) {
+        Diagnostics diagnostics;
+        auto task = symbolic::loadTask(plan_.domain_file, plan_.problem_file, diagnostics);
+        if (task.isOk()) task_ = *task;
+      }
+    }
+    return task_.get();
+  }
+#endif
+
+  void checkAgainstTask() {
+    if (!options_.check_symbolic) return;
+#ifdef ASYMOV_PLAN_HAVE_SYMBOLIC
+    const symbolic::GroundTask* gt = task();
+    if (gt == nullptr) return;
+    const auto steps = internal::groundPlanSteps(plan_, *gt);
+    const internal::ErrorSink sink = [this](const std::string& e) { add(e); };
+    internal::checkActionKinds(plan_, *gt, steps, sink);
+    internal::checkSymbolicPlaceNames(plan_, *gt, steps, sink);
+    internal::checkCausalOrder(plan_, *gt, steps, options_.time_tolerance, sink);
+#endif
+  }
+
+  // A symbolic action's robot is inside each of its places and at rest for the whole action.
+  void checkPlaces() {
+    for (std::size_t ai = 0; ai < plan_.actions.size(); ++ai) {
+      const auto& a = plan_.actions[ai];
+      const int action = static_cast<int>(ai);
+      if (a.places.empty()) continue;
+      const int r = timeline_.bodyIndex(a.robot);
+      if (r < 0 || !timeline_.isRobot(r)) continue;  // reported by simulate()
+      const std::string who = timeline_.body(r).name;
+      for (const auto& m : timeline_.motions(r)) {
+        if (m.t0 < a.end - options_.time_tolerance && m.t1 > a.start + options_.time_tolerance) {
+          add(label(action) + ": " + who + " must be at rest during [t=" + fmt(a.start) + ", " + fmt(a.end) +
+              "] but moves from t=" + fmt(m.t0) + " to t=" + fmt(m.t1) + " (" + label(m.action) + ")");
+          break;
+        }
+      }
+      for (const auto& place : a.places) {
+        for (double t : {a.start, a.end}) {
+          const Pose2 at = timeline_.poseAt(r, t);
+          const double dx = std::max({place.xmin - at.x, 0.0, at.x - place.xmax});
+          const double dy = std::max({place.ymin - at.y, 0.0, at.y - place.ymax});
+          const double off = std::hypot(dx, dy);
+          if (off > options_.pose_tolerance) {
+            add(label(action) + ": " + who + " is at " + poseText(at) + " at t=" + fmt(t) + ", " + fmt(off) +
+                " m outside region " + place.region + " [" + fmt(place.xmin) + ", " + fmt(place.xmax) +
+                "] x [" + fmt(place.ymin) + ", " + fmt(place.ymax) + "] of its place " + place.position);
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  // --- bodies at rest ---------------------------------------------------------------------------
+  // May robot r's overlap parts touch object o while both rest at time t? Right after r's approach
+  // to grasp o (until the grasp), and right after r put o down (until r moves on).
+  bool restingOverlapAllowed(int r, int o, double t) const {
+    auto it = robot_events_.find(r);
+    if (it == robot_events_.end()) return false;
+    const auto& events = it->second;
+    for (std::size_t k = events.size(); k-- > 0;) {
+      if (plan_.actions[static_cast<std::size_t>(events[k].action)].end > t + options_.time_tolerance)
+        continue;
+      if (events[k].kind == "ungrasp" || events[k].kind == "grasp") return events[k].object == o;
+      return events[k].kind == "goto" && k + 1 < events.size() && events[k + 1].kind == "grasp" &&
+             events[k + 1].object == o;
+    }
+    return false;
+  }
+
+  // Every body not moving at the plan's event times (its start, every action's start and end) is
+  // checked against the workspace bounds, the obstacles present then and every other resting body.
+  void checkBodiesAtRest() {
+    std::set<double> times{0.0};
+    for (const auto& a : plan_.actions) {
+      if (std::isfinite(a.start)) times.insert(a.start);
+      if (std::isfinite(a.end)) times.insert(a.end);
+    }
+    std::set<std::string> reported;
+    const std::size_t n = timeline_.numBodies();
+    for (double t : times) {
+      std::vector<int> resting;
+      std::vector<Pose2> poses;
+      for (std::size_t b = 0; b < n; ++b) {
+        if (timeline_.movingAt(static_cast<int>(b), t)) continue;
+        resting.push_back(static_cast<int>(b));
+        poses.push_back(timeline_.poseAt(static_cast<int>(b), t));
+      }
+      auto report = [&](int b, const Pose2& pose, const std::string& other, const std::string& detail) {
+        if (!reported.insert(std::to_string(b) + "|" + other).second) return;
+        add("at rest: " + timeline_.body(b).name + " collides with " + other + " at t=" + fmt(t, 2) + " (" +
+            detail + "; " + timeline_.body(b).name + " at " + poseText(pose) + ")");
+      };
+      for (std::size_t i = 0; i < resting.size(); ++i) {
+        const int b = resting[i];
+        const Pose2& pose = poses[i];
+        for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
+          const auto fp = internal::footprintBounds(s, pose);
+          if (fp.xmin < plan_.xmin || fp.xmax > plan_.xmax || fp.ymin < plan_.ymin || fp.ymax > plan_.ymax)
+            report(b, pose, "the workspace bounds", partOf(b, s) + " outside the workspace");
+          for (std::size_t o = 0; o < obstacle_shapes_.size(); ++o) {
+            if (!presence_.presentAt(o, t)) continue;
+            for (const auto& os : obstacle_shapes_[o]) {
+              ++report_.pair_checks;
+              if (internal::shapesCollide(s, pose, os, Pose2{}))
+                report(b, pose, "obstacle " + plan_.obstacles[o].name, partOf(b, s));
+            }
+          }
+        }
+        for (std::size_t j = i + 1; j < resting.size(); ++j) {
+          const int q = resting[j];
+          if (timeline_.carrierAt(q, t) == b || timeline_.carrierAt(b, t) == q) continue;  // held
+          const int rb = timeline_.isRobot(b) ? b : q, ob = timeline_.isRobot(b) ? q : b;
+          const GraspInfo* g =
+              timeline_.isRobot(b) != timeline_.isRobot(q) && restingOverlapAllowed(rb, ob, t)
+                  ? plan_.grasp(timeline_.body(rb).name, timeline_.body(ob).name)
+                  : nullptr;
+          for (const auto& sb : body_shapes_[static_cast<std::size_t>(b)]) {
+            for (const auto& sq : body_shapes_[static_cast<std::size_t>(q)]) {
+              const auto& robot_shape = rb == b ? sb : sq;
+              if (g && std::find(g->overlap_parts.begin(), g->overlap_parts.end(), robot_shape.shape.part) !=
+                           g->overlap_parts.end())
+                continue;  // forks under the pallet just approached or just put down
+              ++report_.pair_checks;
+              if (internal::shapesCollide(sb, pose, sq, poses[j]))
+                report(b, pose, timeline_.body(q).name, partOf(b, sb) + " vs " + partOf(q, sq));
+            }
+          }
+        }
+      }
+      if (report_.errors.size() > options_.max_errors) return;
+    }
+  }
+
+  // --- the world of the plan against its scene and problem ----------------------------------------
+  void checkWorld() {
+#ifdef ASYMOV_PLAN_HAVE_SCENE
+    if (options_.self_contained || plan_.scene_file.empty()) return;
+    std::error_code ec;
+    if (!std::filesystem::exists(plan_.scene_file, ec)) return;
+    Diagnostics diagnostics;
+    auto scene = geometry::loadScene(plan_.scene_file, diagnostics);
+    if (!scene.isOk()) {
+      add("world: cannot load the scene " + plan_.scene_file +
+          " to compare the plan with: " + diagnostics.toString());
+      return;
+    }
+    std::vector<internal::GoalFact> goals;
+    bool have_goals = false;
+#ifdef ASYMOV_PLAN_HAVE_SYMBOLIC
+    if (const symbolic::GroundTask* gt = task()) {
+      have_goals = true;
+      std::map<std::string, std::vector<std::string>> specific;
+      for (const auto& f : gt->staticFacts())
+        if (f.predicate == "is-specific-pos" && f.args.size() == 2) specific[f.args[0]].push_back(f.args[1]);
+      for (auto id : gt->goalFacts()) {
+        const auto& f = gt->facts()[static_cast<std::size_t>(id)];
+        if (f.predicate != "on" || f.args.size() != 2) continue;
+        for (const auto& kind : specific[f.args[1]]) {
+          if (kind == "init" || kind == "initial")
+            goals.push_back({f.args[0], f.args[1], ""});
+          else if (scene->region(kind) != nullptr)
+            goals.push_back({f.args[0], f.args[1], kind});
+        }
+      }
+    }
+#endif
+    for (const auto& e : internal::compareWorld(plan_, *scene, have_goals ? &goals : nullptr, 1e-6)) add(e);
+#endif
+  }
+
   // --- final state ------------------------------------------------------------------------------
   void checkFinal() {
     constexpr double kEnd = 1e300;
@@ -543,6 +746,10 @@ class Checker {
   std::map<int, std::vector<RobotEvent>> robot_events_;
   std::map<int, std::set<int>> held_;  // robot -> objects
   std::map<int, int> holder_;          // object -> robot
+#ifdef ASYMOV_PLAN_HAVE_SYMBOLIC
+  bool task_loaded_ = false;
+  std::shared_ptr<const symbolic::GroundTask> task_;
+#endif
 };
 
 }  // namespace
@@ -562,8 +769,24 @@ bool symbolicChecksAvailable() {
 #endif
 }
 
+bool sceneChecksAvailable() {
+#ifdef ASYMOV_PLAN_HAVE_SCENE
+  return true;
+#else
+  return false;
+#endif
+}
+
 ValidationReport validatePlan(const PlanFile& plan, const ValidationOptions& options) {
-  Checker checker(plan, options);
+  if (options.scene_file.empty() && options.domain_file.empty() && options.problem_file.empty()) {
+    Checker checker(plan, options);
+    return checker.run();
+  }
+  PlanFile with_inputs = plan;
+  if (!options.scene_file.empty()) with_inputs.scene_file = options.scene_file;
+  if (!options.domain_file.empty()) with_inputs.domain_file = options.domain_file;
+  if (!options.problem_file.empty()) with_inputs.problem_file = options.problem_file;
+  Checker checker(with_inputs, options);
   return checker.run();
 }
 

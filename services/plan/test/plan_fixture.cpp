@@ -22,11 +22,15 @@ Shape box(double lx, double ly, double lz, Offset3 offset, std::string part = {}
 
 // Fork-lift F1 of the benchmarks: body 1.2 x 0.8 x 2.2, forks 1.0 x 0.6 x 0.1 at the front.
 BodyInfo forkLift(const std::string& name, Pose2 initial) {
-  return {name,
-          "robot",
-          {box(1.2, 0.8, 2.2, {0, 0, 1.1, 0}, "body"), box(1.0, 0.6, 0.1, {1.1, 0, 0.05, 0}, "forks")},
-          initial,
-          initial};
+  BodyInfo b{name,
+             "robot",
+             {box(1.2, 0.8, 2.2, {0, 0, 1.1, 0}, "body"), box(1.0, 0.6, 0.1, {1.1, 0, 0.05, 0}, "forks")},
+             initial,
+             initial};
+  b.max_speed = 1.0;  // the scene format's defaults
+  b.max_yaw_rate = 1.0;
+  b.steering = "holonomic";
+  return b;
 }
 
 ObstacleInfo wall(const std::string& name, double cx, double cy, double lx, double ly) {

@@ -9,7 +9,8 @@
 
 namespace asymov::plan {
 
-// Workspace, obstacles, bodies (robots then objects; final pose = initial), grasps and file names
+// Workspace, obstacles, bodies (robots then objects, robots with their motion limits; final pose =
+// initial), grasps and file names
 // from a loaded scene. Actions, goals, ipc_plan and statistics are left empty.
 PlanFile planSkeleton(const geometry::Scene& scene, const std::string& domain_file = {},
                       const std::string& problem_file = {});

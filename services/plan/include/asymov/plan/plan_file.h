@@ -13,7 +13,11 @@
 
 namespace asymov::plan {
 
-inline constexpr int kPlanFormatVersion = 1;
+// Version 2 added robots' motion limits (max_speed, max_yaw_rate, steering, turning_radius) and the
+// robot and places of symbolic actions; version-1 files are still read (their limits are then
+// unknown and not checked).
+inline constexpr int kPlanFormatVersion = 2;
+inline constexpr int kOldestPlanFormatVersion = 1;
 
 // One timed configuration of a robot reference point. `t` is absolute plan time in seconds (0 = plan
 // start); x, y in metres (world frame), yaw in radians.
@@ -32,14 +36,24 @@ struct BodyMotion {
   bool operator==(const BodyMotion&) const = default;
 };
 
+// Where a symbolic action happens: a parameter of its ground action that is a specific position
+// (is-specific-pos POSITION REGION) and that region's rectangle; the acting robot's reference point
+// stays inside it, at rest, for the whole action.
+struct ActionPlace {
+  std::string position, region;
+  double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;
+  bool operator==(const ActionPlace&) const = default;
+};
+
 // One step of the plan, in plan order (index = position in PlanFile::actions, 0-based).
 struct PlanAction {
   int index = 0;
-  std::string pddl;                 // the ground action, e.g. "(goto f1 p_init_f1 p_ti_ta_fb_f1 ti)"
-  std::string kind;                 // "goto" | "grasp" | "ungrasp" | "symbolic"
-  double start = 0.0, end = 0.0;    // seconds; grasp/ungrasp take effect at `end`
-  std::vector<BodyMotion> motions;  // goto: exactly one; others: none
-  std::string robot, object;        // grasp/ungrasp: who takes/puts down what
+  std::string pddl;                      // the ground action, e.g. "(goto f1 p_init_f1 p_ti_ta_fb_f1 ti)"
+  std::string kind;                      // "goto" | "grasp" | "ungrasp" | "symbolic"
+  double start = 0.0, end = 0.0;         // seconds; grasp/ungrasp take effect at `end`
+  std::vector<BodyMotion> motions;       // goto: exactly one; others: none
+  std::string robot, object;             // grasp/ungrasp: who takes/puts down what; symbolic: robot only
+  std::vector<ActionPlace> places = {};  // symbolic: where the robot does it (may be empty)
   bool operator==(const PlanAction&) const = default;
 };
 
@@ -49,6 +63,11 @@ struct BodyInfo {
   std::string kind;  // "robot" | "object"
   std::vector<geometry::Shape> shapes;
   geometry::Pose2 initial, final_pose;
+  // Robots (format version 2): speed limits and steering model of the base; 0 / empty = unknown (a
+  // version-1 file), not checked. steering: "holonomic" or "reeds_shepp" (car-like, turning_radius).
+  double max_speed = 0.0, max_yaw_rate = 0.0;
+  std::string steering = {};
+  double turning_radius = 0.0;
   bool operator==(const BodyInfo&) const = default;
 };
 

@@ -19,11 +19,18 @@ namespace asymov::plan {
 struct ValidationOptions {
   double max_step = 0.02;                          // metres between checked samples
   double max_angle_step = std::numbers::pi / 180;  // radians between checked samples
-  bool check_symbolic = true;    // run asymov::symbolic::validatePlan on domain_file/problem_file
-  double pose_tolerance = 1e-3;  // metres: no teleport, grasp transform, final poses
-  double yaw_tolerance = 1e-3;   // radians: same
-  double time_tolerance = 1e-6;  // seconds: waypoint times inside action intervals
-  std::size_t max_errors = 50;   // stop collecting after this many errors
+  bool check_symbolic = true;     // run asymov::symbolic::validatePlan on domain_file/problem_file
+  double pose_tolerance = 1e-3;   // metres: no teleport, grasp transform, final poses
+  double yaw_tolerance = 1e-3;    // radians: same
+  double time_tolerance = 1e-6;   // seconds: waypoint times inside action intervals
+  std::size_t max_errors = 50;    // stop collecting after this many errors
+  double limit_tolerance = 1e-6;  // relative: speed, yaw rate and curvature above a robot's limits
+  // The plan's world (bounds, obstacles, bodies, grasps, places, goals) is compared with its scene and
+  // problem when those files exist; self_contained skips that (only the plan file is used).
+  bool self_contained = false;
+  // Non-empty: used instead of the plan's scene_file / domain_file / problem_file (asymov validate
+  // --scene/--domain/--problem).
+  std::string scene_file, domain_file, problem_file;
 };
 
 struct ValidationReport {
@@ -43,6 +50,9 @@ ValidationReport validatePlan(const PlanFile& plan, const ValidationOptions& opt
 // an error status, exit code kExitInputError) and validates it (report.valid false: kExitPlanInvalid).
 StatusOr<ValidationReport> validatePlanFile(const std::string& path, const ValidationOptions& options,
                                             Diagnostics& diagnostics);
+
+// Was the library built with asymov::geometry's scene loader (comparison with the scene available)?
+bool sceneChecksAvailable();
 
 // Was the library built with asymov::symbolic (symbolic checks and conditional obstacles available)?
 bool symbolicChecksAvailable();
