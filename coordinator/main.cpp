@@ -49,11 +49,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   plan->add_option("--coordinator", po.coordinator_id, "--distributed: the coordinator id (default: any)");
   asymov::transport::addTransportFlags(*plan, po.transport);
-  std::string plan_file;
-  bool quiet = false;
+  asymov::coordinator::ValidateCommandOptions vo;
   auto* validate = app.add_subcommand("validate", "validate PLAN.json independently");
-  validate->add_option("plan", plan_file, "plan file (JSON)")->required();
-  validate->add_flag("--quiet", quiet);
+  validate->add_option("plan", vo.plan_file, "plan file (JSON)")->required();
+  validate->add_flag("--quiet", vo.quiet);
+  auto* v_scene =
+      validate
+          ->add_option("--scene", vo.scene,
+                       "scene YAML to compare the plan's world with (default: the plan's scene_file)")
+          ->check(CLI::ExistingFile);
+  validate->add_option("--domain", vo.domain, "PDDL domain (default: the plan's domain_file)")
+      ->check(CLI::ExistingFile);
+  validate->add_option("--problem", vo.problem, "PDDL problem (default: the plan's problem_file)")
+      ->check(CLI::ExistingFile);
+  validate
+      ->add_flag("--self-contained", vo.self_contained,
+                 "check the plan file alone: do not compare its world with the scene and problem")
+      ->excludes(v_scene);
   asymov::coordinator::InitCommandOptions io;
   auto* init = app.add_subcommand("init", "write the basic problem and a domain skeleton for SCENE");
   init->add_option("scene", io.scene, "scene YAML")->required()->check(CLI::ExistingFile);
@@ -72,7 +84,7 @@ int main(int argc, char** argv) {
     if (auto rc = bench_commands->dispatch()) return *rc;
     if (*plan) return asymov::coordinator::runPlan(po);
     if (*init) return asymov::coordinator::runInit(io);
-    return asymov::coordinator::runValidate(plan_file, quiet);
+    return asymov::coordinator::runValidate(vo);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
     return asymov::kExitInternalError;

@@ -93,12 +93,17 @@ int reportPlanningResult(const PlanCommandOptions& o, const hybrid::PlanningResu
   return kExitSolved;
 }
 
-int runValidate(const std::string& plan_file, bool quiet) {
+int runValidate(const ValidateCommandOptions& o) {
   Diagnostics diagnostics;
-  auto plan = plan::readPlanJson(plan_file, diagnostics);
+  auto plan = plan::readPlanJson(o.plan_file, diagnostics);
   if (!plan.isOk()) return inputError(diagnostics, plan.status());
-  auto report = plan::validatePlan(*plan);
-  if (!quiet) std::cout << report.toString() << "\n";
+  plan::ValidationOptions options;
+  options.scene_file = o.scene;
+  options.domain_file = o.domain;
+  options.problem_file = o.problem;
+  options.self_contained = o.self_contained;
+  auto report = plan::validatePlan(*plan, options);
+  if (!o.quiet) std::cout << report.toString() << "\n";
   return report.valid ? kExitSolved : kExitPlanInvalid;
 }
 

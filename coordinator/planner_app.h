@@ -41,7 +41,14 @@ int runPlan(const PlanCommandOptions& options);
 int reportPlanningResult(const PlanCommandOptions& options, const hybrid::PlanningResult& result);
 // `asymov plan --distributed` (distributed_plan.cpp).
 int runPlanDistributed(const PlanCommandOptions& options);
-int runValidate(const std::string& plan_file, bool quiet);
+// `asymov validate PLAN [--scene S] [--domain D] [--problem P] [--self-contained]`.
+struct ValidateCommandOptions {
+  std::string plan_file;
+  bool quiet = false;
+  std::string scene, domain, problem;  // instead of the files the plan names
+  bool self_contained = false;         // do not compare the plan's world with its scene and problem
+};
+int runValidate(const ValidateCommandOptions& options);
 int runInit(const InitCommandOptions& options);
 
 }  // namespace asymov::coordinator

@@ -100,10 +100,13 @@ class SceneParser {
     return inserted;
   }
 
+  // Absolute (Shape::file's contract): a plan file written elsewhere than the working directory names
+  // the same mesh or OctoMap (a scene given as a relative path gave relative shape files, which the
+  // plan reader resolves against the plan's folder).
   std::string resolve(const std::string& file) const {
     std::filesystem::path p(file);
     if (p.is_relative()) p = directory_ / p;
-    return p.lexically_normal().string();
+    return std::filesystem::absolute(p).lexically_normal().string();
   }
 
   std::optional<Shape> parseShape(const YAML::Node& node, const std::string& what) {

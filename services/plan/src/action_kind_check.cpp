@@ -83,7 +83,8 @@ void checkActionKinds(const PlanFile& plan, const symbolic::GroundTask& task,
       if (m.body != role.body)
         error(label + ": the motion moves body '" + m.body + "' but its PDDL action " + whatItDoes(role));
       if (m.robot != robot)
-        error(label + ": the motion's robot is '" + m.robot + "' but " + role.body + " is driven by " + robot);
+        error(label + ": the motion's robot is '" + m.robot + "' but " + role.body + " is driven by " +
+              robot);
       if (std::set<std::string>(m.carried.begin(), m.carried.end()) != carried)
         error(label + ": the motion's carried objects differ from what " + role.body + " holds" +
               (carried.empty() ? std::string(" (nothing)") : " (" + *carried.begin() + ")"));

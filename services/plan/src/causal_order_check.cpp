@@ -34,9 +34,9 @@ void checkCausalOrder(const PlanFile& plan, const symbolic::GroundTask& task,
       const PlanAction& b = plan.actions[static_cast<std::size_t>(j)];
       if (a.start < b.end - tol)
         error(actionLabel(plan, i) + ": starts at t=" + num(a.start) + " before " +
-              actionLabel(plan, static_cast<std::size_t>(j)) + " ends at t=" + num(b.end) + ", which makes its " +
-              "precondition " + (positive ? "" : "(not ") + task.facts()[static_cast<std::size_t>(f)].toString() +
-              (positive ? "" : ")") + " true");
+              actionLabel(plan, static_cast<std::size_t>(j)) + " ends at t=" + num(b.end) +
+              ", which makes its " + "precondition " + (positive ? "" : "(not ") +
+              task.facts()[static_cast<std::size_t>(f)].toString() + (positive ? "" : ")") + " true");
     };
     for (auto f : ground.pre) needs(f, last_true, true);
     for (auto f : ground.neg_pre) needs(f, last_false, false);
@@ -70,8 +70,8 @@ void checkCausalOrder(const PlanFile& plan, const symbolic::GroundTask& task,
         if (b.start < a.end - tol && a.start < b.end - tol)
           error(actionLabel(plan, i) + " [t=" + num(a.start) + ", " + num(a.end) + "] overlaps " +
                 actionLabel(plan, static_cast<std::size_t>(k)) + " [t=" + num(b.start) + ", " + num(b.end) +
-                "], which makes its precondition " + task.facts()[static_cast<std::size_t>(f)].toString() + " " +
-                how);
+                "], which makes its precondition " + task.facts()[static_cast<std::size_t>(f)].toString() +
+                " " + how);
       }
     };
     for (auto f : ground.pre) threatened(f, falsifiers, "false");

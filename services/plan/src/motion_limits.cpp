@@ -38,11 +38,12 @@ std::vector<std::string> checkMotionLimits(const BodyInfo& robot, const BodyMoti
     const double d = std::hypot(b.x - a.x, b.y - a.y);
     const double dyaw = geometry::normalizeAngle(b.yaw - a.yaw);
     if (robot.max_speed > 0 && !speed_reported && d / dt > robot.max_speed * (1 + tol.relative)) {
-      out.push_back(robot.name + " moves at " + num(d / dt) + " m/s " + between(a, b) + ", above its max_speed " +
-                    num(robot.max_speed) + " m/s");
+      out.push_back(robot.name + " moves at " + num(d / dt) + " m/s " + between(a, b) +
+                    ", above its max_speed " + num(robot.max_speed) + " m/s");
       speed_reported = true;
     }
-    if (robot.max_yaw_rate > 0 && !yaw_reported && std::abs(dyaw) / dt > robot.max_yaw_rate * (1 + tol.relative)) {
+    if (robot.max_yaw_rate > 0 && !yaw_reported &&
+        std::abs(dyaw) / dt > robot.max_yaw_rate * (1 + tol.relative)) {
       out.push_back(robot.name + " turns at " + num(std::abs(dyaw) / dt) + " rad/s " + between(a, b) +
                     ", above its max_yaw_rate " + num(robot.max_yaw_rate) + " rad/s");
       yaw_reported = true;
@@ -56,9 +57,11 @@ std::vector<std::string> checkMotionLimits(const BodyInfo& robot, const BodyMoti
       }
       continue;
     }
-    if (!radius_reported && std::abs(dyaw) / d > (1 + tol.relative) / robot.turning_radius) {
-      out.push_back(robot.name + " (car-like) turns with radius " + num(d / std::abs(dyaw)) + " m " +
-                    between(a, b) + ", below its turning_radius " + num(robot.turning_radius) + " m");
+    // The radius of the arc through both waypoints tangent to both headings: chord = 2 R sin(dyaw / 2).
+    const double radius = std::abs(dyaw) > 0 ? d / (2 * std::sin(std::abs(dyaw) / 2)) : HUGE_VAL;
+    if (!radius_reported && radius * (1 + tol.relative) < robot.turning_radius) {
+      out.push_back(robot.name + " (car-like) turns with radius " + num(radius) + " m " + between(a, b) +
+                    ", below its turning_radius " + num(robot.turning_radius) + " m");
       radius_reported = true;
     }
     // The chord of an arc is along the arc's mean heading (forwards or backwards).

@@ -11,9 +11,9 @@
 namespace asymov::plan::internal {
 
 struct LimitTolerances {
-  double relative = 1e-6;  // speed, yaw rate and curvature may exceed their limit by this fraction
-  double lateral = 0.02;   // radians: a car-like step's direction off its mean heading
-  double length = 1e-6;    // metres: steps shorter than this are turns on the spot
+  double relative = 1e-6;          // speed, yaw rate and curvature may exceed their limit by this fraction
+  double lateral = 0.02;           // radians: a car-like step's direction off its mean heading
+  double length = 1e-6;            // metres: steps shorter than this are turns on the spot
   double direction_length = 1e-3;  // metres: shorter steps are not checked for sideways motion
 };
 

@@ -11,7 +11,8 @@ void checkSymbolicPlaceNames(const PlanFile& plan, const symbolic::GroundTask& t
   std::map<std::string, std::set<std::string>> regions;  // position -> regions (not init)
   std::map<std::string, std::string> owner;              // position -> body (belongs-to)
   for (const auto& f : task.staticFacts()) {
-    if (f.predicate == "is-specific-pos" && f.args.size() == 2 && f.args[1] != "init" && f.args[1] != "initial")
+    if (f.predicate == "is-specific-pos" && f.args.size() == 2 && f.args[1] != "init" &&
+        f.args[1] != "initial")
       regions[f.args[0]].insert(f.args[1]);
     if (f.predicate == "belongs-to" && f.args.size() == 3) owner[f.args[0]] = f.args[1];
   }
@@ -43,7 +44,8 @@ void checkSymbolicPlaceNames(const PlanFile& plan, const symbolic::GroundTask& t
     if (robots.size() > 1) {
       error(label + ": its specific positions belong to several robots");
     } else if (robots.size() == 1 && a.robot != *robots.begin()) {
-      error(label + ": the robot is '" + a.robot + "' but its specific positions are " + *robots.begin() + "'s");
+      error(label + ": the robot is '" + a.robot + "' but its specific positions are " + *robots.begin() +
+            "'s");
     }
   }
 }

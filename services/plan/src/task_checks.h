@@ -37,6 +37,7 @@ void checkSymbolicPlaceNames(const PlanFile& plan, const symbolic::GroundTask& t
 // An action starts no earlier than the end of the actions that made its preconditions true (the
 // latest such action before it in plan order) and overlaps no action that makes one of them false.
 void checkCausalOrder(const PlanFile& plan, const symbolic::GroundTask& task,
-                      const std::vector<symbolic::ActionId>& steps, double time_tolerance, const ErrorSink& error);
+                      const std::vector<symbolic::ActionId>& steps, double time_tolerance,
+                      const ErrorSink& error);
 
 }  // namespace asymov::plan::internal

@@ -37,8 +37,8 @@ class Comparer {
     if (!same(plan_.xmin, expected_.xmin) || !same(plan_.xmax, expected_.xmax) ||
         !same(plan_.ymin, expected_.ymin) || !same(plan_.ymax, expected_.ymax))
       add("workspace [" + num(plan_.xmin) + ", " + num(plan_.xmax) + "] x [" + num(plan_.ymin) + ", " +
-          num(plan_.ymax) + "] differs from the scene's [" + num(expected_.xmin) + ", " + num(expected_.xmax) +
-          "] x [" + num(expected_.ymin) + ", " + num(expected_.ymax) + "]");
+          num(plan_.ymax) + "] differs from the scene's [" + num(expected_.xmin) + ", " +
+          num(expected_.xmax) + "] x [" + num(expected_.ymin) + ", " + num(expected_.ymax) + "]");
     obstacles();
     bodies();
     grasps();
@@ -87,10 +87,11 @@ class Comparer {
         add("obstacle " + e.name + " of the scene is missing from the plan");
         continue;
       }
-      if (!sameShapes(it->second->shapes, e.shapes)) add("obstacle " + e.name + ": its shapes differ from the scene's");
+      if (!sameShapes(it->second->shapes, e.shapes))
+        add("obstacle " + e.name + ": its shapes differ from the scene's");
       if (it->second->absent_when != e.absent_when)
-        add("obstacle " + e.name + ": absent_when '" + it->second->absent_when + "' differs from the scene's '" +
-            e.absent_when + "'");
+        add("obstacle " + e.name + ": absent_when '" + it->second->absent_when +
+            "' differs from the scene's '" + e.absent_when + "'");
       mine.erase(it);
     }
     for (const auto& [name, o] : mine) add("obstacle " + name + " of the plan is not in the scene");
@@ -111,19 +112,22 @@ class Comparer {
         add("body " + e.name + " is a " + b.kind + " in the plan but a " + e.kind + " in the scene");
         continue;
       }
-      if (!sameShapes(b.shapes, e.shapes)) add(e.kind + " " + e.name + ": its shapes differ from the scene's");
+      if (!sameShapes(b.shapes, e.shapes))
+        add(e.kind + " " + e.name + ": its shapes differ from the scene's");
       if (!samePose(b.initial, e.initial))
         add(e.kind + " " + e.name + ": initial pose (" + num(b.initial.x) + ", " + num(b.initial.y) + ", " +
-            num(b.initial.yaw) + ") differs from the scene's (" + num(e.initial.x) + ", " + num(e.initial.y) + ", " +
-            num(e.initial.yaw) + ")");
+            num(b.initial.yaw) + ") differs from the scene's (" + num(e.initial.x) + ", " + num(e.initial.y) +
+            ", " + num(e.initial.yaw) + ")");
       if (e.kind != "robot" || (plan_.version < 2 && b.max_speed <= 0)) continue;  // version 1: no limits
       if (!same(b.max_speed, e.max_speed))
-        add("robot " + e.name + ": max_speed " + num(b.max_speed) + " differs from the scene's " + num(e.max_speed));
+        add("robot " + e.name + ": max_speed " + num(b.max_speed) + " differs from the scene's " +
+            num(e.max_speed));
       if (!same(b.max_yaw_rate, e.max_yaw_rate))
         add("robot " + e.name + ": max_yaw_rate " + num(b.max_yaw_rate) + " differs from the scene's " +
             num(e.max_yaw_rate));
       if (b.steering != e.steering)
-        add("robot " + e.name + ": steering '" + b.steering + "' differs from the scene's '" + e.steering + "'");
+        add("robot " + e.name + ": steering '" + b.steering + "' differs from the scene's '" + e.steering +
+            "'");
       else if (!same(b.turning_radius, e.turning_radius))
         add("robot " + e.name + ": turning_radius " + num(b.turning_radius) + " differs from the scene's " +
             num(e.turning_radius));
@@ -143,25 +147,28 @@ class Comparer {
       }
       const GraspInfo& g = *it->second;
       mine.erase(it);
-      if (!samePose(g.object_in_robot, e.object_in_robot)) add(name + ": object_in_robot differs from the scene's");
+      if (!samePose(g.object_in_robot, e.object_in_robot))
+        add(name + ": object_in_robot differs from the scene's");
       if (g.both_ends != e.both_ends) add(name + ": both_ends differs from the scene's");
       if (g.overlap_parts != e.overlap_parts) add(name + ": overlap_parts differ from the scene's");
     }
-    for (const auto& [key, g] : mine) add("grasp " + key.first + "/" + key.second + " of the plan is not in the scene");
+    for (const auto& [key, g] : mine)
+      add("grasp " + key.first + "/" + key.second + " of the plan is not in the scene");
   }
 
   void places() {
     for (const auto& a : plan_.actions) {
       for (const auto& p : a.places) {
         const geometry::Region* r = scene_.region(p.region);
-        const std::string name = "action " + std::to_string(a.index) + " place " + p.position + ": region " + p.region;
+        const std::string name =
+            "action " + std::to_string(a.index) + " place " + p.position + ": region " + p.region;
         if (r == nullptr) {
           add(name + " is not a region of the scene");
         } else if (!same(p.xmin, r->xmin) || !same(p.xmax, r->xmax) || !same(p.ymin, r->ymin) ||
                    !same(p.ymax, r->ymax)) {
           add(name + " [" + num(p.xmin) + ", " + num(p.xmax) + "] x [" + num(p.ymin) + ", " + num(p.ymax) +
-              "] differs from the scene's [" + num(r->xmin) + ", " + num(r->xmax) + "] x [" + num(r->ymin) + ", " +
-              num(r->ymax) + "]");
+              "] differs from the scene's [" + num(r->xmin) + ", " + num(r->xmax) + "] x [" + num(r->ymin) +
+              ", " + num(r->ymax) + "]");
         }
       }
     }
@@ -202,9 +209,11 @@ class Comparer {
       }
     }
     for (std::size_t i = 0; i < plan_.goals.size(); ++i)
-      if (!matched_regions.count(i)) add("goal region of " + plan_.goals[i].body + " is not a goal of the problem");
+      if (!matched_regions.count(i))
+        add("goal region of " + plan_.goals[i].body + " is not a goal of the problem");
     for (std::size_t i = 0; i < plan_.goal_poses.size(); ++i)
-      if (!matched_poses.count(i)) add("goal pose of " + plan_.goal_poses[i].body + " is not a goal of the problem");
+      if (!matched_poses.count(i))
+        add("goal pose of " + plan_.goal_poses[i].body + " is not a goal of the problem");
   }
 
   const PlanFile& plan_;

@@ -21,8 +21,8 @@ std::string_view onEffectKindName(OnEffectRole::Kind kind) {
   return "?";
 }
 
-OnEffectRole classifyOnEffects(const GroundTask& task, const GroundAction& action, std::string_view on_predicate,
-                               const CompositionLookup& composition) {
+OnEffectRole classifyOnEffects(const GroundTask& task, const GroundAction& action,
+                               std::string_view on_predicate, const CompositionLookup& composition) {
   using OnFact = std::pair<std::string, std::string>;  // (body, position)
   std::vector<OnFact> added, deleted;
   auto collect = [&](const std::vector<FactId>& ids, std::vector<OnFact>& out) {
@@ -90,7 +90,8 @@ OnEffectRole classifyOnEffects(const GroundTask& task, const GroundAction& actio
     if (m.to.empty() || m.object_position.empty()) return unsupported("decomposition parts do not match");
     return m;
   }
-  return unsupported("changes " + std::to_string(added.size() + deleted.size()) + " '" + std::string(on_predicate) +
+  return unsupported("changes " + std::to_string(added.size() + deleted.size()) + " '" +
+                     std::string(on_predicate) +
                      "' facts in a way that is neither a motion, a composition nor a decomposition");
 }
 

@@ -37,8 +37,8 @@ std::string_view onEffectKindName(OnEffectRole::Kind kind);
 // nullptr when `name` is no composition.
 using CompositionLookup = std::function<const Composition*(const std::string& name)>;
 
-OnEffectRole classifyOnEffects(const GroundTask& task, const GroundAction& action, std::string_view on_predicate,
-                               const CompositionLookup& composition);
+OnEffectRole classifyOnEffects(const GroundTask& task, const GroundAction& action,
+                               std::string_view on_predicate, const CompositionLookup& composition);
 
 // The compositions a problem declares: its static (compose ROBOT OBJECT NAME) facts, by NAME.
 std::map<std::string, Composition> declaredCompositions(const GroundTask& task);
