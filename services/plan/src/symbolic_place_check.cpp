@@ -8,6 +8,7 @@ namespace asymov::plan::internal {
 
 void checkSymbolicPlaceNames(const PlanFile& plan, const symbolic::GroundTask& task,
                              const std::vector<symbolic::ActionId>& steps, const ErrorSink& error) {
+  if (plan.version < 2) return;                          // version-1 files record no places
   std::map<std::string, std::set<std::string>> regions;  // position -> regions (not init)
   std::map<std::string, std::string> owner;              // position -> body (belongs-to)
   for (const auto& f : task.staticFacts()) {
