@@ -5,6 +5,7 @@
 // while driving, a robot 2 m short of its region, an obstacle or a goal deleted from the file, a crate
 // inside a wall, ...) is rejected with a reason naming what is wrong.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,7 +14,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "asymov/hybrid/planning_pipeline.h"
@@ -45,9 +45,9 @@ struct RealPlan {
 
 std::map<std::string, RealPlan> realPlanInputs() {
   std::map<std::string, RealPlan> inputs;
-  for (const auto& [name, folder, scene] : {std::tuple{"b1", "b1", "scene.yaml"},
-                                            std::tuple{"b1car", "b1", "scene-carlike.yaml"},
-                                            std::tuple{"b5", "b5", "scene.yaml"}}) {
+  for (const auto& [name, folder, scene] :
+       {std::tuple{"b1", "b1", "scene.yaml"}, std::tuple{"b1car", "b1", "scene-carlike.yaml"},
+        std::tuple{"b5", "b5", "scene.yaml"}}) {
     const std::string base = std::string("problems/") + folder + "/";
     inputs[name] = {source(base + scene), source(base + "domain.pddl"), source(base + "problem.pddl"), 1};
   }
@@ -69,7 +69,8 @@ const json& realPlan(const std::string& name) {
     spec.boxes = 8;
     spec.rooms = 4;
     spec.seed = 1;
-    EXPECT_TRUE(coordinator::writeWarehouse(spec, std::filesystem::path(in.scene).parent_path().string()).isOk());
+    EXPECT_TRUE(
+        coordinator::writeWarehouse(spec, std::filesystem::path(in.scene).parent_path().string()).isOk());
   }
   PlanningRequest request;
   request.scene_file = in.scene;
@@ -114,7 +115,9 @@ json& action(json& doc, const std::string& pddl_prefix) {
   return none = json::object();
 }
 
-json& waypoints(json& doc, const std::string& pddl_prefix) { return action(doc, pddl_prefix)["motions"][0]["waypoints"]; }
+json& waypoints(json& doc, const std::string& pddl_prefix) {
+  return action(doc, pddl_prefix)["motions"][0]["waypoints"];
+}
 
 json& body(json& doc, const std::string& name) {
   for (auto& b : doc["bodies"])
@@ -196,35 +199,45 @@ std::vector<Mutation> mutations() {
     m.push_back({std::move(name), std::move(plan), std::move(edit), std::move(reason), self_contained, {}});
   };
   // 1. Motion limits.
-  add("B5MotionCompressed100x", "b5", [](json& d) { compress(d, "(goto f1 p_key_f1 p_door_f1", 100); },
+  add(
+      "B5MotionCompressed100x", "b5", [](json& d) { compress(d, "(goto f1 p_key_f1 p_door_f1", 100); },
       "f1 moves at");
-  add("B5MotionCompressed100xTurnsTooFast", "b5", [](json& d) { compress(d, "(goto f1 p_init_f1 p_key_f1", 100); },
-      "above its max_yaw_rate");
-  add("B1CarryCompressed100x", "b1", [](json& d) { compress(d, "(goto f1-fb", 100); }, "above its max_speed");
-  add("B6MotionCompressed3x", "b6", [](json& d) { compress(d, "(goto r3-b4", 3); }, "above its max_speed");
-  add("B5SpeedLimitRaisedToHideSpeeding", "b5",
+  add(
+      "B5MotionCompressed100xTurnsTooFast", "b5",
+      [](json& d) { compress(d, "(goto f1 p_init_f1 p_key_f1", 100); }, "above its max_yaw_rate");
+  add(
+      "B1CarryCompressed100x", "b1", [](json& d) { compress(d, "(goto f1-fb", 100); }, "above its max_speed");
+  add(
+      "B6MotionCompressed3x", "b6", [](json& d) { compress(d, "(goto r3-b4", 3); }, "above its max_speed");
+  add(
+      "B5SpeedLimitRaisedToHideSpeeding", "b5",
       [](json& d) {
         compress(d, "(goto f1 p_key_f1 p_door_f1", 100);
         body(d, "f1")["max_speed"] = 100.0;
         body(d, "f1")["max_yaw_rate"] = 100.0;
       },
       "max_speed 100.000 differs from the scene's 1.000");
-  add("B5SpeedLimitMissingInVersion2", "b5", [](json& d) { body(d, "f1").erase("max_speed"); },
+  add(
+      "B5SpeedLimitMissingInVersion2", "b5", [](json& d) { body(d, "f1").erase("max_speed"); },
       "/bodies/0/max_speed: missing required field");
-  add("B1CarLikeSteeringClaimedHolonomic", "b1car",
+  add(
+      "B1CarLikeSteeringClaimedHolonomic", "b1car",
       [](json& d) {
         body(d, "f1")["steering"] = "holonomic";
         body(d, "f1").erase("turning_radius");
       },
       "steering 'holonomic' differs from the scene's 'reeds_shepp'");
-  add("B1CarLikeTurnsSharperThanItsRadius", "b1car", [](json& d) { shorten(d, "(goto f2 p_ta_ti_fb_f2", 3.0); },
-      "below its turning_radius", true);
-  add("B1CarLikeDrivesSideways", "b1car",
+  add(
+      "B1CarLikeTurnsSharperThanItsRadius", "b1car",
+      [](json& d) { shorten(d, "(goto f2 p_ta_ti_fb_f2", 3.0); }, "below its turning_radius", true);
+  add(
+      "B1CarLikeDrivesSideways", "b1car",
       [](json& d) {
         for (auto& w : waypoints(d, "(goto f2 p_ta_ti_fb_f2")) w[3] = w[3].get<double>() + M_PI / 2;
       },
       "moves sideways", true);
-  add("B1CarLikeTurnsOnTheSpot", "b1car",
+  add(
+      "B1CarLikeTurnsOnTheSpot", "b1car",
       [](json& d) {
         json& wps = waypoints(d, "(goto f2 p_ta_ti_fb_f2");
         json first = wps[0];
@@ -239,16 +252,19 @@ std::vector<Mutation> mutations() {
         action(d, "(goto f2 p_ta_ti_fb_f2")["end"] = wps.back()[0];
       },
       "turns on the spot", true);
-  add("B5SteeringClaimedCarLike", "b5",
+  add(
+      "B5SteeringClaimedCarLike", "b5",
       [](json& d) {
         body(d, "f1")["steering"] = "reeds_shepp";
         body(d, "f1")["turning_radius"] = 50.0;
       },
       "(car-like)", true);
   // 2. Kinds from the PDDL action's effects on `on`.
-  add("B5GraspRelabelledUngrasp", "b5", [](json& d) { action(d, "(grasp f1 box1")["kind"] = "ungrasp"; },
+  add(
+      "B5GraspRelabelledUngrasp", "b5", [](json& d) { action(d, "(grasp f1 box1")["kind"] = "ungrasp"; },
       "kind is \"ungrasp\" but its PDDL action f1 takes box1");
-  add("B5OpenDoorRelabelledGrasp", "b5",
+  add(
+      "B5OpenDoorRelabelledGrasp", "b5",
       [](json& d) {
         json& a = action(d, "(open-door");
         a["kind"] = "grasp";
@@ -256,57 +272,73 @@ std::vector<Mutation> mutations() {
         a["object"] = "box1";
       },
       "kind is \"grasp\" but its PDDL action changes no 'on' fact");
-  add("B5GotoRelabelledSymbolic", "b5",
+  add(
+      "B5GotoRelabelledSymbolic", "b5",
       [](json& d) {
         json& a = action(d, "(goto f1 p_door_f1");
         a["kind"] = "symbolic";
         a.erase("motions");
       },
       "kind is \"symbolic\" but its PDDL action moves f1 from p_door_f1 to p_ti_ta_box1_f1");
-  add("B1UngraspRelabelledGrasp", "b1", [](json& d) { action(d, "(ungrasp f1 fb")["kind"] = "grasp"; },
+  add(
+      "B1UngraspRelabelledGrasp", "b1", [](json& d) { action(d, "(ungrasp f1 fb")["kind"] = "grasp"; },
       "kind is \"grasp\" but its PDDL action f1 puts fb down");
-  add("B1GraspByTheWrongRobot", "b1", [](json& d) { action(d, "(grasp f1 fb")["robot"] = "f2"; },
+  add(
+      "B1GraspByTheWrongRobot", "b1", [](json& d) { action(d, "(grasp f1 fb")["robot"] = "f2"; },
       "says f2 / fb but its PDDL action f1 takes fb");
-  add("B1MotionOfTheWrongBody", "b1", [](json& d) { action(d, "(goto f1-fb")["motions"][0]["body"] = "f1"; },
+  add(
+      "B1MotionOfTheWrongBody", "b1", [](json& d) { action(d, "(goto f1-fb")["motions"][0]["body"] = "f1"; },
       "the motion moves body 'f1' but its PDDL action moves f1-fb");
-  add("B6CarriedBoxDropped", "b6", [](json& d) { action(d, "(goto r3-b4")["motions"][0]["carried"] = json::array(); },
+  add(
+      "B6CarriedBoxDropped", "b6",
+      [](json& d) { action(d, "(goto r3-b4")["motions"][0]["carried"] = json::array(); },
       "the motion's carried objects differ from what r3-b4 holds");
   // 3. Symbolic actions: robot and place.
-  add("B5SymbolicActionWhileDriving", "b5",
+  add(
+      "B5SymbolicActionWhileDriving", "b5",
       [](json& d) {
         const json& drive = action(d, "(goto f1 p_key_f1 p_door_f1");
         const double mid = (drive["start"].get<double>() + drive["end"].get<double>()) / 2;
         setInterval(action(d, "(take-key"), mid, mid + 1);
       },
       "f1 must be at rest during");
-  add("B5RobotTwoMetresShortOfTheDoorArea", "b5", [](json& d) { shorten(d, "(goto f1 p_key_f1 p_door_f1", 2.0); },
-      "m outside region door_area");
-  add("B5PlaceRecordedElsewhere", "b5",
+  add(
+      "B5RobotTwoMetresShortOfTheDoorArea", "b5",
+      [](json& d) { shorten(d, "(goto f1 p_key_f1 p_door_f1", 2.0); }, "m outside region door_area");
+  add(
+      "B5PlaceRecordedElsewhere", "b5",
       [](json& d) {
         json& place = action(d, "(open-door")["places"][0];
         place["xmin"] = 14.0, place["xmax"] = 16.0;
       },
       "place p_door_f1: region door_area [14.000, 16.000]");
-  add("B5PlaceMovedAwayFromTheRobot", "b5",
+  add(
+      "B5PlaceMovedAwayFromTheRobot", "b5",
       [](json& d) {
         json& place = action(d, "(open-door")["places"][0];
         place["xmin"] = 14.0, place["xmax"] = 16.0;
       },
       "m outside region door_area", true);
-  add("B5PlaceDeleted", "b5", [](json& d) { action(d, "(open-door").erase("places"); },
+  add(
+      "B5PlaceDeleted", "b5", [](json& d) { action(d, "(open-door").erase("places"); },
       "the plan records no place p_door_f1 / door_area");
-  add("B5PlaceOfAnotherPosition", "b5", [](json& d) { action(d, "(open-door")["places"][0]["position"] = "p_key_f1"; },
+  add(
+      "B5PlaceOfAnotherPosition", "b5",
+      [](json& d) { action(d, "(open-door")["places"][0]["position"] = "p_key_f1"; },
       "place p_key_f1 / door_area is no specific position");
-  add("B5SymbolicActionByAnObject", "b5", [](json& d) { action(d, "(take-key")["robot"] = "box1"; },
+  add(
+      "B5SymbolicActionByAnObject", "b5", [](json& d) { action(d, "(take-key")["robot"] = "box1"; },
       "acting robot 'box1' is not a robot");
   // 4. Causal order.
-  add("B5TakeKeyRetimedAfterOpenDoor", "b5",
+  add(
+      "B5TakeKeyRetimedAfterOpenDoor", "b5",
       [](json& d) {
         const double end = action(d, "(open-door")["end"].get<double>();
         setInterval(action(d, "(take-key"), end, end + 1);
       },
       "before action 1 (take-key f1 p_key_f1) ends");
-  add("B5LeavesTheDoorWhileOpeningIt", "b5",
+  add(
+      "B5LeavesTheDoorWhileOpeningIt", "b5",
       [](json& d) {
         const json& open = action(d, "(open-door");
         const double mid = (open["start"].get<double>() + open["end"].get<double>()) / 2;
@@ -314,26 +346,35 @@ std::vector<Mutation> mutations() {
         shiftTimes(leave, mid - leave["start"].get<double>());
       },
       "which makes its precondition (on f1 p_door_f1) false");
-  add("B5GraspBeforeTheApproachEnds", "b5",
-      [](json& d) { shiftTimes(action(d, "(grasp f1 box1"), -2.0); },
+  add(
+      "B5GraspBeforeTheApproachEnds", "b5", [](json& d) { shiftTimes(action(d, "(grasp f1 box1"), -2.0); },
       "before action 4 (goto f1 p_door_f1 p_ti_ta_box1_f1 ti) ends");
-  add("B1ConcurrentGraspBeforeItsApproach", "b1",
+  add(
+      "B1ConcurrentGraspBeforeItsApproach", "b1",
       [](json& d) { shiftTimes(action(d, "(grasp f2 bb"), -4.0); },
       "makes its precondition (on f2 p_ti_ta_bb_f2) true");
-  add("B6PutDownBeforeArriving", "b6", [](json& d) { shiftTimes(action(d, "(ungrasp r2 b5"), -3.0); },
+  add(
+      "B6PutDownBeforeArriving", "b6", [](json& d) { shiftTimes(action(d, "(ungrasp r2 b5"), -3.0); },
       "makes its precondition (on r2-b5 p_ta_ti_r2-b5_goal-b5) true");
   // 5. The world of the plan against the scene and the problem.
-  add("B5ObstacleDeleted", "b5", [](json& d) { eraseNamed(d["obstacles"], "name", "wall-middle"); },
+  add(
+      "B5ObstacleDeleted", "b5", [](json& d) { eraseNamed(d["obstacles"], "name", "wall-middle"); },
       "obstacle wall-middle of the scene is missing from the plan");
-  add("B5DoorDeleted", "b5", [](json& d) { eraseNamed(d["obstacles"], "name", "d1"); },
+  add(
+      "B5DoorDeleted", "b5", [](json& d) { eraseNamed(d["obstacles"], "name", "d1"); },
       "obstacle d1 of the scene is missing from the plan");
-  add("B5DoorNeverOpens", "b5", [](json& d) { obstacle(d, "d1").erase("absent_when"); },
+  add(
+      "B5DoorNeverOpens", "b5", [](json& d) { obstacle(d, "d1").erase("absent_when"); },
       "collides with obstacle d1", true);
-  add("B5DoorConditionChanged", "b5", [](json& d) { obstacle(d, "d1")["absent_when"] = "(have-magnetic-key f1)"; },
+  add(
+      "B5DoorConditionChanged", "b5",
+      [](json& d) { obstacle(d, "d1")["absent_when"] = "(have-magnetic-key f1)"; },
       "absent_when '(have-magnetic-key f1)' differs from the scene's '(door-open d1)'");
-  add("B5WallThinned", "b5", [](json& d) { obstacle(d, "wall-north")["shapes"][0]["size"][1] = 0.01; },
+  add(
+      "B5WallThinned", "b5", [](json& d) { obstacle(d, "wall-north")["shapes"][0]["size"][1] = 0.01; },
       "obstacle wall-north: its shapes differ");
-  add("B5ObstacleAdded", "b5",
+  add(
+      "B5ObstacleAdded", "b5",
       [](json& d) {
         json o = obstacle(d, "wall-south");
         o["name"] = "pillar";
@@ -342,33 +383,48 @@ std::vector<Mutation> mutations() {
         d["obstacles"].push_back(o);
       },
       "obstacle pillar of the plan is not in the scene");
-  add("B5GoalDeleted", "b5", [](json& d) { d["goals"] = json::array(); },
+  add(
+      "B5GoalDeleted", "b5", [](json& d) { d["goals"] = json::array(); },
       "asks box1 inside region goal but the plan has no such goal region");
-  add("B5GoalMoved", "b5", [](json& d) { d["goals"][0]["xmin"] = 1.0; }, "goal region of box1 is not a goal");
-  add("B1GoalOfAnotherBody", "b1", [](json& d) { d["goals"][0]["body"] = "bb"; },
+  add(
+      "B5GoalMoved", "b5", [](json& d) { d["goals"][0]["xmin"] = 1.0; }, "goal region of box1 is not a goal");
+  add(
+      "B1GoalOfAnotherBody", "b1", [](json& d) { d["goals"][0]["body"] = "bb"; },
       "asks fb inside region goal but the plan has no such goal region");
-  add("B5WorkspaceEnlarged", "b5", [](json& d) { d["workspace"]["xmax"] = 40.0; }, "workspace [");
-  add("B5CrateStartsElsewhere", "b5", [](json& d) { body(d, "box1")["initial"][0] = 6.0; },
+  add(
+      "B5WorkspaceEnlarged", "b5", [](json& d) { d["workspace"]["xmax"] = 40.0; }, "workspace [");
+  add(
+      "B5CrateStartsElsewhere", "b5", [](json& d) { body(d, "box1")["initial"][0] = 6.0; },
       "object box1: initial pose (6.000, 2.500, 0.000) differs from the scene's (5.000, 2.500, 0.000)");
-  add("B5CratePlacedInsideAWall", "b5",
+  add(
+      "B5CratePlacedInsideAWall", "b5",
       [](json& d) {
         const auto [x, y] = centreOf(obstacle(d, "wall-middle"));
         body(d, "box1")["initial"] = json::array({x, y, 0.0});
       },
       "at rest: box1 collides with obstacle wall-middle", true);
-  add("B1CrateUnderAWaitingForkLift", "b1", [](json& d) { body(d, "bb")["initial"] = body(d, "f1")["initial"]; },
-      "at rest: f1 collides with bb", true);
-  add("B5RobotShrunk", "b5", [](json& d) { body(d, "f1")["shapes"][0]["size"] = json::array({0.1, 0.1, 0.1}); },
+  add(
+      "B1CrateUnderAWaitingForkLift", "b1",
+      [](json& d) { body(d, "bb")["initial"] = body(d, "f1")["initial"]; }, "at rest: f1 collides with bb",
+      true);
+  add(
+      "B5RobotShrunk", "b5",
+      [](json& d) {
+        body(d, "f1")["shapes"][0]["size"] = json::array({0.1, 0.1, 0.1});
+      },
       "robot f1: its shapes differ from the scene's");
-  add("B1GraspTransformChanged", "b1",
+  add(
+      "B1GraspTransformChanged", "b1",
       [](json& d) {
         for (auto& g : d["grasps"])
           if (g["robot"] == "f1" && g["object"] == "fb") g["object_in_robot"][0] = 0.5;
       },
       "grasp f1/fb: object_in_robot differs from the scene's");
-  add("B1GraspDeleted", "b1", [](json& d) { d["grasps"].erase(d["grasps"].size() - 1); },
+  add(
+      "B1GraspDeleted", "b1", [](json& d) { d["grasps"].erase(d["grasps"].size() - 1); },
       "of the scene is missing from the plan");
-  add("B6BodyAddedThatTheSceneLacks", "b6",
+  add(
+      "B6BodyAddedThatTheSceneLacks", "b6",
       [](json& d) {
         json extra = body(d, "b1");
         extra["name"] = "b99";
@@ -377,11 +433,14 @@ std::vector<Mutation> mutations() {
         d["bodies"].push_back(extra);
       },
       "body b99 of the plan is not in the scene");
-  add("B6RobotFasterInTheFile", "b6", [](json& d) { body(d, "r1")["max_speed"] = 10.0; },
+  add(
+      "B6RobotFasterInTheFile", "b6", [](json& d) { body(d, "r1")["max_speed"] = 10.0; },
       "robot r1: max_speed 10.000 differs from the scene's");
   // Older checks, on the real plans.
-  add("B5Teleport", "b5", [](json& d) { waypoints(d, "(goto f1 p_door_f1")[0][1] = 9.0; }, "jump of");
-  add("B5IpcPlanSwapped", "b5",
+  add(
+      "B5Teleport", "b5", [](json& d) { waypoints(d, "(goto f1 p_door_f1")[0][1] = 9.0; }, "jump of");
+  add(
+      "B5IpcPlanSwapped", "b5",
       [](json& d) {
         std::string ipc;
         std::vector<std::string> lines;
@@ -391,16 +450,19 @@ std::vector<Mutation> mutations() {
         d["ipc_plan"] = ipc;
       },
       "ipc_plan step 1 (open-door f1 p_door_f1 d1) differs");
-  add("B5FinalPoseForged", "b5", [](json& d) { body(d, "box1")["final"][0] = 3.0; }, "final: box1 ends at");
-  add("B5OpenDoorAtTheKeyStation", "b5",
+  add(
+      "B5FinalPoseForged", "b5", [](json& d) { body(d, "box1")["final"][0] = 3.0; }, "final: box1 ends at");
+  add(
+      "B5OpenDoorAtTheKeyStation", "b5",
       [](json& d) {
         json& a = action(d, "(open-door");
         a["pddl"] = "(open-door f1 p_key_f1 d1)";
       },
       "symbolic:");
   // --scene: a plan checked against another scene than its own.
-  m.push_back({"B5AgainstTheSceneOfB1", "b5", [](json&) {}, "obstacle beam of the scene is missing from the plan",
-               false, source("problems/b1/scene.yaml")});
+  m.push_back({"B5AgainstTheSceneOfB1", "b5", [](json&) {},
+               "obstacle beam of the scene is missing from the plan", false,
+               source("problems/b1/scene.yaml")});
   return m;
 }
 

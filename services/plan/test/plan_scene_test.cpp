@@ -54,7 +54,7 @@ TEST(PlanSceneTest, B1SkeletonHasTheSceneBodies) {
 
 TEST(PlanSceneTest, F1IsTooTallForTheBeamAndF2PassesUnderIt) {
   PlanFile ok = b1Skeleton();
-  addGoto(ok, "f1", {{0, 2, 2, 0}, {2, 2, 2, kHalfPi}, {6, 1.5, 6.0, kHalfPi}});  // forks under the beam only
+  addGoto(ok, "f1", {{0, 2, 2, 0}, {2, 2, 2, kHalfPi}, {7, 1.5, 6.0, kHalfPi}});  // forks under the beam only
   EXPECT_TRUE(check(ok).valid) << check(ok).toString();
 
   PlanFile tall = b1Skeleton();
