@@ -1,5 +1,6 @@
 // The `asymov` command line as a user runs it: plan → validate, exit codes for bad input, and the
-// independent validator rejecting hand-broken plans (a collision, a teleported body, a wrong grasp).
+// independent validator rejecting hand-broken plans (a collision, a teleported body, a wrong grasp, a
+// plan whose world is not its scene's).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -57,6 +58,30 @@ TEST_F(AsymovCli, PlansAndValidates) {
   auto v = run("validate " + plan_);
   EXPECT_EQ(v.code, asymov::kExitSolved) << v.output;
   EXPECT_NE(v.output.find("valid"), std::string::npos);
+}
+
+TEST_F(AsymovCli, ValidateComparesThePlanWithTheSceneItIsGiven) {
+  ASSERT_EQ(plan_code_, asymov::kExitSolved) << plan_output_;
+  // B5's plan is not a plan of B1's scene.
+  auto other = run("validate " + plan_ + " --scene " + src("problems/b1/scene.yaml"));
+  EXPECT_EQ(other.code, asymov::kExitPlanInvalid) << other.output;
+  EXPECT_NE(other.output.find("world: obstacle beam of the scene is missing from the plan"),
+            std::string::npos)
+      << other.output;
+  // A plan file that lost an obstacle: rejected against its scene, accepted on its own.
+  const std::string lost =
+      broken("lost-wall.json", [](asymov::plan::PlanFile& p) { p.obstacles.erase(p.obstacles.begin()); });
+  auto against = run("validate " + lost);
+  EXPECT_EQ(against.code, asymov::kExitPlanInvalid) << against.output;
+  EXPECT_NE(against.output.find("of the scene is missing from the plan"), std::string::npos)
+      << against.output;
+  auto alone = run("validate " + lost + " --self-contained");
+  EXPECT_EQ(alone.code, asymov::kExitSolved) << alone.output;
+  // Bad command lines are input errors.
+  EXPECT_EQ(run("validate " + plan_ + " --scene " + (dir_ / "nowhere.yaml").string()).code,
+            asymov::kExitInputError);
+  EXPECT_EQ(run("validate " + plan_ + " --self-contained --scene " + src("problems/b5/scene.yaml")).code,
+            asymov::kExitInputError);
 }
 
 // The `"roadmaps"` figure of --json-stats (-1 if absent).
