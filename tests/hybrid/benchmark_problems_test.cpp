@@ -100,12 +100,14 @@ TEST(BenchmarkProblems, B7OctoMapSolvedAndValidAgainstThePrimitives) {
   const auto s = solve(source("problems/b7/scene.yaml"), source("problems/b7/domain.pddl"),
                        source("problems/b7/problem.pddl"), {}, 1, 60);
   expectSolved(s, 10, 20);  // the relay: 12 actions in the paper
-  // The same plan against B1's exact walls, beam and alcove.
+  // The same plan against B1's exact walls, beam and alcove: a plan of B1's scene then (the validator
+  // compares the plan's world with the scene it names).
   Diagnostics d;
   auto exact = geometry::loadScene(source("problems/b1/scene.yaml"), d);
   ASSERT_TRUE(exact.isOk()) << d.toString();
   plan::PlanFile against = s.plan;
   against.obstacles = plan::planSkeleton(*exact).obstacles;
+  against.scene_file = exact->file;
   const auto report = plan::validatePlan(against);
   EXPECT_TRUE(report.valid) << report.toString();
 }

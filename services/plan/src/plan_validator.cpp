@@ -597,8 +597,13 @@ class Checker {
       if (std::isfinite(a.end)) times.insert(a.end);
     }
     std::set<std::string> reported;
+    // A body resting where it was already checked (the same obstacles present), or a pair resting
+    // as already checked, is not checked again: a long plan costs its changes, not its length.
+    std::set<std::vector<double>> checked;
     const std::size_t n = timeline_.numBodies();
     for (double t : times) {
+      std::vector<double> presence;
+      for (std::size_t o = 0; o < obstacle_shapes_.size(); ++o) presence.push_back(presence_.presentAt(o, t));
       std::vector<int> resting;
       std::vector<Pose2> poses;
       for (std::size_t b = 0; b < n; ++b) {
@@ -614,7 +619,11 @@ class Checker {
       for (std::size_t i = 0; i < resting.size(); ++i) {
         const int b = resting[i];
         const Pose2& pose = poses[i];
+        std::vector<double> key{-1.0, static_cast<double>(b), pose.x, pose.y, pose.yaw};
+        key.insert(key.end(), presence.begin(), presence.end());
+        const bool fresh = checked.insert(key).second;
         for (const auto& s : body_shapes_[static_cast<std::size_t>(b)]) {
+          if (!fresh) break;
           const auto fp = internal::footprintBounds(s, pose);
           if (fp.xmin < plan_.xmin || fp.xmax > plan_.xmax || fp.ymin < plan_.ymin || fp.ymax > plan_.ymax)
             report(b, pose, "the workspace bounds", partOf(b, s) + " outside the workspace");
@@ -635,6 +644,11 @@ class Checker {
               timeline_.isRobot(b) != timeline_.isRobot(q) && restingOverlapAllowed(rb, ob, t)
                   ? plan_.grasp(timeline_.body(rb).name, timeline_.body(ob).name)
                   : nullptr;
+          if (!checked
+                   .insert({static_cast<double>(b), static_cast<double>(q), pose.x, pose.y, pose.yaw,
+                            poses[j].x, poses[j].y, poses[j].yaw, g ? 1.0 : 0.0})
+                   .second)
+            continue;
           for (const auto& sb : body_shapes_[static_cast<std::size_t>(b)]) {
             for (const auto& sq : body_shapes_[static_cast<std::size_t>(q)]) {
               const auto& robot_shape = rb == b ? sb : sq;
