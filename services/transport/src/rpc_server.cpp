@@ -46,6 +46,7 @@ struct RpcServer::Impl {
   struct Parked {
     std::vector<envelope::Reply> replies;
     Clock::time_point since;
+    bool reported = false;  // the long wait was logged
   };
 
   std::shared_ptr<Participant> participant;
@@ -175,6 +176,17 @@ struct RpcServer::Impl {
           for (auto& r : it->second.replies) out.push_back(std::move(r));
           it = parked.erase(it);
           any = true;
+        } else if (!it->second.reported && now - it->second.since > std::chrono::seconds(2)) {
+          it->second.reported = true;
+          const auto w = client_writer.find(it->first);
+          const auto prefix = w == client_writer.end() ? GuidPrefix_t() : w->second.guidPrefix;
+          spdlog::warn(
+              "rpc server '{}': {} replies to client '{}' wait for its reply reader ({} readers, {} request "
+              "writers of its participant matched)",
+              options.server_id, it->second.replies.size(), it->first,
+              reply_readers.count(prefix) ? reply_readers.at(prefix) : 0,
+              request_writers.count(prefix) ? request_writers.at(prefix) : 0);
+          ++it;
         } else if (now - it->second.since > kParkLimit) {
           spdlog::warn(
               "rpc server '{}': dropped {} replies to client '{}': its reply reader was never matched",
