@@ -47,6 +47,7 @@ if(ASYMOV_BUILD_TESTS)
     test/plan_file_shapes_test.cpp
     test/plan_limits_json_test.cpp
     test/motion_limits_test.cpp
+    test/plan_task_checks_test.cpp
   )
   target_include_directories(plan_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(plan_test PRIVATE asymov::plan asymov::warnings GTest::gtest_main octomap)
