@@ -40,7 +40,7 @@ target_compile_definitions(goal_reachability_test PRIVATE ASYMOV_SOURCE_DIR="${C
                                                           ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(goal_reachability_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# Issue 17 §5: real plans of B1, B1 car-like, B5 and a concurrent B6 (4, 8, 4) pass the validator, and
+# Issue 17 §5: real plans of B1, B1 car-like, B2, B5 and a concurrent B6 (4, 8, 4) pass the validator, and
 # each of their semantic mutations (too fast, wrong kind, causal order, symbolic action away from its
 # region or while driving, the world changed against the scene...) is rejected with its reason.
 add_executable(plan_mutation_test plan_mutation_test.cpp)

@@ -1,5 +1,5 @@
-// Issue 17 §5, "a validator that earns its name": real plans of the planner (B1, B1 car-like, B5 and a
-// concurrent B6 (4 robots, 8 boxes, 4 rooms), one fixed seed each, through runPlanningPipeline as
+// Issue 17 §5, "a validator that earns its name": real plans of the planner (B1, B1 car-like, B2, B5
+// and a concurrent B6 (4 robots, 8 boxes, 4 rooms), one fixed seed each, through runPlanningPipeline as
 // `asymov plan` runs it) pass `asymov validate` unchanged; each semantic mutation of one of them
 // (a motion 100x too fast, a relabelled kind, take-key retimed after open-door, a symbolic action
 // while driving, a robot 2 m short of its region, an obstacle or a goal deleted from the file, a crate
@@ -47,10 +47,11 @@ std::map<std::string, RealPlan> realPlanInputs() {
   std::map<std::string, RealPlan> inputs;
   for (const auto& [name, folder, scene] :
        {std::tuple{"b1", "b1", "scene.yaml"}, std::tuple{"b1car", "b1", "scene-carlike.yaml"},
-        std::tuple{"b5", "b5", "scene.yaml"}}) {
+        std::tuple{"b5", "b5", "scene.yaml"}, std::tuple{"b2", "b2", "scene.yaml"}}) {
     const std::string base = std::string("problems/") + folder + "/";
     inputs[name] = {source(base + scene), source(base + "domain.pddl"), source(base + "problem.pddl"), 1};
   }
+  inputs["b2"].seed = 9;  // solved in 1-2 s (benchmark_problems_test)
   const auto b6 = workDir() / "b6-4-8-4";
   inputs["b6"] = {(b6 / "scene.yaml").string(), (b6 / "domain.pddl").string(), (b6 / "problem.pddl").string(),
                   1};
@@ -185,7 +186,7 @@ std::pair<double, double> centreOf(const json& o) {
 
 struct Mutation {
   std::string name;  // test name
-  std::string plan;  // b1, b1car, b5, b6
+  std::string plan;  // b1, b1car, b2, b5, b6
   std::function<void(json&)> edit;
   std::string reason;           // must appear in the rejection
   bool self_contained = false;  // asymov validate --self-contained
@@ -436,6 +437,15 @@ std::vector<Mutation> mutations() {
   add(
       "B6RobotFasterInTheFile", "b6", [](json& d) { body(d, "r1")["max_speed"] = 10.0; },
       "robot r1: max_speed 10.000 differs from the scene's");
+  add(
+      "B2HomeGoalDeleted", "b2", [](json& d) { d.erase("goal_poses"); },
+      "asks f1 back at its initial pose but the plan has no such goal pose");
+  add(
+      "B2HomeGoalLoosened", "b2", [](json& d) { d["goal_poses"][0]["position_tolerance"] = 5.0; },
+      "goal pose of f1 allows 5.000 m / 0.001 rad around its initial pose, looser than the problem's");
+  add(
+      "B2HomeGoalElsewhere", "b2", [](json& d) { d["goal_poses"][0]["pose"][1] = 1.0; },
+      "goal pose of f1 is not a goal of the problem");
   // Older checks, on the real plans.
   add(
       "B5Teleport", "b5", [](json& d) { waypoints(d, "(goto f1 p_door_f1")[0][1] = 9.0; }, "jump of");
@@ -524,7 +534,7 @@ TEST_P(RealPlanTest, CarriesTheRobotsLimitsAndThePlacesOfItsSymbolicActions) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Planner, RealPlanTest, ::testing::Values("b1", "b1car", "b5", "b6"));
+INSTANTIATE_TEST_SUITE_P(Planner, RealPlanTest, ::testing::Values("b1", "b1car", "b2", "b5", "b6"));
 
 TEST(RealPlans, B6PlanIsConcurrent) {
   const json& doc = realPlan("b6");

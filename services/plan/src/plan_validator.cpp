@@ -699,7 +699,9 @@ class Checker {
       }
     }
 #endif
-    for (const auto& e : internal::compareWorld(plan_, *scene, have_goals ? &goals : nullptr, 1e-6)) add(e);
+    for (const auto& e : internal::compareWorld(plan_, *scene, have_goals ? &goals : nullptr, 1e-6,
+                                                options_.pose_tolerance, options_.yaw_tolerance))
+      add(e);
 #endif
   }
 

@@ -28,8 +28,13 @@ std::string canonical(const std::string& file) {
 
 class Comparer {
  public:
-  Comparer(const PlanFile& plan, const geometry::Scene& scene, double tol)
-      : plan_(plan), scene_(scene), expected_(planSkeleton(scene)), tol_(tol) {
+  Comparer(const PlanFile& plan, const geometry::Scene& scene, double tol, double pose_tol, double yaw_tol)
+      : plan_(plan),
+        scene_(scene),
+        expected_(planSkeleton(scene)),
+        tol_(tol),
+        pose_tol_(pose_tol),
+        yaw_tol_(yaw_tol) {
     where_ = " (scene " + (scene.file.empty() ? std::string("<scene>") : scene.file) + ")";
   }
 
@@ -201,6 +206,12 @@ class Comparer {
           if (g.body == f.body && samePose(g.pose, body->initial)) {
             found = true;
             matched_poses.insert(i);
+            if (g.position_tolerance > pose_tol_ * (1 + 1e-9) || g.yaw_tolerance < 0 ||
+                g.yaw_tolerance > yaw_tol_ * (1 + 1e-9))
+              add("goal pose of " + g.body + " allows " + num(g.position_tolerance) + " m / " +
+                  (g.yaw_tolerance < 0 ? std::string("any yaw") : num(g.yaw_tolerance) + " rad") +
+                  " around its initial pose, looser than the problem's (on " + f.body + " " + f.position +
+                  ") (" + num(pose_tol_) + " m / " + num(yaw_tol_) + " rad)");
           }
         }
         if (!found)
@@ -219,7 +230,7 @@ class Comparer {
   const PlanFile& plan_;
   const geometry::Scene& scene_;
   const PlanFile expected_;
-  double tol_;
+  double tol_, pose_tol_, yaw_tol_;
   std::string where_;
   std::vector<std::string> errors_;
 };
@@ -227,8 +238,9 @@ class Comparer {
 }  // namespace
 
 std::vector<std::string> compareWorld(const PlanFile& plan, const geometry::Scene& scene,
-                                      const std::vector<GoalFact>* goal_facts, double tolerance) {
-  return Comparer(plan, scene, tolerance).run(goal_facts);
+                                      const std::vector<GoalFact>* goal_facts, double tolerance,
+                                      double pose_tolerance, double yaw_tolerance) {
+  return Comparer(plan, scene, tolerance, pose_tolerance, yaw_tolerance).run(goal_facts);
 }
 
 }  // namespace asymov::plan::internal

@@ -21,7 +21,10 @@ struct GoalFact {
 
 // One message per difference, e.g. "world: obstacle wall-3 of the scene (problems/b1/scene.yaml) is
 // missing from the plan".
+// `tolerance`: for numbers copied from the scene; a goal pose may allow at most `pose_tolerance` m and
+// `yaw_tolerance` rad (the yaw checked) around the initial pose.
 std::vector<std::string> compareWorld(const PlanFile& plan, const geometry::Scene& scene,
-                                      const std::vector<GoalFact>* goal_facts, double tolerance);
+                                      const std::vector<GoalFact>* goal_facts, double tolerance,
+                                      double pose_tolerance, double yaw_tolerance);
 
 }  // namespace asymov::plan::internal
