@@ -446,6 +446,9 @@ std::vector<Mutation> mutations() {
   add(
       "B2HomeGoalElsewhere", "b2", [](json& d) { d["goal_poses"][0]["pose"][1] = 1.0; },
       "goal pose of f1 is not a goal of the problem");
+  add(
+      "B5SceneFileIsADevice", "b5", [](json& d) { d["scene_file"] = "/dev/zero"; },
+      "world: the scene /dev/zero is not a regular file");
   // Older checks, on the real plans.
   add(
       "B5Teleport", "b5", [](json& d) { waypoints(d, "(goto f1 p_door_f1")[0][1] = 9.0; }, "jump of");

@@ -671,7 +671,11 @@ class Checker {
 #ifdef ASYMOV_PLAN_HAVE_SCENE
     if (options_.self_contained || plan_.scene_file.empty()) return;
     std::error_code ec;
-    if (!std::filesystem::exists(plan_.scene_file, ec)) return;
+    if (!std::filesystem::exists(plan_.scene_file, ec)) return;     // a plan moved to another machine
+    if (!std::filesystem::is_regular_file(plan_.scene_file, ec)) {  // a FIFO or /dev/zero would not end
+      add("world: the scene " + plan_.scene_file + " is not a regular file");
+      return;
+    }
     Diagnostics diagnostics;
     auto scene = geometry::loadScene(plan_.scene_file, diagnostics);
     if (!scene.isOk()) {
