@@ -671,7 +671,11 @@ class Checker {
 #ifdef ASYMOV_PLAN_HAVE_SCENE
     if (options_.self_contained || plan_.scene_file.empty()) return;
     std::error_code ec;
-    if (!std::filesystem::exists(plan_.scene_file, ec)) return;
+    if (!std::filesystem::exists(plan_.scene_file, ec)) return;     // a plan moved to another machine
+    if (!std::filesystem::is_regular_file(plan_.scene_file, ec)) {  // a FIFO or /dev/zero would not end
+      add("world: the scene " + plan_.scene_file + " is not a regular file");
+      return;
+    }
     Diagnostics diagnostics;
     auto scene = geometry::loadScene(plan_.scene_file, diagnostics);
     if (!scene.isOk()) {
@@ -699,7 +703,9 @@ class Checker {
       }
     }
 #endif
-    for (const auto& e : internal::compareWorld(plan_, *scene, have_goals ? &goals : nullptr, 1e-6)) add(e);
+    for (const auto& e : internal::compareWorld(plan_, *scene, have_goals ? &goals : nullptr, 1e-6,
+                                                options_.pose_tolerance, options_.yaw_tolerance))
+      add(e);
 #endif
   }
 
