@@ -1,5 +1,6 @@
 # Distributed planning with real processes (asymov-coordinator, asymov-roadmap-worker, asymov plan
 # --distributed) and the distributed benchmark script (run_benchmarks.sh, not a ctest).
+find_program(FAST_DISCOVERY_SERVER fast-discovery-server REQUIRED)  # Debian fastdds-tools
 add_executable(distributed_test distributed_test.cpp team_recovery_test.cpp)
 target_include_directories(distributed_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
 target_link_libraries(distributed_test PRIVATE asymov::roadmap_rpc asymov::transport nlohmann_json::nlohmann_json
@@ -9,6 +10,7 @@ target_compile_definitions(distributed_test PRIVATE
   COORDINATOR_BIN="$<TARGET_FILE:asymov-coordinator>"
   TASK_WORKER_BIN="$<TARGET_FILE:asymov-task-worker>"
   ASYMOV_BIN="$<TARGET_FILE:asymov>"
+  FAST_DISCOVERY_SERVER="${FAST_DISCOVERY_SERVER}"
   # Built by tests/ros2_interop when Cyclone DDS is there; the ROS 2 test skips itself otherwise.
   CYCLONE_ROS2_NODE="${CMAKE_BINARY_DIR}/bin/cyclone_ros2_node"
   ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")

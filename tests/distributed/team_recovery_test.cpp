@@ -1,6 +1,7 @@
 // The team after a fault (issue #20): the request after a worker's death, restart or stall, or the
 // coordinator's own pause, is planned normally; a request whose client dies is cancelled; a second
-// coordinator on an id in use is refused. Real processes, event-driven waits, no timing asserts.
+// coordinator on an id in use is refused; a discovery client waits for its server before READY.
+// Real processes, event-driven waits, no timing asserts.
 #include "distributed_fixture.h"
 
 namespace asymov::distributed_test {
@@ -101,6 +102,21 @@ TEST_F(DistributedTest, DuplicateCoordinatorIdIsRefused) {
   // The first one still serves.
   auto& plan = startPlan("served", "b5", true);
   EXPECT_EQ(finish(plan), 0) << plan.log();
+}
+
+// A discovery client whose server is not there says so and keeps trying instead of claiming READY;
+// it is READY once the server starts.
+TEST_F(DistributedTest, DiscoveryClientWaitsForItsServer) {
+  const int port = 20000 + (::getpid() + 77) % 20000;
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  std::vector<std::string> args{"--id", id("w"), "--transport", "discovery-client", "--discovery-server",
+                                address};
+  auto& worker = spawn(ROADMAP_WORKER_BIN, args, "w");
+  ASSERT_TRUE(worker.waitForLog("discovery server " + address + " not reachable yet", kStart))
+      << worker.log();
+  EXPECT_EQ(worker.log().find("READY"), std::string::npos) << worker.log();
+  spawn(FAST_DISCOVERY_SERVER, {"-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)}, "server");
+  EXPECT_TRUE(worker.waitForLog("READY " + id("w"), kStart)) << worker.log();
 }
 
 }  // namespace

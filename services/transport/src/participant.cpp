@@ -5,8 +5,10 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <spdlog/spdlog.h>
 
+#include <condition_variable>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <filesystem>
 #include <set>
 
@@ -55,6 +57,39 @@ Status loadFile(const std::filesystem::path& file) {
 
 Participant::Participant(fdds::DomainParticipant* participant, TransportOptions options, std::string name)
     : participant_(participant), options_(std::move(options)), name_(std::move(name)) {}
+
+// Counts the participants discovered (and not yet removed) by this one.
+struct Participant::DiscoveryListener : fdds::DomainParticipantListener {
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    {
+      std::lock_guard lock(mutex);
+      if (info.status == Status::DISCOVERED_PARTICIPANT) ++count;
+      if ((info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) &&
+          count > 0)
+        --count;
+    }
+    changed.notify_all();
+  }
+  mutable std::mutex mutex;
+  mutable std::condition_variable changed;
+  std::size_t count = 0;
+};
+
+std::size_t Participant::discoveredParticipants() const {
+  std::lock_guard lock(listener_->mutex);
+  return listener_->count;
+}
+
+bool Participant::waitForDiscovery(const Deadline& deadline) const {
+  std::unique_lock lock(listener_->mutex);
+  while (listener_->count == 0) {
+    if (deadline.expired()) return false;
+    listener_->changed.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  return true;
+}
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
@@ -180,12 +215,15 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
       peers.push_back(locator);
     }
   }
-  fdds::DomainParticipant* raw = factory->create_participant(options.domain_id, qos);
+  auto listener = std::make_unique<Participant::DiscoveryListener>();
+  fdds::DomainParticipant* raw =
+      factory->create_participant(options.domain_id, qos, listener.get(), fdds::StatusMask::none());
   if (raw == nullptr) {
     return unavailable("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
                        " with transport " + std::string(transportModeName(options.mode)));
   }
   std::shared_ptr<Participant> participant(new Participant(raw, options, name));
+  participant->listener_ = std::move(listener);
   participant->publisher_ = raw->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   participant->subscriber_ = raw->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (participant->publisher_ == nullptr || participant->subscriber_ == nullptr) {

@@ -73,6 +73,27 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
     std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), participant.status().toString().c_str());
     return kExitUnavailable;
   }
+  if (options->mode == TransportMode::kDiscoveryClient ||
+      options->mode == TransportMode::kDiscoveryClientUdp) {
+    // A discovery client is of no use before it reaches its server: say so, keep trying, and say
+    // READY only once the server answered (SIGTERM/SIGINT still stop the wait).
+    const std::string server =
+        options->discovery_server.empty() ? "from the profile" : options->discovery_server;
+    auto next_note = Clock::now();
+    while (!(*participant)->waitForDiscovery(Deadline::in(std::chrono::milliseconds(500)))) {
+      if (Clock::now() >= next_note) {
+        std::fprintf(stderr, "%s %s: discovery server %s not reachable yet; retrying (not ready)\n",
+                     spec.program.c_str(), id.c_str(), server.c_str());
+        next_note = Clock::now() + std::chrono::seconds(5);
+      }
+      const timespec poll{0, 0};
+      if (const int sig = sigtimedwait(&signals, nullptr, &poll); sig > 0) {
+        std::fprintf(stderr, "%s %s: signal %d before the discovery server answered, stopping\n",
+                     spec.program.c_str(), id.c_str(), sig);
+        return kExitSolved;
+      }
+    }
+  }
   if (spec.duplicate_id_wait.count() > 0) {
     auto duplicate = findDuplicate(*participant, id, spec.duplicate_id_wait);
     if (!duplicate.isOk()) {

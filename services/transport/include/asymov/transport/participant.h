@@ -14,6 +14,7 @@
 #include <mutex>
 #include <string>
 
+#include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
 #include "asymov/transport/transport_options.h"
 
@@ -40,6 +41,10 @@ class Participant {
   fdds::Subscriber* subscriber() const { return subscriber_; }
   const TransportOptions& options() const { return options_; }
   const std::string& name() const { return name_; }
+  // Other participants discovered so far (in discovery-client mode the server is the first one).
+  std::size_t discoveredParticipants() const;
+  // Waits until at least one other participant is discovered, or the deadline.
+  bool waitForDiscovery(const Deadline& deadline) const;
 
   // The topic `name` of type PubSubT (registering the type if needed); created once, reused after.
   template <typename PubSubT>
@@ -54,8 +59,10 @@ class Participant {
 
  private:
   friend class ParticipantFactory;
+  struct DiscoveryListener;
   Participant(fdds::DomainParticipant* participant, TransportOptions options, std::string name);
 
+  std::unique_ptr<DiscoveryListener> listener_;  // outlives participant_ (deleted in the destructor)
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
