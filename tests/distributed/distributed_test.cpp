@@ -184,6 +184,11 @@ TEST_F(DistributedTest, CoordinatorKilledThenReplaced) {
   // participants' leases expire): the client's discovery of c2 took over 10 s in one CI run, c2's
   // discovery of the second worker over 10 s in another. What is tested here is the plan from the
   // replacement, not that start-up time, so both wait longer.
+  // What an operator does after a SIGKILL (docs/transport.md): remove the killed process's
+  // shared-memory files. Without it c2 once discovered no worker in 40 s (a CI run: c2 printed READY
+  // and saw no presence sample) — a new participant can take the killed one's port, which the
+  // workers had marked inoperative.
+  transport::cleanStaleSharedMemory();
   startCoordinator("c2", {"--min-workers", "2", "--worker-wait", "40"});
   auto& again = startPlan("again", "b1", true, {"--coordinator", id("c2"), "--wait-coordinator", "40"});
   ASSERT_EQ(finish(again), 0) << again.log();
