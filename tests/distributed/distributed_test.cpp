@@ -63,6 +63,8 @@ TEST_F(DistributedTest, HeuristicFromTaskWorkerGivesTheSamePlan) {
 
   // Without the task worker: a second request falls back to in process and says so.
   task.signal(SIGKILL);
+  ASSERT_TRUE(task.waitExit(kStart));
+  transport::cleanStaleSharedMemory();  // as after every SIGKILL on a host (docs/transport.md)
   auto& again = startPlan("again", "b1", true);
   ASSERT_EQ(finish(again), 0) << again.log();
   const auto doc2 = readPlan("again");

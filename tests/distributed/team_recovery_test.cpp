@@ -18,6 +18,10 @@ TEST_F(DistributedTest, KilledWorkerThenRestartedUnderItsIdServesAgain) {
 
   w1.signal(SIGKILL);
   ASSERT_TRUE(w1.waitExit(kStart));
+  // As after every SIGKILL on a host (docs/transport.md): without it the next client process once
+  // found no coordinator in 10 s (CI): a new participant can take the killed one's shared-memory
+  // port, which its peers had marked inoperative.
+  transport::cleanStaleSharedMemory();
   auto& second = startPlan("second", "b5", true);
   ASSERT_EQ(finish(second), 0) << second.log() << coordinator.log();
   EXPECT_EQ(validate("second"), 0);
@@ -83,6 +87,8 @@ TEST_F(DistributedTest, RequestEndsWithItsClient) {
   auto& doomed = startPlan("doomed", "b1", true);
   ASSERT_TRUE(coordinator.waitForLog("request ", kPlan)) << coordinator.log();
   doomed.signal(SIGKILL);
+  ASSERT_TRUE(doomed.waitExit(kStart));
+  transport::cleanStaleSharedMemory();  // as after every SIGKILL (see KilledWorkerThen...)
   ASSERT_TRUE(coordinator.waitForLog("is gone; its request", kStart)) << coordinator.log();
   ASSERT_TRUE(coordinator.waitForLog("done: exit", kPlan)) << coordinator.log();
   auto& next = startPlan("next", "b5", true);
