@@ -2,19 +2,10 @@
 // falsifies a precondition overlaps the action that needs it.
 #include <cstdio>
 
+#include "number_text.h"
 #include "task_checks.h"
 
 namespace asymov::plan::internal {
-
-namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
-}  // namespace
 
 void checkCausalOrder(const PlanFile& plan, const symbolic::GroundTask& task,
                       const std::vector<symbolic::ActionId>& steps, double tol, const ErrorSink& error) {

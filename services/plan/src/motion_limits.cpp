@@ -6,16 +6,11 @@
 #include <numbers>
 
 #include "asymov/geometry/pose2.h"
+#include "number_text.h"
 
 namespace asymov::plan::internal {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
 
 std::string between(const Waypoint& a, const Waypoint& b) {
   return "between t=" + num(a.t) + " and t=" + num(b.t) + " (waypoints at (" + num(a.x) + ", " + num(a.y) +

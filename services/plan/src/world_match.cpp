@@ -8,16 +8,11 @@
 #include <set>
 
 #include "asymov/plan/plan_builder.h"
+#include "number_text.h"
 
 namespace asymov::plan::internal {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
 
 std::string canonical(const std::string& file) {
   if (file.empty()) return file;
