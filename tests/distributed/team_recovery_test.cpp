@@ -22,11 +22,15 @@ TEST_F(DistributedTest, KilledWorkerThenRestartedUnderItsIdServesAgain) {
   // found no coordinator in 10 s (CI): a new participant can take the killed one's shared-memory
   // port, which its peers had marked inoperative.
   transport::cleanStaleSharedMemory();
+  // The coordinator learns of the death from DDS (its client of w1 unmatches or loses liveliness); a
+  // request sent before that still counts w1 as usable (CI once sent it first).
+  ASSERT_TRUE(coordinator.waitForLog("server '" + id("w1") + "' lost", kStart)) << coordinator.log();
   auto& second = startPlan("second", "b5", true);
   ASSERT_EQ(finish(second), 0) << second.log() << coordinator.log();
   EXPECT_EQ(validate("second"), 0);
   const auto doc = readPlan("second");
   EXPECT_EQ(actions(doc), reference);
+  ASSERT_TRUE(doc["statistics"]["distributed"].contains("team")) << doc["statistics"].dump();
   const auto& team = doc["statistics"]["distributed"]["team"];
   EXPECT_EQ(team["usable_workers"], 1) << doc["statistics"].dump();
   EXPECT_EQ(team["min_workers"], 2);
@@ -39,6 +43,7 @@ TEST_F(DistributedTest, KilledWorkerThenRestartedUnderItsIdServesAgain) {
   EXPECT_EQ(actions(doc3), reference);
   EXPECT_FALSE(doc3["statistics"]["distributed"].contains("team")) << doc3["statistics"].dump();
   const auto& pool = doc3["statistics"]["distributed"]["pool_since_start"];
+  ASSERT_TRUE(pool.contains("workers") && pool["workers"].contains(id("w1"))) << pool.dump();
   EXPECT_FALSE(pool["workers"][id("w1")]["dropped"].get<bool>()) << pool.dump();
 }
 
