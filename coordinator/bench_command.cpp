@@ -165,6 +165,7 @@ std::string checkAgainstPrimitives(const std::string& plan_file, const std::stri
   auto scene = geometry::loadScene(exact_scene, diagnostics);
   if (!scene.isOk()) return "exact check: " + diagnostics.toString();
   plan->obstacles = plan::planSkeleton(*scene).obstacles;
+  plan->scene_file = scene->file;  // the plan of that scene now (the validator matches the two)
   const auto report = plan::validatePlan(*plan);
   valid = report.valid;
   return valid ? "valid against the exact primitives"

@@ -13,6 +13,7 @@ add_library(asymov_hybrid
   src/goal_reachability.cpp
   src/basic_problem.cpp
   src/team_schedule.cpp
+  src/timed_track.cpp
   src/planning_pipeline.cpp
   src/heuristic_service.cpp
 )

@@ -101,5 +101,37 @@ TEST(PlanQuality, B6TwoRobotsFourBoxes) {
   std::filesystem::remove_all(dir);
 }
 
+// The team schedule overlaps the motions of robots whose swept volumes meet but that are never
+// there at the same time: on B1, F1 drives towards the flat box while F2 still carries it away and
+// drives to the big box (with each motion waiting for every interfering one, F1 set off only once F2
+// had stopped: 0.93 of the sequential duration; overlapping, 0.76). The validator accepts it.
+TEST(PlanQuality, B1TeamScheduleOverlapsInterferingMotions) {
+  PlanningRequest request;
+  request.scene_file = source("problems/b1/scene.yaml");
+  request.domain_file = source("problems/b1/domain.pddl");
+  request.problem_file = source("problems/b1/problem.pddl");
+  request.world.seed = 1;
+  request.time_limit = 60;
+  const PlanningResult r = runPlanningPipeline(request);
+  ASSERT_TRUE(r.plan.has_value()) << r.status.toString();
+  const plan::PlanFile& p = *r.plan;
+  EXPECT_TRUE(plan::validatePlan(p).valid);
+  EXPECT_EQ(p.statistics["schedule"], "overlapping") << p.statistics.dump();
+  EXPECT_GT(p.statistics["schedule_overlaps"].get<int>(), 0);
+  const double waiting = p.statistics["makespan_without_overlaps"].get<double>();
+  EXPECT_LT(p.makespan(), waiting - 1.0);
+  EXPECT_LE(p.makespan(), 0.8 * r.sequential_duration);
+  // Some motion of one robot runs while a motion of the other runs.
+  bool concurrent = false;
+  for (const auto& a : p.actions) {
+    for (const auto& b : p.actions) {
+      if (a.kind == "goto" && b.kind == "goto" && a.motions[0].robot != b.motions[0].robot &&
+          a.start < b.end && b.start < a.end)
+        concurrent = true;
+    }
+  }
+  EXPECT_TRUE(concurrent);
+}
+
 }  // namespace
 }  // namespace asymov::hybrid

@@ -113,21 +113,39 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   }
   // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
   // schedule is kept only if the independent validator accepts it (bodies moving together).
+  // First with interfering motions offset in time, then (if the validator refuses that) with them
+  // waiting for each other, then sequential.
   const double sequential = plan.makespan();
-  const auto schedule = scheduleTeam(model, plan);
-  plan::PlanFile coordinated = plan;
-  applySchedule(schedule, coordinated);
-  auto report = plan::validatePlan(coordinated);
-  if (report.valid) {
-    plan = std::move(coordinated);
-  } else {
-    result.schedule_warning = report.toString();
-    // Every plan handed out has passed the independent checker first.
-    report = plan::validatePlan(plan);
+  plan::ValidationReport report;
+  std::string schedule_kind = "sequential";
+  int overlaps = 0;
+  std::string overlap_refused;  // why the validator refused the overlapping schedule (statistics)
+  const auto scheduling = Deadline::in(std::chrono::seconds(5));
+  const TeamSchedule schedules[] = {scheduleTeam(model, plan, {true, scheduling}),
+                                    scheduleTeam(model, plan, {false, scheduling})};
+  for (const auto& schedule : schedules) {
+    const bool overlap = &schedule == &schedules[0];
+    if (overlap && schedule.overlaps == 0) continue;  // the same as without
+    plan::PlanFile coordinated = plan;
+    applySchedule(schedule, coordinated);
+    report = plan::validatePlan(coordinated);
+    if (report.valid) {
+      plan = std::move(coordinated);
+      schedule_kind = overlap ? "overlapping" : "waiting";
+      overlaps = schedule.overlaps;
+      break;
+    }
+    (overlap ? overlap_refused : result.schedule_warning) = report.toString();
   }
+  // Every plan handed out has passed the independent checker first.
+  if (schedule_kind == "sequential") report = plan::validatePlan(plan);
   plan.statistics["heuristic"] = search.heuristic ? search.heuristic->describe() : std::string("in process");
   plan.statistics["sequential_duration"] = sequential;
   plan.statistics["makespan"] = plan.makespan();
+  plan.statistics["schedule"] = schedule_kind;
+  plan.statistics["schedule_overlaps"] = overlaps;
+  plan.statistics["makespan_without_overlaps"] = schedules[1].makespan;
+  if (!overlap_refused.empty()) plan.statistics["overlapping_schedule_refused"] = overlap_refused;
   plan.statistics["validated"] = report.valid;
   plan.statistics["actions_found"] = found;
   plan.statistics["actions_removed_by_shortening"] = removed;
