@@ -15,3 +15,8 @@ foreach(_file asymov-coordinator.service asymov-roadmap-worker@.service asymov-t
   file(WRITE "${_dir}/${_file}" "${_text}")
   message(STATUS "Installing: ${_dir}/${_file}")
 endforeach()
+# The units' service user (systemd-sysusers reads /usr/lib/sysusers.d; install.sh and the .deb's
+# postinst create it).
+file(MAKE_DIRECTORY "${_dest}/lib/sysusers.d")
+file(COPY_FILE "${ASYMOV_SYSTEMD_DIR}/asymov.sysusers" "${_dest}/lib/sysusers.d/asymov.conf")
+message(STATUS "Installing: ${_dest}/lib/sysusers.d/asymov.conf")

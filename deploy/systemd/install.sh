@@ -12,5 +12,13 @@ install -d /etc/asymov
 for unit in asymov.target asymov-coordinator.service asymov-roadmap-worker@.service asymov-task-worker.service; do
   install -m 0644 "$repo/deploy/systemd/$unit" /etc/systemd/system/$unit
 done
+# The one service user of the units (asymov.sysusers).
+install -d /etc/sysusers.d
+install -m 0644 "$repo/deploy/systemd/asymov.sysusers" /etc/sysusers.d/asymov.conf
+if command -v systemd-sysusers >/dev/null; then
+  systemd-sysusers /etc/sysusers.d/asymov.conf
+elif ! id asymov >/dev/null 2>&1; then
+  useradd --system --no-create-home --home-dir /var/lib/asymov --shell /usr/sbin/nologin asymov
+fi
 if systemctl is-system-running >/dev/null 2>&1; then systemctl daemon-reload; fi
 echo "installed; edit /etc/asymov/asymov.env, then systemctl enable --now asymov-coordinator asymov-roadmap-worker@1"

@@ -8,7 +8,9 @@ add_library(asymov_transport
   src/rpc_server.cpp
   src/presence.cpp
   src/shm_cleanup.cpp
+  src/guarded_type.cpp
   src/service_main.cpp
+  src/systemd_notify.cpp
 )
 add_library(asymov::transport ALIAS asymov_transport)
 target_include_directories(asymov_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -22,8 +24,8 @@ asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/in
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(transport_options_test test/transport_options_test.cpp test/shm_cleanup_test.cpp
-                                        test/participant_test.cpp)
-  target_link_libraries(transport_options_test PRIVATE asymov::transport CLI11::CLI11 asymov::warnings
+                                        test/participant_test.cpp test/malformed_sample_test.cpp)
+  target_link_libraries(transport_options_test PRIVATE asymov::transport asymov::ros2_idl CLI11::CLI11 asymov::warnings
                                                        GTest::gtest_main)
   gtest_discover_tests(transport_options_test)
 endif()

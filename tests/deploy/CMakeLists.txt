@@ -1,5 +1,5 @@
 # deploy/ end to end: launch.sh starts a team that plans and stops cleanly on SIGINT; the systemd
-# units' command lines start the real processes.
+# units' command lines start the real processes as the service user, notify systemd and plan.
 if(TARGET asymov-coordinator)
   add_test(NAME deploy.LaunchScriptTeamPlansAndStops
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
@@ -7,8 +7,11 @@ if(TARGET asymov-coordinator)
   add_test(NAME deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_supervision_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
                    ${CMAKE_SOURCE_DIR}/problems/b5 213)
+  add_executable(notify_socket_listener notify_socket_listener.cpp)
+  target_link_libraries(notify_socket_listener PRIVATE asymov::warnings)
   add_test(NAME deploy.SystemdUnitsStartTheRealProcesses
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov> 212)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov> 212
+                   $<TARGET_FILE:notify_socket_listener>)
   set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
                        deploy.SystemdUnitsStartTheRealProcesses
                        PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")

@@ -13,13 +13,16 @@ deb="$("$src/deploy/package.sh" "$build")"
 dpkg-deb -c "$deb" >"$work/list"
 for f in ./usr/bin/asymov ./usr/bin/asymov-coordinator ./usr/bin/asymov-roadmap-worker ./usr/bin/asymov-task-worker \
          ./usr/lib/cmake/asymov/asymovConfig.cmake ./usr/share/asymov/profiles/default.xml \
-         ./usr/lib/systemd/system/asymov-coordinator.service ./usr/share/doc/asymov/LICENSE \
+         ./usr/lib/systemd/system/asymov-coordinator.service ./usr/lib/sysusers.d/asymov.conf \
+         ./usr/share/doc/asymov/LICENSE \
          ./usr/include/asymov/hybrid/planning_pipeline.h; do
   grep -q " $f\$" "$work/list" || { echo "FAIL: $f not in the package"; cat "$work/list"; exit 1; }
 done
 dpkg-deb -f "$deb" Package Version Architecture Depends | tee "$work/fields"
 grep -q "^Version: $version" "$work/fields" || { echo "FAIL: version field"; exit 1; }
 grep -q "^Depends: .*libfastrtps" "$work/fields" || { echo "FAIL: Depends does not name Fast DDS"; exit 1; }
+dpkg-deb -e "$deb" "$work/control"
+grep -q "systemd-sysusers asymov.conf" "$work/control/postinst" || { echo "FAIL: no postinst creating the service user"; exit 1; }
 dpkg-deb -x "$deb" "$work/root"
 grep -q "^ExecStart=/usr/bin/asymov-coordinator" "$work/root/usr/lib/systemd/system/asymov-coordinator.service" \
   || { echo "FAIL: unit does not start /usr/bin/asymov-coordinator"; exit 1; }

@@ -15,6 +15,7 @@
 #include "asymov/transport/participant.h"
 #include "asymov/transport/presence.h"
 #include "asymov/transport/transport_options.h"
+#include "systemd_notify.h"
 
 namespace asymov::transport {
 namespace {
@@ -119,8 +120,13 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   std::printf("READY %s (domain %u, %s%s%s)\n", id.c_str(), options->domain_id,
               std::string(transportModeName(options->mode)).c_str(), what.empty() ? "" : ", ", what.c_str());
   std::fflush(stdout);
+  // Type=notify units: ready now; the watchdog (WatchdogSec=) is fed while DDS round trips work.
+  sdNotify("READY=1\nSTATUS=" + id + " ready (" + std::string(transportModeName(options->mode)) + ")");
+  auto watchdog = ServiceWatchdog::start(*participant, id);
   int sig = 0;
   sigwait(&signals, &sig);
+  sdNotify("STOPPING=1");
+  watchdog.reset();
   std::fprintf(stderr, "%s %s: signal %d%s%s, stopping\n", spec.program.c_str(), id.c_str(), sig,
                service->describe ? ", " : "", service->describe ? service->describe().c_str() : "");
   service->handle.reset();

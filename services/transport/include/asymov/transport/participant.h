@@ -16,6 +16,7 @@
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
+#include "asymov/transport/guarded_type.h"
 #include "asymov/transport/transport_options.h"
 
 namespace asymov::transport {
@@ -47,9 +48,10 @@ class Participant {
   bool waitForDiscovery(const Deadline& deadline) const;
 
   // The topic `name` of type PubSubT (registering the type if needed); created once, reused after.
+  // Received samples that do not decode are refused, never thrown (guarded_type.h).
   template <typename PubSubT>
   StatusOr<fdds::Topic*> topic(const std::string& name) {
-    return topicFor(name, fdds::TypeSupport(new PubSubT()));
+    return topicFor(name, fdds::TypeSupport(new GuardedType<PubSubT>()));
   }
   StatusOr<fdds::Topic*> topicFor(const std::string& name, fdds::TypeSupport type);
   // A content-filtered view of `topic` (DDS-SQL, e.g. "client_id = %0"); created once per name.
