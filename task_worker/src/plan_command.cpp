@@ -147,17 +147,23 @@ SolveReport solve(const PlanOptions& options) {
 
 int runPlan(const PlanOptions& options) { return solve(options).exit_code; }
 
-int runValidate(const std::string& domain, const std::string& problem, const std::string& plan_file) {
+int runValidate(const std::string& domain, const std::string& problem, const std::string& plan_file,
+                double time_limit) {
+  const Deadline deadline = Deadline::in(std::chrono::duration<double>(time_limit));
   Diagnostics diagnostics;
   auto steps = symbolic::parsePlanFile(plan_file, diagnostics);
   if (!steps.isOk()) {
     std::fprintf(stderr, "%s", diagnostics.toString().c_str());
     return kExitInputError;
   }
-  auto r = symbolic::validatePlan(domain, problem, *steps, diagnostics);
+  auto r = symbolic::validatePlan(domain, problem, *steps, diagnostics, deadline);
   if (!diagnostics.empty()) {
     std::fprintf(stderr, "%s", diagnostics.toString().c_str());
     return kExitInputError;
+  }
+  if (r.timed_out) {
+    std::fprintf(stderr, "time limit (%g s): %s\n", time_limit, r.message.c_str());
+    return kExitTimeLimit;
   }
   if (!r.valid) {
     std::printf("plan invalid: %s\n", r.message.c_str());

@@ -30,6 +30,9 @@ struct SolveReport {
 // (stderr) when print_plan. Returns the process exit code (asymov/core/exit_codes.h).
 SolveReport solve(const PlanOptions& options);
 int runPlan(const PlanOptions& options);
-int runValidate(const std::string& domain, const std::string& problem, const std::string& plan_file);
+// Exit 0 valid, 12 invalid, 20 when `time_limit` seconds pass first (quantifiers over many objects),
+// 30 bad input.
+int runValidate(const std::string& domain, const std::string& problem, const std::string& plan_file,
+                double time_limit);
 
 }  // namespace asymov::task

@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   val_cmd->add_option("domain", v_domain, "domain file")->required();
   val_cmd->add_option("problem", v_problem, "problem file")->required();
   val_cmd->add_option("plan", v_plan, "plan file")->required();
+  double v_time_limit = 600;
+  val_cmd->add_option("--time-limit", v_time_limit, "seconds (> 0; inf = no limit)")
+      ->default_val(600)
+      ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
 
   asymov::task::BenchOptions bench;
   bench.directory = asymov::installedDataDirectory("problems/ipc", ASYMOV_PROBLEMS_DIR "/ipc");
@@ -46,7 +50,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : asymov::kExitInputError;
   }
   if (*plan_cmd) return asymov::task::runPlan(plan);
-  if (*val_cmd) return asymov::task::runValidate(v_domain, v_problem, v_plan);
+  if (*val_cmd) return asymov::task::runValidate(v_domain, v_problem, v_plan, v_time_limit);
   if (*bench_cmd) return asymov::task::runBench(bench);
   return asymov::kExitInputError;
 }

@@ -166,6 +166,26 @@ TEST_F(HostileInput, PlanGroundingStopsAtTheTimeLimit) {
   EXPECT_NE(r.output.find("time limit reached while grounding"), std::string::npos) << r.output;
 }
 
+TEST_F(HostileInput, TaskValidateStopsAtTheTimeLimit) {
+  // A one-step plan whose precondition quantifies over six variables of 40 objects: 4.1e9
+  // assignments for the validator's simulator (it does not ground).
+  std::string objects;
+  for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
+  const auto domain = write("quantified-domain.pddl",
+                            "(define (domain quantified)\n(:requirements :strips :quantified-preconditions "
+                            ":disjunctive-preconditions)\n(:predicates (p ?x) (done))\n(:action m :parameters () "
+                            ":precondition (forall (?a ?b ?c ?d ?e ?f) (or (p ?a) (not (p ?a)))) "
+                            ":effect (done)))\n");
+  const auto problem = write("quantified-problem.pddl", "(define (problem quantified) (:domain quantified) (:objects" +
+                                                            objects + ")\n(:init (p o0)) (:goal (done)))\n");
+  const auto plan = write("quantified.plan", "(m)\n");
+  auto r = asymovTask("validate " + domain + " " + problem + " " + plan + " --time-limit 1");
+  EXPECT_EQ(r.code, asymov::kExitTimeLimit) << r.output;
+  // Not a timing test: without the deadline the check runs for many minutes.
+  EXPECT_LT(r.seconds, 30.0) << r.output;
+  EXPECT_NE(r.output.find("time limit reached while checking step 1 of 1"), std::string::npos) << r.output;
+}
+
 TEST_F(HostileInput, NonPositiveOrNanTimeLimitIsAnInputError) {
   for (const char* value : {"0", "-1", "nan", "soon"}) {
     auto r = asymovTask("plan " + src("problems/ipc/gripper/domain.pddl") + " " +

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <future>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -253,6 +254,9 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
     std::this_thread::sleep_for(10ms);
   }
   ASSERT_FALSE(started.expired());
+  std::set<std::string> before_kill;  // shared-memory files, the victim's among them
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm"))
+    before_kill.insert(entry.path().filename().string());
   server->signal(SIGKILL);
   ASSERT_TRUE(server->waitExit(10s));
   RpcReply reply = future.get();
@@ -262,9 +266,12 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
   EXPECT_TRUE((*monitor)->waitForLoss(server_id, Deadline::in(kDiscovery)));
   // New calls fail fast too.
   EXPECT_EQ(client->call("echo", {}, Deadline::in(kLong)).get().status.code(), StatusCode::kUnavailable);
-  // The killed process left its shared-memory segment behind; clean it.
+  // The killed process left its shared-memory segment behind; clean it. (A test running beside this
+  // one may have cleaned it first: then a file there before the kill is gone.)
   ShmCleanReport report = cleanStaleSharedMemory();
-  EXPECT_GE(report.zombie_segments + report.zombie_ports, 1u);
+  std::size_t gone = 0;
+  for (const auto& name : before_kill) gone += std::filesystem::exists("/dev/shm/" + name) ? 0 : 1;
+  EXPECT_GE(report.zombie_segments + report.zombie_ports + gone, 1u);
   EXPECT_GE(report.in_use, 1u);  // ours, still open, was left alone
 }
 

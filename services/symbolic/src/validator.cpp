@@ -2,6 +2,7 @@
 // states as sets of ground-atom strings. Shares nothing with the grounder or search but the parser.
 #include "asymov/symbolic/validator.h"
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
@@ -20,7 +21,8 @@ using Binding = std::map<std::string, std::string>;
 
 class Simulator {
  public:
-  Simulator(const pddl::Domain& d, const pddl::Problem& p) : domain_(d), problem_(p), types_(d) {
+  Simulator(const pddl::Domain& d, const pddl::Problem& p, const Deadline& deadline)
+      : domain_(d), problem_(p), types_(d), deadline_(deadline) {
     for (const auto& c : d.constants) objects_[c.name] = c.types;
     for (const auto& o : p.objects) objects_[o.name] = o.types;
     for (const auto& a : p.init) state_.insert(key(a.predicate, a.args));
@@ -53,7 +55,9 @@ class Simulator {
               const std::function<bool(Binding&)>& fn, bool& stop) const {
     if (stop) return;
     if (i == vars.size()) {
-      if (!fn(b)) stop = true;
+      // Quantifiers over many objects nest exponentially: the deadline is checked as they unfold.
+      if ((++assignments_ & 1023) == 0 && deadline_.expired()) timed_out_ = true;
+      if (timed_out_ || !fn(b)) stop = true;
       return;
     }
     for (const auto& o : objectsOf(vars[i].types)) {
@@ -207,7 +211,15 @@ class Simulator {
   ValidationResult run(std::span<const std::string> steps) {
     ValidationResult r;
     double cost = 0;
+    auto timedOut = [&](std::size_t step) {
+      if (!timed_out_ && !deadline_.expired()) return false;
+      r.timed_out = true;
+      r.message = "time limit reached while checking step " + std::to_string(step + 1) + " of " +
+                  std::to_string(steps.size()) + (step == steps.size() ? " (the goal)" : "");
+      return true;
+    };
     for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (timedOut(i)) return r;
       std::string where = "step " + std::to_string(i + 1) + " " + steps[i] + ": ";
       r.failed_step = static_cast<int>(i);
       std::vector<std::string> tokens;
@@ -246,7 +258,9 @@ class Simulator {
         }
         b[act->params[k].name] = o;
       }
-      if (!holds(act->precondition, b)) {
+      const bool applicable = holds(act->precondition, b);
+      if (timedOut(i)) return r;
+      if (!applicable) {
         r.message = where + "precondition not satisfied: " + whyFails(act->precondition, b);
         return r;
       }
@@ -254,6 +268,7 @@ class Simulator {
       double step_cost = 0;
       std::string error;
       collect(act->effect, b, add, del, step_cost, error);
+      if (timedOut(i)) return r;
       if (!error.empty()) {
         r.message = where + "cannot compute the action cost: " + error;
         return r;
@@ -264,7 +279,9 @@ class Simulator {
     }
     r.cost = cost;
     Binding empty;
-    if (!holds(problem_.goal, empty)) {
+    const bool reached = holds(problem_.goal, empty);
+    if (timedOut(steps.size())) return r;
+    if (!reached) {
       r.failed_step = static_cast<int>(steps.size());
       r.message = "goal not satisfied after the plan: " + whyFails(problem_.goal, empty);
       return r;
@@ -282,13 +299,17 @@ class Simulator {
   std::map<std::string, std::vector<std::string>> objects_;
   std::set<std::string> state_;
   std::map<std::string, double> numeric_;
+  Deadline deadline_;
+  mutable std::uint64_t assignments_ = 0;
+  mutable bool timed_out_ = false;
 };
 
 }  // namespace
 
 ValidationResult validatePlanText(const std::string& domain_text, const std::string& domain_name,
                                   const std::string& problem_text, const std::string& problem_name,
-                                  std::span<const std::string> plan_steps, Diagnostics& diagnostics) {
+                                  std::span<const std::string> plan_steps, Diagnostics& diagnostics,
+                                  const Deadline& deadline) {
   ValidationResult r;
   pddl::Domain domain;
   if (!pddl::parseDomain(domain_text, domain_name, domain, diagnostics)) {
@@ -300,12 +321,13 @@ ValidationResult validatePlanText(const std::string& domain_text, const std::str
     r.message = "errors in problem file " + problem_name;
     return r;
   }
-  Simulator sim(domain, problem);
+  Simulator sim(domain, problem, deadline);
   return sim.run(plan_steps);
 }
 
 ValidationResult validatePlan(const std::string& domain_path, const std::string& problem_path,
-                              std::span<const std::string> plan_steps, Diagnostics& diagnostics) {
+                              std::span<const std::string> plan_steps, Diagnostics& diagnostics,
+                              const Deadline& deadline) {
   std::string d, p;
   bool ok_d = pddl::readFile(domain_path, d, diagnostics);
   bool ok_p = pddl::readFile(problem_path, p, diagnostics);
@@ -314,7 +336,7 @@ ValidationResult validatePlan(const std::string& domain_path, const std::string&
     r.message = "cannot read input files";
     return r;
   }
-  return validatePlanText(d, domain_path, p, problem_path, plan_steps, diagnostics);
+  return validatePlanText(d, domain_path, p, problem_path, plan_steps, diagnostics, deadline);
 }
 
 }  // namespace asymov::symbolic
