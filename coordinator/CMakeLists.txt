@@ -1,7 +1,8 @@
 # The coordinator process folder: `asymov` (plan with the embedded services or --distributed through
 # a coordinator, validate, init, and the benchmark suite: bench, bench-gen, bench-octomap) and
 # `asymov-coordinator` (the plan service over DDS, roadmaps grown by the roadmap workers).
-add_library(asymov_bench STATIC bench_command.cpp bench_gen.cpp)
+add_library(asymov_bench STATIC bench_command.cpp bench_gen.cpp bench_families.cpp family_scene.cpp
+  family_crate_wall.cpp family_relay.cpp family_clutter.cpp)
 add_library(asymov::bench ALIAS asymov_bench)
 target_include_directories(asymov_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(asymov_bench

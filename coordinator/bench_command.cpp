@@ -171,24 +171,14 @@ std::string checkAgainstPrimitives(const std::string& plan_file, const std::stri
                : "INVALID against the exact primitives: " + report.toString();
 }
 
-BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o,
-                const std::string& variant) {
-  BenchRun run;
-  auto files = resolveProblem(name, seed, o);
-  if (!files.isOk()) {
-    run.problem = name;
-    run.seed = seed;
-    run.note = files.status().toString();
-    return run;
-  }
-  std::string tag = variant;
-  std::replace(tag.begin(), tag.end(), ' ', '_');
-  const std::string stem = (fs::path(o.work_dir) / (name + tag + "-seed" + std::to_string(seed))).string();
+// Runs `asymov plan` on FILES (outputs STEM.json/.out/.err) and reads its figures.
+BenchRun runFiles(const ProblemFiles& files, const std::string& name, const std::string& stem,
+                  std::uint64_t seed, const BenchOptions& o, const std::string& variant) {
   std::vector<std::string> args = {o.asymov_exe,
                                    "plan",
-                                   files->scene,
-                                   files->domain,
-                                   files->problem,
+                                   files.scene,
+                                   files.domain,
+                                   files.problem,
                                    "-o",
                                    stem + ".json",
                                    "--seed",
@@ -201,7 +191,7 @@ BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions&
   if (!variant.empty()) args.push_back(variant);
   std::error_code ec;
   fs::remove(stem + ".json", ec);
-  run = runChild(args, stem + ".out", stem + ".err", o.time_limit + o.kill_grace);
+  BenchRun run = runChild(args, stem + ".out", stem + ".err", o.time_limit + o.kill_grace);
   run.problem = variant.empty() ? name : name + " " + variant;
   run.seed = seed;
   const auto stats = lastJsonLine(stem + ".out");
@@ -223,16 +213,156 @@ BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions&
         for (const auto& a : plan["actions"]) run.makespan = std::max(run.makespan, a.value("end", 0.0));
       }
     }
-    if (run.solved && !files->exact_scene.empty()) {
+    if (run.solved && !files.exact_scene.empty()) {
       bool valid = false;
-      run.note = checkAgainstPrimitives(stem + ".json", files->exact_scene, valid);
+      run.note = checkAgainstPrimitives(stem + ".json", files.exact_scene, valid);
       run.solved = valid;
     }
   }
   return run;
 }
 
+BenchRun runOne(const std::string& name, std::uint64_t seed, const BenchOptions& o,
+                const std::string& variant) {
+  BenchRun run;
+  auto files = resolveProblem(name, seed, o);
+  if (!files.isOk()) {
+    run.problem = name;
+    run.seed = seed;
+    run.note = files.status().toString();
+    return run;
+  }
+  std::string tag = variant;
+  std::replace(tag.begin(), tag.end(), ' ', '_');
+  const std::string stem = (fs::path(o.work_dir) / (name + tag + "-seed" + std::to_string(seed))).string();
+  return runFiles(*files, name, stem, seed, o, variant);
+}
+
+// The last non-empty line of FILE (why a child stopped), or "".
+std::string lastLine(const std::string& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// The random suite of generated families (BenchOptions::suite == "random").
+int runSuite(const BenchOptions& o) {
+  if (o.suite != "random") {
+    std::cerr << "error: bench: --suite must be 'random' (got '" << o.suite << "')\n";
+    return kExitInputError;
+  }
+  if (o.instances < 1) {
+    std::cerr << "error: bench: --instances must be >= 1\n";
+    return kExitInputError;
+  }
+  const fs::path base =
+      o.instances_dir.empty() ? fs::path(o.work_dir) / "instances" : fs::path(o.instances_dir);
+  if (!o.quiet)
+    std::cout << "bench: random suite, " << o.instances << " instances (suite seed " << o.suite_seed
+              << "), time limit " << o.time_limit << " s; instances in " << base.string()
+              << ", plans and logs in " << o.work_dir << "\n";
+  std::vector<std::pair<std::string, BenchRun>> runs;
+  std::vector<std::string> failures;
+  for (int i = 0; i < o.instances; ++i) {
+    const FamilySpec spec = randomSuiteSpec(o.suite_seed, i);
+    char tag[16];
+    std::snprintf(tag, sizeof tag, "%03d", i);
+    const std::string id = std::string(tag) + "-" + spec.family;
+    const fs::path dir = base / id;
+    BenchRun r;
+    std::string what;
+    auto instance = generateFamily(spec);
+    if (!instance.isOk()) {
+      r.note = "not generated: " + instance.status().message();
+    } else {
+      what = instanceCommand(*instance);
+      if (auto st = writeInstance(*instance, dir.string()); !st.isOk()) {
+        std::cerr << "error: " << st.message() << "\n";
+        return kExitInputError;
+      }
+      const ProblemFiles files{
+          (dir / "scene.yaml").string(), (dir / "domain.pddl").string(), (dir / "problem.pddl").string(), {}};
+      const std::string stem =
+          (fs::path(o.work_dir) / (id + "-seed" + std::to_string(o.first_seed))).string();
+      r = runFiles(files, id, stem, o.first_seed, o, "");
+      if (r.solved) {  // the independent validator against the written scene and problem
+        Diagnostics diagnostics;
+        auto plan = plan::readPlanJson(stem + ".json", diagnostics);
+        if (!plan.isOk()) {
+          r.solved = false;
+          r.note = "validator: cannot read the plan: " + diagnostics.toString();
+        } else {
+          plan::ValidationOptions v;
+          v.scene_file = files.scene;
+          v.domain_file = files.domain;
+          v.problem_file = files.problem;
+          const auto report = plan::validatePlan(*plan, v);
+          r.solved = report.valid;
+          r.note = report.valid ? "validator: valid" : "validator: INVALID: " + report.toString();
+        }
+      } else {
+        r.note = r.killed ? "killed at the time limit" : lastLine(stem + ".err");
+      }
+    }
+    if (!r.solved) failures.push_back(id + ": " + r.note + (what.empty() ? "" : "\n      " + what));
+    if (!o.quiet) {
+      std::cout << "  " << id << ": " << (r.solved ? "solved" : "not solved") << " (exit " << r.exit_code
+                << (r.killed ? ", killed" : "") << ") " << r.planning_seconds << " s, " << r.actions
+                << " actions; " << r.note << (what.empty() ? "" : "\n      " + what) << std::endl;
+    }
+    runs.emplace_back(spec.family, r);
+  }
+  std::cout << formatSuiteTable(summarizeSuite(runs));
+  if (!failures.empty()) {
+    std::cout << "not solved (instance folders under " << base.string() << "):\n";
+    for (const auto& f : failures) std::cout << "  " << f << "\n";
+  }
+  return kExitSolved;
+}
+
 }  // namespace
+
+std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, BenchRun>>& runs) {
+  std::vector<SuiteRow> rows;
+  for (const auto& family : kFamilies) {
+    SuiteRow row;
+    row.family = family;
+    std::vector<double> time, actions;
+    for (const auto& [f, r] : runs) {
+      if (f != family) continue;
+      ++row.instances;
+      if (!r.solved) continue;
+      ++row.solved;
+      time.push_back(r.planning_seconds);
+      actions.push_back(r.actions);
+    }
+    if (row.instances == 0) continue;
+    row.median_time = median(time);
+    row.max_time = time.empty() ? 0 : *std::max_element(time.begin(), time.end());
+    row.median_actions = median(actions);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string formatSuiteTable(const std::vector<SuiteRow>& rows) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-12s %9s %7s %9s %9s %11s\n", "family", "instances", "solved",
+                "med_t[s]", "max_t[s]", "med_actions");
+  out << line;
+  for (const auto& r : rows) {
+    std::snprintf(line, sizeof line, "%-12s %9d %7d %9.2f %9.2f %11.1f\n", r.family.c_str(), r.instances,
+                  r.solved, r.median_time, r.max_time, r.median_actions);
+    out << line;
+  }
+  out << "(times: planning_seconds of `asymov plan` over the solved instances; every plan re-checked by the "
+         "validator)\n";
+  return out.str();
+}
 
 double planPathLength(const nlohmann::json& plan) {
   double total = 0;
@@ -412,6 +542,11 @@ int runBench(const BenchOptions& options) {
   }
   std::error_code ec;
   fs::create_directories(o.work_dir, ec);
+  if (!(o.time_limit > 0)) {
+    std::cerr << "error: bench: --time-limit must be > 0\n";
+    return kExitInputError;
+  }
+  if (!o.suite.empty()) return runSuite(o);
   if (o.seeds < 1 || !(o.time_limit > 0)) {
     std::cerr << "error: bench: --seeds must be >= 1 and --time-limit > 0\n";
     return kExitInputError;
@@ -491,7 +626,38 @@ int runBench(const BenchOptions& options) {
 
 std::optional<int> BenchCommands::dispatch() const {
   if (bench_ != nullptr && bench_->parsed()) return runBench(bench_options_);
+  if (gen_ != nullptr && gen_->parsed() && !family_spec_.family.empty()) {
+    FamilySpec spec = family_spec_;
+    spec.seed = gen_spec_.seed;
+    if (gen_rooms_->count() > 0) spec.rooms = gen_spec_.rooms;
+    if (gen_robots_->count() > 0) spec.robots = gen_spec_.robots;
+    if (gen_boxes_->count() > 0) spec.boxes = gen_spec_.boxes;
+    for (const auto& [given, value] :
+         {std::pair{gen_rooms_->count() > 0, spec.rooms}, std::pair{gen_robots_->count() > 0, spec.robots},
+          std::pair{gen_boxes_->count() > 0, spec.boxes}}) {
+      if (given && value < 1) {  // 0 means "drawn from the seed" inside FamilySpec only
+        std::cerr << "error: bench-gen: --rooms, --robots and --boxes must be >= 1 when given\n";
+        return kExitInputError;
+      }
+    }
+    auto instance = generateFamily(spec);
+    if (!instance.isOk()) {
+      std::cerr << "error: " << instance.status().message() << "\n";
+      return kExitInputError;
+    }
+    if (auto st = writeInstance(*instance, gen_dir_); !st.isOk()) {
+      std::cerr << "error: " << st.message() << "\n";
+      return kExitInputError;
+    }
+    std::cout << instanceCommand(*instance) << "\nwrote " << gen_dir_
+              << "/{scene.yaml,domain.pddl,problem.pddl}\n";
+    return kExitSolved;
+  }
   if (gen_ != nullptr && gen_->parsed()) {
+    if (family_spec_.columns != 0 || family_spec_.rows != 0 || family_spec_.payloads != 0) {
+      std::cerr << "error: bench-gen: --columns, --rows and --payloads need --family\n";
+      return kExitInputError;
+    }
     if (auto st = writeWarehouse(gen_spec_, gen_dir_); !st.isOk()) {
       std::cerr << "error: " << st.message() << "\n";
       return kExitInputError;
@@ -516,7 +682,9 @@ std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
   auto c = std::unique_ptr<BenchCommands>(new BenchCommands());
   BenchOptions& b = c->bench_options_;
   c->bench_ = app.add_subcommand(
-      "bench", "run TAMP benchmark problems over seeds (each run a subprocess) and print a table");
+      "bench",
+      "run TAMP benchmark problems over seeds, or a random suite of generated instances (each run a "
+      "subprocess), and print a table");
   c->bench_->add_option("--seeds", b.seeds, "runs per problem (seeds first-seed, first-seed+1, ...)");
   c->bench_->add_option("--first-seed", b.first_seed, "first seed");
   c->bench_->add_option("--time-limit", b.time_limit, "seconds per run (the child is killed 5 s later)");
@@ -534,11 +702,30 @@ std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
       "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak, "
       "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps");
   c->bench_->add_flag("--quiet", b.quiet, "only the table");
-  c->gen_ = app.add_subcommand("bench-gen",
-                               "write a B6 warehouse instance (scene.yaml, domain.pddl, problem.pddl)");
-  c->gen_->add_option("--rooms", c->gen_spec_.rooms, "rooms (8 x 8 m, in a grid, 2 m doors)");
-  c->gen_->add_option("--robots", c->gen_spec_.robots, "fork-lifts K (F1/F2 alternating)");
-  c->gen_->add_option("--boxes", c->gen_spec_.boxes, "boxes M");
+  c->bench_->add_option("--suite", b.suite,
+                        "'random': generated instances of every family (bench-gen --family), one plan each");
+  c->bench_->add_option("--instances", b.instances, "--suite random: number of instances (default 20)");
+  c->bench_->add_option("--seed", b.suite_seed, "--suite random: seed of the instance stream (default 1)");
+  c->bench_->add_option(
+      "--instances-dir", b.instances_dir,
+      "--suite random: write the instances here (default: the work dir) to replay failures");
+  c->gen_ =
+      app.add_subcommand("bench-gen",
+                         "write a B6 warehouse instance, or one of a --family (scene.yaml, domain.pddl, "
+                         "problem.pddl)");
+  c->gen_rooms_ = c->gen_->add_option("--rooms", c->gen_spec_.rooms,
+                                      "rooms (B6: 8 x 8 m, in a grid, 2 m doors; relay: rooms in a row)");
+  c->gen_robots_ = c->gen_->add_option("--robots", c->gen_spec_.robots, "fork-lifts K (F1/F2 alternating)");
+  c->gen_boxes_ = c->gen_->add_option("--boxes", c->gen_spec_.boxes, "boxes M (clutter: clutter boxes)");
+  FamilySpec& f = c->family_spec_;
+  c->gen_->add_option("--family", f.family,
+                      "crate-wall, relay, clutter or warehouse; sizes not given are drawn from the seed");
+  c->gen_->add_option("--columns", f.columns, "crate-wall: crate columns (1..4)");
+  c->gen_->add_option("--rows", f.rows, "crate-wall: crate rows (1..6)");
+  c->gen_->add_option("--payloads", f.payloads, "crate-wall, relay: payloads; clutter: goal boxes (1..3)");
+  c->gen_->add_option("--steering", f.steering, "--family: holonomic, carlike or random (default)");
+  c->gen_->add_option("--orientation", f.orientation,
+                      "--family: 0..15 (bit 0 mirror x, bit 1 mirror y, bits 2-3 quarter turns), -1 random");
   c->gen_->add_option("--seed", c->gen_spec_.seed, "random seed");
   c->gen_->add_option("-o,--output", c->gen_dir_, "output folder")->required();
   c->octomap_ = app.add_subcommand(

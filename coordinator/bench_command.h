@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_families.h"
 #include "bench_gen.h"
 
 namespace asymov::coordinator {
@@ -33,6 +34,14 @@ struct BenchOptions {
   // named "b1 --no-backprop" ...), on the same seeds.
   bool ablations = false;
   bool quiet = false;
+  // --suite random: `instances` generated instances (randomSuiteSpec(suite_seed, i)), each planned once
+  // (plan seed first_seed) and its plan re-checked by the validator against the written files; a
+  // table per family. The instances go to `instances_dir` when set (to replay a failure), else into
+  // the work dir.
+  std::string suite;
+  int instances = 20;
+  std::uint64_t suite_seed = 1;
+  std::string instances_dir;
 };
 
 // One `asymov plan` subprocess run.
@@ -74,6 +83,15 @@ std::string renderScalingSvg(const std::vector<BenchRow>& rows, double time_limi
 // Sum of the xy lengths of every motion's waypoints in a plan JSON document.
 double planPathLength(const nlohmann::json& plan);
 
+// One row of the random suite's table: a family's instances.
+struct SuiteRow {
+  std::string family;
+  int instances = 0, solved = 0;
+  double median_time = 0, max_time = 0, median_actions = 0;  // over solved instances
+};
+std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, BenchRun>>& runs);
+std::string formatSuiteTable(const std::vector<SuiteRow>& rows);
+
 // Runs the suite; returns a process exit code (0 when every run was made, whatever it gave).
 int runBench(const BenchOptions& options);
 
@@ -90,6 +108,10 @@ class BenchCommands {
   CLI::App* octomap_ = nullptr;
   BenchOptions bench_options_;
   WarehouseSpec gen_spec_;
+  FamilySpec family_spec_;
+  CLI::Option* gen_rooms_ = nullptr;
+  CLI::Option* gen_robots_ = nullptr;
+  CLI::Option* gen_boxes_ = nullptr;
   std::string gen_dir_, octomap_scene_, octomap_out_;
   double octomap_resolution_ = 0.05;
 };

@@ -8,73 +8,33 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/hybrid/basic_problem.h"
+#include "family_geometry.h"
 
 namespace asymov::coordinator {
 namespace {
 
+using family::Box2;
+using family::Forklift;
+using family::forkliftFootprint;
+using family::kBoxSize;
+using family::kClearance;
+using family::kF1;
+using family::kF2;
+using family::kMaxTries;
+using family::kWall;
+using family::num;
+using family::Random;
+
 constexpr double kRoomSize = 8.0;
-constexpr double kWall = 0.2;
 constexpr double kPitch = kRoomSize + kWall;  // room i's interior starts at i * kPitch
 constexpr double kDoorWidth = 2.0;
-constexpr double kBoxSize = 0.8;
 constexpr double kGoalSize = 2.0;
-constexpr double kClearance = 0.3;  // free gap kept between sampled footprints, walls and door zones
-constexpr int kMaxTries = 4000;
 constexpr double kInset = 0.001;  // surface samples 1 mm inside the solid (faces on voxel boundaries)
-
-// Platform-independent uniform numbers from a 64-bit Mersenne twister.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53);
-  }
-  int below(int n) { return static_cast<int>(engine_() % static_cast<std::uint64_t>(n)); }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-struct Box2 {
-  double xmin, xmax, ymin, ymax;
-  bool overlaps(const Box2& o, double gap) const {
-    return xmin < o.xmax + gap && o.xmin < xmax + gap && ymin < o.ymax + gap && o.ymin < ymax + gap;
-  }
-};
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
-struct Forklift {
-  const char* kind;
-  double body_l, body_w, body_h, forks_l, forks_w, grasp_x;
-};
-constexpr Forklift kF1{"F1", 1.2, 0.8, 2.2, 1.0, 0.6, 0.6 + 0.05 + kBoxSize / 2};
-constexpr Forklift kF2{"F2", 1.6, 1.3, 1.5, 1.2, 0.8, 0.8 + 0.05 + kBoxSize / 2};
-
-// Footprint (AABB) of a fork-lift at (x, y) with yaw in {0, pi/2, pi, -pi/2}, forks included.
-Box2 forkliftFootprint(const Forklift& f, double x, double y, int quarter) {
-  const double back = f.body_l / 2, front = f.body_l / 2 + f.forks_l, half_w = f.body_w / 2;
-  switch (quarter) {
-    case 0:
-      return {x - back, x + front, y - half_w, y + half_w};
-    case 1:
-      return {x - half_w, x + half_w, y - back, y + front};
-    case 2:
-      return {x - front, x + back, y - half_w, y + half_w};
-    default:
-      return {x - half_w, x + half_w, y - front, y + back};
-  }
-}
 
 struct Layout {
   int cols = 1, rows = 1, rooms = 1;
@@ -234,7 +194,8 @@ StatusOr<WarehouseInstance> generateWarehouse(const WarehouseSpec& spec) {
     const Forklift& f = i % 2 == 0 ? kF1 : kF2;
     for (int j = 0; j < spec.boxes; ++j) {
       y += "  - {robot: r" + std::to_string(i + 1) + ", object: b" + std::to_string(j + 1) +
-           ", object_in_robot: [" + num(f.grasp_x) + ", 0, 0], both_ends: true, overlap_parts: [forks]}\n";
+           ", object_in_robot: [" + num(f.graspX(kBoxSize)) +
+           ", 0, 0], both_ends: true, overlap_parts: [forks]}\n";
     }
   }
   // Goal regions: a shuffled corner cell per box, preferring a room other than the box's own.
