@@ -1,79 +1,92 @@
-// Family relay (after B1): N rooms of 7 x 6 m in a row, each joined to the next by a door that is
-// open (2 m), narrow (1.1 m: F1 passes, F2 does not) or low (2 m under a beam at z 1.8: F2 passes,
-// F1 does not). The payloads start in the first room and must end in the goal region of the last one;
-// where a narrow and a low door are both on the way, no single robot can carry a payload all the way
-// and the robots must hand it over.
+// Family relay (after B1): N rooms of 9 x 7 m in a row. A payload's way has N legs: the N - 1 doors
+// and the goal's access at the east end of the last room. Each leg is open (a 2 m door; the goal
+// region free), narrow (a 1.1 m door; the goal in an alcove behind a 1.1 m opening: F1 passes, F2
+// does not) or low (a 2 m door under a beam at z 1.8 m; the goal under a beam: F2 passes, F1 does
+// not). The payloads start in the first room. Where a narrow and a low leg are both on the way, no
+// single robot can bring a payload all the way and the robots must hand it over.
 //
-// Solvable by construction: door d (between rooms d and d+1) gets a carrier, robot d, of a model that
-// passes it, starting in room d (when there are fewer robots than doors, robot 0 carries through all
-// of them and the later doors are made passable for its model). Robot d can reach any payload left
-// in room d (a convex room), carry it through door d and leave it in room d+1 for robot d+1; the last
-// carrier brings it into the goal region. The 1.5 m around each door and the goal region are kept
-// free of starting bodies.
+// Solvable by construction: leg d gets a carrier, robot d, of a model that passes it, starting in
+// room d (with fewer robots than legs, the last robot carries on through the remaining legs, which
+// are made passable for its model). Robot d can reach any payload left in room d (the rooms are
+// convex up to their legs), carry it through door d and leave it in room d+1 for robot d+1; the last
+// carrier brings it into the goal region. The 1.5 m around each door and the goal's access zone are
+// kept free of starting bodies, so nothing starts under a beam.
+#include <algorithm>
+
 #include "family_geometry.h"
 
 namespace asymov::coordinator::family {
 namespace {
 
-constexpr double kRoomW = 7.0, kRoomH = 6.0;
+constexpr double kRoomW = 9.0, kRoomH = 7.0;
 constexpr double kPitch = kRoomW + kWall;
-enum Door { kOpen = 0, kNarrow = 1, kLow = 2 };
-const char* const kDoorName[3] = {"open", "narrow", "low"};
+enum Leg { kOpen = 0, kNarrow = 1, kLow = 2 };
+const char* const kLegName[3] = {"open", "narrow", "low"};
 
-bool fits(const Forklift* f, int door) { return door == kOpen || (door == kNarrow) == (f == &kF1); }
+bool fits(const Forklift* f, int leg) { return leg == kOpen || (leg == kNarrow) == (f == &kF1); }
+const Forklift* carrierOf(int leg, Random& rng) {
+  return leg == kNarrow ? &kF1 : leg == kLow ? &kF2 : (rng.coin() ? &kF1 : &kF2);
+}
 
 }  // namespace
 
 StatusOr<FamilyScene> makeRelay(int rooms, int payloads, int robots, Random& rng) {
   FamilyScene s;
-  const double width = rooms * kPitch - kWall;
+  const double width = rooms * kPitch - kWall, mid = kRoomH / 2;
   s.enclose({0, width, 0, kRoomH});
-  const int doors = rooms - 1;
-  std::vector<int> kind(static_cast<std::size_t>(doors));
+  const int legs = rooms;  // rooms - 1 doors, then the goal's access
+  std::vector<int> kind(static_cast<std::size_t>(legs));
   for (auto& k : kind) k = rng.below(3);
   std::vector<const Forklift*> model(static_cast<std::size_t>(robots));
   std::vector<int> room(static_cast<std::size_t>(robots));
   for (int i = 0; i < robots; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    if (i < doors) {  // the carrier of door i
-      model[u] = kind[u] == kNarrow ? &kF1 : kind[u] == kLow ? &kF2 : (rng.coin() ? &kF1 : &kF2);
+    if (i < legs) {  // the carrier of leg i
+      model[u] = carrierOf(kind[u], rng);
       room[u] = i;
     } else {
       model[u] = i % 2 == 0 ? &kF1 : &kF2;
       room[u] = rng.below(rooms);
     }
   }
-  for (int d = robots; d < doors; ++d) {  // robot 0 carries through the doors nobody else has
+  const Forklift* last_carrier = model[static_cast<std::size_t>(std::min(robots, legs) - 1)];
+  for (int d = robots; d < legs; ++d) {  // the last robot carries on through the legs nobody else has
     const auto u = static_cast<std::size_t>(d);
-    if (!fits(model[0], kind[u])) kind[u] = rng.coin() ? kOpen : (model[0] == &kF1 ? kNarrow : kLow);
+    if (!fits(last_carrier, kind[u])) kind[u] = rng.coin() ? kOpen : (last_carrier == &kF1 ? kNarrow : kLow);
   }
   bool narrow = false, low = false;
-  std::string door_list;
-  for (int d = 0; d < doors; ++d) {
+  std::string leg_list;
+  for (int d = 0; d < legs; ++d) {
     const auto u = static_cast<std::size_t>(d);
     narrow = narrow || kind[u] == kNarrow;
     low = low || kind[u] == kLow;
-    door_list += std::string(d == 0 ? "" : ", ") + kDoorName[kind[u]];
+    leg_list += std::string(d == 0 ? "" : ", ") + kLegName[kind[u]];
   }
 
   std::vector<Box2> taken;
-  for (int d = 0; d < doors; ++d) {
+  for (int d = 0; d + 1 < legs; ++d) {
     const auto u = static_cast<std::size_t>(d);
     const double x = (d + 1) * kPitch - kWall / 2, half = kind[u] == kNarrow ? 0.55 : 1.0;
-    s.wallAlongX(std::string("wall-") + std::to_string(d + 1), x, 0, kRoomH,
-                 {{kRoomH / 2 - half, kRoomH / 2 + half}});
+    s.wallAlongX(std::string("wall-") + std::to_string(d + 1), x, 0, kRoomH, {{mid - half, mid + half}});
     if (kind[u] == kLow) {
-      s.solids.push_back({std::string("beam-") + std::to_string(d + 1),
-                          {x - 0.5, x + 0.5, kRoomH / 2 - 1.1, kRoomH / 2 + 1.1},
-                          1.8,
-                          2.0});
+      s.solids.push_back(
+          {std::string("beam-") + std::to_string(d + 1), {x - 0.5, x + 0.5, mid - 1.1, mid + 1.1}, 1.8, 2.0});
     }
-    taken.push_back({x - 1.5, x + 1.5, kRoomH / 2 - 1.5, kRoomH / 2 + 1.5});
+    taken.push_back({x - 1.5, x + 1.5, mid - 1.5, mid + 1.5});
   }
-  const double last = (rooms - 1) * kPitch;
-  const Box2 goal{last + 3.5, last + 6.5, 0.5, kRoomH - 0.5};
+  // The goal's access: east of ax in the last room.
+  const double last = (rooms - 1) * kPitch, end = last + kRoomW, ax = end - 2.5;
+  const int access = kind.back();
+  Box2 goal{ax - 1.0, end - 0.5, 0.5, kRoomH - 0.5};
+  if (access == kNarrow) {
+    s.wallAlongX("alcove", ax, 0, kRoomH, {{mid - 0.55, mid + 0.55}});
+    goal = {ax + 0.5, end - 0.3, mid - 1.0, mid + 1.0};
+  } else if (access == kLow) {
+    s.solids.push_back({"beam-goal", {ax - 0.1, end, 0, kRoomH}, 1.8, 2.0});
+    goal = {ax + 0.5, end - 0.3, mid - 1.5, mid + 1.5};
+  }
   s.regions.push_back({"goal", goal});
-  taken.push_back(goal);
+  taken.push_back({ax - 1.5, end, 0, kRoomH});
   auto roomBox = [](int r) { return Box2{r * kPitch, r * kPitch + kRoomW, 0, kRoomH}; };
 
   Sampler sampler(rng, taken);
@@ -104,11 +117,11 @@ StatusOr<FamilyScene> makeRelay(int rooms, int payloads, int robots, Random& rng
   s.name = std::string("relay-r") + std::to_string(rooms) + "-p" + std::to_string(payloads) + "-n" +
            std::to_string(robots);
   s.comment =
-      std::string("relay: ") + std::to_string(rooms) + " rooms in a row, doors " + door_list + "; " +
-      std::to_string(payloads) + " payload(s) from the first room to the goal in the last, " +
-      std::to_string(robots) + " robot(s)" +
-      (narrow && low ? " (hand-over needed: a narrow door for F1, a low one for F2)" : "") +
-      ".\nSolvable: each door has a carrier of a model that passes it, starting in the room before it.";
+      std::string("relay: ") + std::to_string(rooms) +
+      " rooms in a row; legs (doors, then the goal's access) " + leg_list + "; " + std::to_string(payloads) +
+      " payload(s) from the first room to the goal in the last, " + std::to_string(robots) + " robot(s)" +
+      (narrow && low ? " (hand-over needed: a narrow leg for F1 only, a low one for F2 only)" : "") +
+      ".\nSolvable: each leg has a carrier of a model that passes it, starting in the room before it.";
   return s;
 }
 
