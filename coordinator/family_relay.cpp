@@ -1,4 +1,4 @@
-// Family relay (after B1): N rooms of 9 x 7 m in a row. A payload's way has N legs: the N - 1 doors
+// Family relay (after B1): N rooms of 10 x 7 m in a row. A payload's way has N legs: the N - 1 doors
 // and the goal's access at the east end of the last room. Each leg is open (a 2 m door; the goal
 // region free), narrow (a 1.1 m door; the goal in an alcove behind a 1.1 m opening: F1 passes, F2
 // does not) or low (a 2 m door under a beam at z 1.8 m; the goal under a beam: F2 passes, F1 does
@@ -9,8 +9,10 @@
 // room d (with fewer robots than legs, the last robot carries on through the remaining legs, which
 // are made passable for its model). Robot d can reach any payload left in room d (the rooms are
 // convex up to their legs), carry it through door d and leave it in room d+1 for robot d+1; the last
-// carrier brings it into the goal region. The 1.5 m around each door and the goal's access zone are
-// kept free of starting bodies, so nothing starts under a beam.
+// carrier brings it into the goal region: the access zone is 4 m deep and its goal region 3.3 m,
+// room for three payloads in a line behind the 1.1 m opening, each brought in straight (also by a
+// car-like robot) while the ones before stand deeper. The 1.5 m around each door and the goal's access zone
+// are kept free of starting bodies, so nothing starts under a beam.
 #include <algorithm>
 
 #include "family_geometry.h"
@@ -18,7 +20,8 @@
 namespace asymov::coordinator::family {
 namespace {
 
-constexpr double kRoomW = 9.0, kRoomH = 7.0;
+constexpr double kRoomW = 10.0, kRoomH = 7.0;
+constexpr double kAccess = 4.0;  // depth of the goal's access zone (alcove, beam) at the east end
 constexpr double kPitch = kRoomW + kWall;
 enum Leg { kOpen = 0, kNarrow = 1, kLow = 2 };
 const char* const kLegName[3] = {"open", "narrow", "low"};
@@ -75,15 +78,15 @@ StatusOr<FamilyScene> makeRelay(int rooms, int payloads, int robots, Random& rng
     taken.push_back({x - 1.5, x + 1.5, mid - 1.5, mid + 1.5});
   }
   // The goal's access: east of ax in the last room.
-  const double last = (rooms - 1) * kPitch, end = last + kRoomW, ax = end - 2.5;
+  const double last = (rooms - 1) * kPitch, end = last + kRoomW, ax = end - kAccess;
   const int access = kind.back();
   Box2 goal{ax - 1.0, end - 0.5, 0.5, kRoomH - 0.5};
   if (access == kNarrow) {
     s.wallAlongX("alcove", ax, 0, kRoomH, {{mid - 0.55, mid + 0.55}});
-    goal = {ax + 0.5, end - 0.3, mid - 1.0, mid + 1.0};
+    goal = {ax + 0.4, end - 0.3, mid - 1.2, mid + 1.2};
   } else if (access == kLow) {
     s.solids.push_back({"beam-goal", {ax - 0.1, end, 0, kRoomH}, 1.8, 2.0});
-    goal = {ax + 0.5, end - 0.3, mid - 1.5, mid + 1.5};
+    goal = {ax + 0.4, end - 0.3, mid - 1.5, mid + 1.5};
   }
   s.regions.push_back({"goal", goal});
   taken.push_back({ax - 1.5, end, 0, kRoomH});
