@@ -136,6 +136,45 @@ TEST(FamilyGen, FamilyShapes) {
   EXPECT_EQ(cs->robots[0].steering, geometry::Steering::kHolonomic);
 }
 
+// With one robot, every leg of a relay is one its model passes: no beam for F1 (2.2 m tall), no
+// 1.1 m opening for F2 (1.3 m wide); with two robots or more, some seeds need a hand-over.
+TEST(FamilyGen, RelayLegsFitTheirCarriers) {
+  int handovers = 0, beams = 0, narrows = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    FamilySpec s = spec("relay", seed);
+    s.rooms = 3, s.robots = 1, s.orientation = 0;
+    auto one = generateFamily(s);
+    ASSERT_TRUE(one.isOk()) << one.status().toString();
+    Diagnostics d;
+    auto scene = geometry::loadSceneFromString(one->scene_yaml, "relay.yaml", d);
+    ASSERT_TRUE(scene.isOk()) << d.toString();
+    const bool f1 = scene->robots[0].shapes[0].size_y == 0.8;
+    bool beam = false, narrow = false;
+    for (const auto& o : scene->obstacles) {
+      beam = beam || o.name.rfind("beam", 0) == 0;
+      // A wall split by a 1.1 m opening: two consecutive pieces 1.1 m apart along y.
+      for (std::size_t i = 1; i < o.shapes.size(); ++i) {
+        const auto& a = o.shapes[i - 1];
+        const auto& b = o.shapes[i];
+        const double gap = std::abs(b.offset.y - a.offset.y) - (a.size_y + b.size_y) / 2;
+        if (a.size_x < 0.3 && std::abs(gap - 1.1) < 1e-6) narrow = true;
+      }
+    }
+    beams += beam ? 1 : 0;
+    narrows += narrow ? 1 : 0;
+    EXPECT_FALSE(f1 && beam) << "seed " << seed << ": F1 alone cannot pass a beam";
+    EXPECT_FALSE(!f1 && narrow) << "seed " << seed << ": F2 alone cannot pass a 1.1 m opening";
+    EXPECT_EQ(one->scene_yaml.find("hand-over needed"), std::string::npos) << seed;
+    s.robots = 3;
+    auto three = generateFamily(s);
+    ASSERT_TRUE(three.isOk());
+    handovers += three->scene_yaml.find("hand-over needed") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_GT(handovers, 0);
+  EXPECT_GT(beams, 0);  // the checks above saw both kinds of leg
+  EXPECT_GT(narrows, 0);
+}
+
 // Every orientation keeps every body, obstacle and region inside the bounds, and keeps the distance
 // from each object to each region (a rigid motion).
 TEST(FamilyGen, MirroredAndRotatedVariantsStayWithinBounds) {
