@@ -15,6 +15,7 @@
 
 #include "asymov/hybrid/planning_pipeline.h"
 #include "asymov/plan/plan_builder.h"
+#include "bench_families.h"
 #include "bench_gen.h"
 #include "test_support.h"
 
@@ -158,6 +159,41 @@ TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) 
   expectSolved(without, 8 * 3, 120);
   EXPECT_EQ(without.outcome.stats.deferred, 0u);
   EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
+}
+
+TEST(BenchmarkProblems, RelayHandOverBehindADoorOnlyTheFirstRobotPasses) {
+  // A generated relay (seed 1000028): the payload in room 1 with F1, a 1.1 m door only F1 passes,
+  // F2 in room 2 and the goal under a beam only F2 passes under. F2's approach finds no path in its
+  // roadmap to the payload where it lies; back-propagation puts it down again only where F2's
+  // roadmap reaches (its component from where F2 stands), as it does under a beam. Before, every
+  // put-down stayed in room 1 and the search failed with "geometric validation failed in every
+  // explored state" after 7 expansions.
+  coordinator::FamilySpec spec;
+  spec.family = "relay";
+  spec.seed = 1000028;
+  spec.rooms = 2;
+  spec.payloads = 1;
+  spec.robots = 2;
+  spec.steering = "holonomic";
+  spec.orientation = 0;
+  const auto instance = coordinator::generateFamily(spec);
+  ASSERT_TRUE(instance.isOk()) << instance.status().toString();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asymov-relay-hand-over";
+  ASSERT_TRUE(coordinator::writeInstance(*instance, dir.string()).isOk());
+  const auto s = solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(),
+                       (dir / "problem.pddl").string(), {}, 1, 60);
+  expectSolved(s, 8, 30);
+  EXPECT_GT(s.outcome.stats.relay_backprops, 0u);
+  // F1 puts the payload down and F2 takes it from there.
+  int put_by_r1 = -1, taken_by_r2 = -1;
+  for (std::size_t i = 0; i < s.plan.actions.size(); ++i) {
+    const auto& a = s.plan.actions[i];
+    if (a.kind == "ungrasp" && a.robot == "r1" && put_by_r1 < 0) put_by_r1 = static_cast<int>(i);
+    if (a.kind == "grasp" && a.robot == "r2") taken_by_r2 = static_cast<int>(i);
+  }
+  EXPECT_GE(put_by_r1, 0);
+  EXPECT_GT(taken_by_r2, put_by_r1);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(BenchmarkProblems, B6FourRobotsMoveAtTheSameTimeInAValidatedSchedule) {

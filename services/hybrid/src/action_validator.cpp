@@ -153,6 +153,43 @@ bool ActionValidator::graspableAt(const std::string& robot, const std::string& o
                      [&](const Pose2& q) { return model_.world().isStaticValid(r->body, q); });
 }
 
+bool ActionValidator::reachableGraspAt(const std::string& robot, const Pose2& from, const std::string& object,
+                                       const Pose2& pose) {
+  const geometry::GraspModel* grasp = model_.scene().grasp(robot, object);
+  const SymbolicBody* r = model_.binding().body(robot);
+  if (grasp == nullptr || r == nullptr) return false;
+  constexpr double kCell = 0.25, kNear = 0.5;
+  auto key = [](long ix, long iy) { return (static_cast<std::int64_t>(ix) << 32) ^ (iy & 0xffffffff); };
+  roadmap::Roadmap& map = model_.roadmapOf(robot, Deadline::never());
+  if (reach_cells_.robot != robot || !samePose(reach_cells_.from, from, 1e-9) ||
+      reach_cells_.nodes != map.numNodes()) {
+    reach_cells_.robot = robot;
+    reach_cells_.from = from;
+    reach_cells_.cells.clear();
+    const auto start = map.addNode(from);
+    reach_cells_.nodes = map.numNodes();
+    if (start) {
+      const long span = static_cast<long>(std::ceil(kNear / kCell));
+      for (std::size_t i = 0; i < map.numNodes(); ++i) {
+        const auto id = static_cast<roadmap::NodeId>(i);
+        if (!map.sameComponent(id, *start)) continue;
+        const Pose2& q = map.node(id);
+        const long cx = std::lround(q.x / kCell), cy = std::lround(q.y / kCell);
+        for (long dx = -span; dx <= span; ++dx) {
+          for (long dy = -span; dy <= span; ++dy) {
+            if (std::hypot(dx * kCell, dy * kCell) <= kNear) reach_cells_.cells.insert(key(cx + dx, cy + dy));
+          }
+        }
+      }
+    }
+  }
+  for (const auto& q : graspConfigurations(*grasp, pose)) {
+    if (!model_.world().isStaticValid(r->body, q)) continue;
+    if (reach_cells_.cells.count(key(std::lround(q.x / kCell), std::lround(q.y / kCell))) != 0) return true;
+  }
+  return false;
+}
+
 bool ActionValidator::checkConditionalObstacles(const symbolic::State& child,
                                                 const GeometricState& gs) const {
   const auto& world = model_.world();
@@ -273,7 +310,9 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
         if (!model_.validPlacement(target.object, placed)) return false;
         if (graspable_by_ != nullptr && graspable_by_->object == target.object &&
-            !graspableAt(graspable_by_->robot, target.object, placed))
+            !(graspable_by_->unreachable
+                  ? reachableGraspAt(graspable_by_->robot, graspable_by_->from, target.object, placed)
+                  : graspableAt(graspable_by_->robot, target.object, placed)))
           return false;
         if (!clearOfCorridor(object_body, placed)) return false;
         if (soft && !clearOfSoftCorridors(object_body, placed)) return false;
@@ -567,7 +606,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(
     failure->message = "no reachable element in the accessibility list of " + m.to;
     if (target->kind == PositionKind::kGraspApproach && sb->kind == SymbolicBody::Kind::kRobot &&
         gs.poses.count(target->object) && !graspableAt(m.body, target->object, gs.poses.at(target->object)))
-      failure->ungraspable = ValidationFailure::Ungraspable{m.body, target->object};
+      failure->ungraspable = ValidationFailure::Ungraspable{m.body, target->object, false, {}};
     if (target->kind == PositionKind::kInRegion || target->kind == PositionKind::kRelease)
       failure->roadmap_body = model_.roadmapKey(m.body);
     return out;
@@ -580,6 +619,12 @@ std::vector<GeometricState> ActionValidator::applyMotion(
     failure->reason = ValidationFailure::Reason::kNoStaticPath;
     failure->roadmap_body = model_.roadmapKey(m.body);
     failure->message = "no path in the roadmap of " + m.body + " to " + m.to;
+    // The object lies where this robot's roadmap does not reach (another room): earlier put-downs
+    // of it may go where it does (a hand-over), as for an object under a beam.
+    if (target->kind == PositionKind::kGraspApproach && sb->kind == SymbolicBody::Kind::kRobot &&
+        gs.poses.count(target->object) && gs.poses.count(m.body))
+      failure->ungraspable =
+          ValidationFailure::Ungraspable{m.body, target->object, true, gs.poses.at(m.body)};
     return out;
   }
   failure->reason = ValidationFailure::Reason::kBlocked;

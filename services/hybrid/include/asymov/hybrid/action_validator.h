@@ -44,9 +44,13 @@ struct ValidationFailure {
   std::vector<geometry::BodyId> blocking_obstacles;  // conditional obstacles in the way (a closed door)
   Corridor corridor;                                 // the path that would be free without the blockers
   // An approach of `robot` to `object` found no grasp configuration where the object lies (under a
-  // beam the robot is too tall for): back-propagation puts it down elsewhere, where the robot can.
+  // beam the robot is too tall for), or none its roadmap reaches from where it stands (`unreachable`:
+  // the object lies in a room behind a door too narrow for the robot): back-propagation puts it down
+  // elsewhere, where the robot can grasp it (and, when `unreachable`, reach it from `from`).
   struct Ungraspable {
     std::string robot, object;
+    bool unreachable = false;
+    geometry::Pose2 from;
   };
   std::optional<Ungraspable> ungraspable;
   std::string message;
@@ -106,6 +110,10 @@ class ActionValidator {
                                                        const std::vector<geometry::PlacedBody>& others);
   // Has `robot` a statically valid grasp configuration (either end, where allowed) of `object` at `pose`?
   bool graspableAt(const std::string& robot, const std::string& object, const geometry::Pose2& pose) const;
+  // ... and one near the part of its static roadmap connected to `from` (within 0.5 m of a node of
+  // that component: bodies are at least that far from a wall, so a node across one does not count).
+  bool reachableGraspAt(const std::string& robot, const geometry::Pose2& from, const std::string& object,
+                        const geometry::Pose2& pose);
 
  private:
   std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m,
@@ -131,6 +139,14 @@ class ActionValidator {
   bool least_commitment_ = true;
   const std::vector<Corridor>* soft_corridors_ = nullptr;
   const ValidationFailure::Ungraspable* graspable_by_ = nullptr;
+  // reachableGraspAt's cells (0.25 m) near the component of (robot, from), rebuilt when the roadmap grew.
+  struct ReachCells {
+    std::string robot;
+    geometry::Pose2 from;
+    std::size_t nodes = 0;
+    std::unordered_set<std::int64_t> cells;
+  };
+  ReachCells reach_cells_;
   std::unordered_map<std::uint64_t, std::vector<geometry::Pose2>> packed_cache_;
   // (object, region) for every region an object must be put down in (its placed / release
   // positions with a region), once per pair: where other objects are not parked.
