@@ -171,13 +171,15 @@ TEST_F(HostileInput, TaskValidateStopsAtTheTimeLimit) {
   // assignments for the validator's simulator (it does not ground).
   std::string objects;
   for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
-  const auto domain = write("quantified-domain.pddl",
-                            "(define (domain quantified)\n(:requirements :strips :quantified-preconditions "
-                            ":disjunctive-preconditions)\n(:predicates (p ?x) (done))\n(:action m :parameters () "
-                            ":precondition (forall (?a ?b ?c ?d ?e ?f) (or (p ?a) (not (p ?a)))) "
-                            ":effect (done)))\n");
-  const auto problem = write("quantified-problem.pddl", "(define (problem quantified) (:domain quantified) (:objects" +
-                                                            objects + ")\n(:init (p o0)) (:goal (done)))\n");
+  const auto domain =
+      write("quantified-domain.pddl",
+            "(define (domain quantified)\n(:requirements :strips :quantified-preconditions "
+            ":disjunctive-preconditions)\n(:predicates (p ?x) (done))\n(:action m :parameters () "
+            ":precondition (forall (?a ?b ?c ?d ?e ?f) (or (p ?a) (not (p ?a)))) "
+            ":effect (done)))\n");
+  const auto problem =
+      write("quantified-problem.pddl", "(define (problem quantified) (:domain quantified) (:objects" +
+                                           objects + ")\n(:init (p o0)) (:goal (done)))\n");
   const auto plan = write("quantified.plan", "(m)\n");
   auto r = asymovTask("validate " + domain + " " + problem + " " + plan + " --time-limit 1");
   EXPECT_EQ(r.code, asymov::kExitTimeLimit) << r.output;

@@ -15,9 +15,9 @@ namespace asymov::symbolic {
 
 struct ValidationResult {
   bool valid = false;
-  std::string message;   // first failing step and why, or "plan valid"
-  double cost = 0;       // total-cost metric (number of steps without :action-costs)
-  int failed_step = -1;  // 0-based, -1 when none
+  std::string message;     // first failing step and why, or "plan valid"
+  double cost = 0;         // total-cost metric (number of steps without :action-costs)
+  int failed_step = -1;    // 0-based, -1 when none
   bool timed_out = false;  // the deadline passed before the plan was checked (valid = false)
 };
 
