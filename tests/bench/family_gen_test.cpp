@@ -286,6 +286,32 @@ TEST(FamilyGenCli, ReproducibleFilesAndInputErrors) {
   std::filesystem::remove_all(b);
 }
 
+// A car-like F1 whose Reeds-Shepp way in to the forks-under pose crosses the payload it is to take:
+// only the payload blocks its approach. Moving the payload cannot help, a denser roadmap can: the
+// failure is diagnosed as the roadmap's (learning grows it) and F1 takes the payload within seconds.
+// Before, the approach was "blocked by payload1" and F1 never grasped it (the search ended after
+// 22 s with exit 11, having only tried F2).
+TEST(FamilyPlansCli, CarLikeApproachBlockedOnlyByItsObjectGrowsTheRoadmap) {
+  const std::string dir = tempDir("carlike-approach");
+  ASSERT_EQ(
+      run(std::string(ASYMOV_BIN) +
+          " bench-gen --family relay --seed 1000028 --rooms 2 --payloads 1 --robots 2 --steering carlike "
+          "--orientation 14 -o " +
+          dir + " > /dev/null"),
+      0);
+  const std::string files = dir + "/scene.yaml " + dir + "/domain.pddl " + dir + "/problem.pddl";
+  run(std::string(ASYMOV_BIN) + " plan " + files + " -o " + dir +
+      "/plan.json --seed 1 --time-limit 10 --trace > " + dir + "/trace.log 2>&1");
+  const std::string trace = slurp(dir + "/trace.log");
+  EXPECT_NE(
+      trace.find(
+          "(grasp r1 payload1 r1-payload1 p_ti_ta_payload1_r1 p_init_payload1 p_ti_ta_r1-payload1) -> ok"),
+      std::string::npos)
+      << trace.substr(0, 4000);
+  EXPECT_EQ(trace.find("blocked on its way to p_ti_ta_payload1_r1 blockers: payload1"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 // One small instance per family through `asymov plan`, its plan through `asymov validate`.
 struct Small {
   const char* family;

@@ -665,6 +665,19 @@ std::vector<GeometricState> ActionValidator::applyMotion(
       }
     }
   }
+  // Only the object to be grasped is in the way of its own approach (a car-like robot whose way in
+  // to the forks-under pose sweeps across it): moving it cannot help, a denser roadmap may (learning).
+  if (target->kind == PositionKind::kGraspApproach && !blocked->blockers.empty()) {
+    const SymbolicBody* object = binding.body(target->object);
+    if (object != nullptr && std::all_of(blocked->blockers.begin(), blocked->blockers.end(),
+                                         [&](auto i) { return others[i].body == object->body; })) {
+      failure->reason = ValidationFailure::Reason::kNoStaticPath;
+      failure->roadmap_body = model_.roadmapKey(m.body);
+      failure->message =
+          "no way in the roadmap of " + m.body + " to " + m.to + " that does not cross " + target->object;
+      return out;
+    }
+  }
   failure->corridor.body = sb->body;
   const auto& w = blocked->path.waypoints;
   for (std::size_t k = 0; k < w.size(); k += 5) failure->corridor.poses.push_back(w[k]);
