@@ -119,22 +119,6 @@ std::string instanceCommand(const WarehouseInstance& instance) {
   return p.substr(2, end == std::string::npos ? std::string::npos : end - 2);
 }
 
-Status writeInstance(const WarehouseInstance& instance, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return invalidArgument(dir + ": cannot create the directory: " + ec.message());
-  const std::pair<const char*, const std::string*> files[] = {{"scene.yaml", &instance.scene_yaml},
-                                                              {"domain.pddl", &instance.domain},
-                                                              {"problem.pddl", &instance.problem}};
-  for (const auto& [name, text] : files) {
-    const std::string path = dir + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out << *text;
-    if (!out) return invalidArgument(path + ": cannot write");
-  }
-  return Status::ok();
-}
-
 FamilySpec randomSuiteSpec(std::uint64_t seed, int index) {
   FamilySpec spec;
   spec.family = kFamilies[static_cast<std::size_t>(index) % kFamilies.size()];

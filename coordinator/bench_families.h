@@ -36,9 +36,6 @@ StatusOr<WarehouseInstance> generateFamily(const FamilySpec& spec);
 // The first line of the instance's problem.pddl without its "; ": the bench-gen command that writes it.
 std::string instanceCommand(const WarehouseInstance& instance);
 
-// Writes DIR/scene.yaml, DIR/domain.pddl, DIR/problem.pddl (DIR is created).
-Status writeInstance(const WarehouseInstance& instance, const std::string& dir);
-
 // Instance I of the random suite of SEED: family I mod 4, sizes, steering and orientation drawn
 // from a stream of (SEED, I) within the suite's ranges (up to 4 columns x 6 rows, 3 payloads,
 // 3 robots, 3 rooms).

@@ -228,15 +228,13 @@ StatusOr<WarehouseInstance> generateWarehouse(const WarehouseSpec& spec) {
   return WarehouseInstance{y, basic->domain, basic->problem};
 }
 
-Status writeWarehouse(const WarehouseSpec& spec, const std::string& dir) {
-  auto instance = generateWarehouse(spec);
-  if (!instance.isOk()) return instance.status();
+Status writeInstance(const WarehouseInstance& instance, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return invalidArgument(dir + ": cannot create the directory: " + ec.message());
-  const std::pair<const char*, const std::string*> files[] = {{"scene.yaml", &instance->scene_yaml},
-                                                              {"domain.pddl", &instance->domain},
-                                                              {"problem.pddl", &instance->problem}};
+  const std::pair<const char*, const std::string*> files[] = {{"scene.yaml", &instance.scene_yaml},
+                                                              {"domain.pddl", &instance.domain},
+                                                              {"problem.pddl", &instance.problem}};
   for (const auto& [name, text] : files) {
     const std::string path = dir + "/" + name;
     std::ofstream out(path, std::ios::binary);
@@ -244,6 +242,12 @@ Status writeWarehouse(const WarehouseSpec& spec, const std::string& dir) {
     if (!out) return invalidArgument(path + ": cannot write");
   }
   return Status::ok();
+}
+
+Status writeWarehouse(const WarehouseSpec& spec, const std::string& dir) {
+  auto instance = generateWarehouse(spec);
+  if (!instance.isOk()) return instance.status();
+  return writeInstance(*instance, dir);
 }
 
 Status writeSceneOctomap(const std::string& scene_file, const std::string& out_bt, double resolution,

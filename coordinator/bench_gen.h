@@ -27,7 +27,9 @@ struct WarehouseInstance {
 // 4 per room) or no free placement is found.
 StatusOr<WarehouseInstance> generateWarehouse(const WarehouseSpec& spec);
 
-// Writes DIR/scene.yaml, DIR/domain.pddl, DIR/problem.pddl (DIR is created).
+// Writes the instance's DIR/scene.yaml, DIR/domain.pddl, DIR/problem.pddl (DIR is created).
+Status writeInstance(const WarehouseInstance& instance, const std::string& dir);
+// generateWarehouse, then writeInstance.
 Status writeWarehouse(const WarehouseSpec& spec, const std::string& dir);
 
 // Samples the surfaces of every static (unconditional) box obstacle of SCENE at less than half a voxel

@@ -14,28 +14,14 @@
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_loader.h"
+#include "bench_test_files.h"
 
 namespace asymov::coordinator {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("asymov-bench-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
-
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using bench_test::run;
+using bench_test::slurp;
+using bench_test::tempDir;
 
 TEST(BenchGen, SameSeedSameInstanceOtherSeedOther) {
   WarehouseSpec spec{4, 2, 8, 7};

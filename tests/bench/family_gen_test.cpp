@@ -19,28 +19,14 @@
 #include "asymov/symbolic/task.h"
 #include "bench_command.h"
 #include "bench_families.h"
+#include "bench_test_files.h"
 
 namespace asymov::coordinator {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("asymov-family-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
-
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using bench_test::run;
+using bench_test::slurp;
+using bench_test::tempDir;
 
 FamilySpec spec(const std::string& family, std::uint64_t seed) {
   FamilySpec s;

@@ -30,7 +30,6 @@ TrackPart restingPart(geometry::BodyId body, const geometry::Pose2& pose, double
                       const std::string& chain) {
   TrackPart part;
   part.track.body = body;
-  part.track.duration = duration;
   part.track.times = {0.0, duration};
   part.track.poses = {pose, pose};
   part.chain = {chain};
@@ -69,7 +68,6 @@ std::vector<Occupancy> occupancies(const WorldModel& model, const plan::PlanFile
       pose_of[m.robot] = {w.x, w.y, w.yaw};
       TrackPart part;
       part.track.body = b->body;
-      part.track.duration = a.end - a.start;
       for (const auto& p : m.waypoints) {
         part.track.times.push_back(p.t - a.start);
         part.track.poses.push_back({p.x, p.y, p.yaw});

@@ -13,7 +13,6 @@ struct TimedTrack {
   geometry::BodyId body = geometry::kNoBody;
   std::vector<double> times;  // relative to the action's start, increasing
   std::vector<geometry::Pose2> poses;
-  double duration = 0;
 
   // The pose at relative time `r` (linear between samples, held outside them).
   geometry::Pose2 at(double r) const;
