@@ -2,6 +2,7 @@
 // idl/roadmap.idl) until SIGTERM or SIGINT. Prints "READY <id>" once the server exists.
 // Exit codes: 0 after a signal, 30 on bad flags, 40 when DDS cannot be set up.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   spec.program = "asymov-roadmap-worker";
   spec.description = "roadmaps of the geometric planner over DDS";
   spec.id_prefix = "roadmap";
+  // Longer than the 2 s participant lease of the profiles: its peers have dropped it by then.
+  spec.restart_after_pause = std::chrono::milliseconds(3000);
   spec.add_flags = [&options](CLI::App& app) {
     app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
     app.add_option("--roadmap-dir", options.roadmap_dir,

@@ -2,6 +2,7 @@
 // idl/task.idl) until SIGTERM or SIGINT. Prints "READY <id>" once the server exists.
 // Exit codes: 0 after a signal, 30 on bad flags, 40 when DDS cannot be set up.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   spec.program = "asymov-task-worker";
   spec.description = "batched heuristic evaluation and symbolic queries over DDS";
   spec.id_prefix = "task";
+  // Longer than the 2 s participant lease of the profiles: its peers have dropped it by then.
+  spec.restart_after_pause = std::chrono::milliseconds(3000);
   spec.add_flags = [&options](CLI::App& app) {
     app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
   };

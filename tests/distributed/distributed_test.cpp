@@ -94,7 +94,8 @@ TEST_F(DistributedTest, WorkerKilledMidPlan) {
   EXPECT_GE(stats["resent_requests"].get<int>() + moved, 1) << stats.dump();
 }
 
-// 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same.
+// 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same; resumed,
+// it restarts its participant and is re-admitted.
 // w2's growth is slow enough that the plan outlasts the 3 s worker timeout after the stop (with
 // 700 ms, B1 was planned in 3.1 s once the geometry got faster, before the drop was noticed).
 TEST_F(DistributedTest, WorkerStoppedMidPlan) {
@@ -114,8 +115,12 @@ TEST_F(DistributedTest, WorkerStoppedMidPlan) {
   const auto& dropped = doc["statistics"]["distributed"]["pool_since_start"]["dropped_workers"];
   ASSERT_GE(dropped.size(), 1u) << doc["statistics"].dump();
   EXPECT_EQ(dropped[0]["worker"], id("w1"));
-  // Resumed, w1 answers its probe and is re-admitted: the next request has both workers again.
-  ASSERT_TRUE(coordinator.waitForLog(id("w1") + " answers again: re-admitted", kStart)) << coordinator.log();
+  // Resumed after more than its lease, w1 starts a fresh participant (its peers had dropped it), answers
+  // its probe and is re-admitted: the next request has both workers again.
+  ASSERT_TRUE(w1.waitForLog("restarting its DDS participant", kStart)) << w1.log();
+  ASSERT_TRUE(coordinator.waitForLog(id("w1") + " answers again: re-admitted", kStart))
+      << coordinator.log() << "\n--- w1:\n"
+      << w1.log();
   auto& again = startPlan("again", "b1", true);
   ASSERT_EQ(finish(again), 0) << again.log();
   const auto doc2 = readPlan("again");

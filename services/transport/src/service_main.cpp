@@ -20,6 +20,9 @@
 namespace asymov::transport {
 namespace {
 
+// The main thread wakes this often to see whether the process was paused (a longer gap).
+constexpr std::chrono::milliseconds kPauseTick{200};
+
 // Another live process announcing `id` (a process of this host whose pid no longer runs is a stale
 // announcement of a crashed predecessor, not a duplicate). Watches presence for `wait`.
 StatusOr<std::optional<WorkerInfo>> findDuplicate(const std::shared_ptr<Participant>& participant,
@@ -124,7 +127,40 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   sdNotify("READY=1\nSTATUS=" + id + " ready (" + std::string(transportModeName(options->mode)) + ")");
   auto watchdog = ServiceWatchdog::start(*participant, id);
   int sig = 0;
-  sigwait(&signals, &sig);
+  auto last_tick = Clock::now();
+  while (sig <= 0) {
+    const timespec tick{0, kPauseTick.count() * 1000000L};
+    sig = sigtimedwait(&signals, nullptr, &tick);
+    const auto now = Clock::now();
+    const auto gap = std::chrono::duration_cast<std::chrono::milliseconds>(now - last_tick);
+    last_tick = now;
+    if (sig > 0 || spec.restart_after_pause.count() <= 0 || gap < spec.restart_after_pause) continue;
+    // Stopped (SIGSTOP, a debugger, a frozen VM) longer than the participant lease: every peer has
+    // dropped this process, and a shared-memory port a peer found unresponsive meanwhile may have
+    // been replaced, leaving this participant deaf. Start afresh: a new participant, the service
+    // started again (what it persisted is reloaded), so that peers discover it as new.
+    std::fprintf(stderr, "%s %s: resumed after a pause of %lld ms (more than %lld ms): restarting its DDS "
+                 "participant and service\n",
+                 spec.program.c_str(), id.c_str(), static_cast<long long>(gap.count()),
+                 static_cast<long long>(spec.restart_after_pause.count()));
+    watchdog.reset();
+    service->handle.reset();
+    participant->reset();  // the last owner: the old participant is deleted here
+    auto fresh = ParticipantFactory::create(*options, spec.program + "-" + id);
+    if (!fresh.isOk()) {
+      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(), fresh.status().toString().c_str());
+      return kExitUnavailable;
+    }
+    *participant = std::move(*fresh);
+    service = spec.start(*participant, id);
+    if (!service.isOk()) {
+      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(), service.status().toString().c_str());
+      return kExitUnavailable;
+    }
+    std::fprintf(stderr, "%s %s: serving again after the pause\n", spec.program.c_str(), id.c_str());
+    watchdog = ServiceWatchdog::start(*participant, id);
+    last_tick = Clock::now();
+  }
   sdNotify("STOPPING=1");
   watchdog.reset();
   std::fprintf(stderr, "%s %s: signal %d%s%s, stopping\n", spec.program.c_str(), id.c_str(), sig,

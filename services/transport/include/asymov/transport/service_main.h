@@ -1,7 +1,8 @@
 // serviceMain: the start-up and shutdown every asymov DDS process shares (the task worker, the
 // roadmap worker, the coordinator): block SIGTERM/SIGINT before any thread starts, parse the
 // service's flags plus the transport flags, create the participant, start the service, print
-// "READY <id>" on stdout, wait for a termination signal, stop the service, exit 0. Optionally it
+// "READY <id>" on stdout, wait for a termination signal (restarting the participant and service
+// after a long pause when asked), stop the service, exit 0. Optionally it
 // refuses an id that another live process already announces.
 // Exit codes: 0 after a signal, 30 on bad flags (or a start-up INVALID_ARGUMENT), 40 when DDS or the
 // service cannot be set up.
@@ -40,6 +41,10 @@ struct ServiceMainSpec {
   // When > 0: before starting, watch worker presence this long and refuse (exit 30) an id another
   // live process already announces (two servers on one id would both answer every request).
   std::chrono::milliseconds duplicate_id_wait{0};
+  // When > 0: a process found paused longer than this (SIGSTOP, a debugger, a frozen VM: longer
+  // than the participant lease, so every peer has dropped it) stops its service, makes a new
+  // participant and starts the service again, instead of going on with DDS state its peers forgot.
+  std::chrono::milliseconds restart_after_pause{0};
 };
 
 int serviceMain(int argc, char** argv, const ServiceMainSpec& spec);
