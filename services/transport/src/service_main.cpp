@@ -139,7 +139,8 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
     // dropped this process, and a shared-memory port a peer found unresponsive meanwhile may have
     // been replaced, leaving this participant deaf. Start afresh: a new participant, the service
     // started again (what it persisted is reloaded), so that peers discover it as new.
-    std::fprintf(stderr, "%s %s: resumed after a pause of %lld ms (more than %lld ms): restarting its DDS "
+    std::fprintf(stderr,
+                 "%s %s: resumed after a pause of %lld ms (more than %lld ms): restarting its DDS "
                  "participant and service\n",
                  spec.program.c_str(), id.c_str(), static_cast<long long>(gap.count()),
                  static_cast<long long>(spec.restart_after_pause.count()));
@@ -148,13 +149,15 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
     participant->reset();  // the last owner: the old participant is deleted here
     auto fresh = ParticipantFactory::create(*options, spec.program + "-" + id);
     if (!fresh.isOk()) {
-      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(), fresh.status().toString().c_str());
+      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(),
+                   fresh.status().toString().c_str());
       return kExitUnavailable;
     }
     *participant = std::move(*fresh);
     service = spec.start(*participant, id);
     if (!service.isOk()) {
-      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(), service.status().toString().c_str());
+      std::fprintf(stderr, "%s: after the pause: %s\n", spec.program.c_str(),
+                   service.status().toString().c_str());
       return kExitUnavailable;
     }
     std::fprintf(stderr, "%s %s: serving again after the pause\n", spec.program.c_str(), id.c_str());
