@@ -12,9 +12,11 @@
 #include <fstream>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/geometry/scene_files.h"
 #include "asymov/hybrid/planning_pipeline.h"
 #include "asymov/plan/plan_json.h"
 #include "asymov/roadmap_rpc/distributed_backend.h"
+#include "asymov/roadmap_rpc/scene_files_wire.h"
 #include "asymov/transport/cdr_codec.h"
 #include "remote_heuristic.h"
 
@@ -183,6 +185,13 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
     if (!out) return unavailable("coordinator: cannot write " + path.string());
     return path.string();
   };
+  // The files the scene reads, beside it under their relative names.
+  if (Status st = geometry::writeSceneFiles(dir.path / "scene",
+                                            roadmap_rpc::sceneFilesFromWire(request.scene_files()));
+      !st.isOk()) {
+    return resultOf(id, st.code() == StatusCode::kInvalidArgument ? kExitInputError : kExitInternalError,
+                    Status(st.code(), request.scene().name() + ": " + st.message()));
+  }
   auto scene_path = write(request.scene(), "scene");
   auto domain_path = write(request.domain(), "domain");
   auto problem_path = write(request.problem(), "problem");
@@ -235,7 +244,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
     }
   }
   if (pool_ && !local_roadmaps) {
-    pool_->setScene(request.scene().name(), request.scene().text());
+    pool_->setScene(request.scene().name(), request.scene().text(), request.scene_files());
     backend = std::make_shared<roadmap_rpc::DistributedRoadmapBackend>(pool_, cancel);
     planning.roadmaps = backend;
     planning.extra_validation = [backend](const plan::PlanFile& plan, nlohmann::json& statistics) {

@@ -12,8 +12,11 @@
 #include <sstream>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/geometry/scene_files.h"
+#include "asymov/geometry/scene_loader.h"
 #include "asymov/plan/plan_json.h"
 #include "asymov/plan/plan_validator.h"
+#include "asymov/roadmap_rpc/scene_files_wire.h"
 #include "asymov/transport/cdr_codec.h"
 #include "asymov/transport/presence.h"
 #include "asymov/transport/rpc_client.h"
@@ -24,6 +27,11 @@
 namespace asymov::coordinator {
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// How often a request is sent again to a coordinator lost during it that answers again.
+constexpr int kPlanResends = 2;
 
 int unavailableError(const std::string& message) {
   std::cerr << "error: " << message << "\n";
@@ -68,6 +76,20 @@ int runPlanDistributed(const PlanCommandOptions& o) {
     }
   }
   request.scene(*scene);
+  {
+    // The files the scene reads (meshes, OctoMaps, URDFs) go with it: the coordinator and its workers
+    // may run on other hosts. A scene that does not load here is sent as it is (the coordinator's
+    // diagnostics name what is wrong).
+    Diagnostics ignored;
+    if (auto loaded = geometry::loadScene(o.scene, ignored); loaded.isOk()) {
+      auto files = geometry::sceneFilesOf(*loaded);
+      if (!files.isOk()) {
+        std::cerr << "error: " << files.status().message() << "\n";
+        return kExitInputError;
+      }
+      request.scene_files(roadmap_rpc::sceneFilesToWire(*files));
+    }
+  }
   request.domain(*domain);
   request.problem(*problem);
   request.seed(o.seed);
@@ -120,9 +142,10 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   // Progress of this request only.
   std::atomic<bool> quiet{o.quiet};
   transport::Subscriber<plan_service::PlanProgressPubSubType>::Callbacks callbacks;
-  const std::string id = request.request_id();
-  callbacks.on_sample = [&quiet, id](plan_service::PlanProgress&& s, const transport::fdds::SampleInfo&) {
-    if (quiet || s.request_id() != id) return;
+  // This process's requests: "<host>-<pid>-<n>" (n > 1 after a re-send).
+  const std::string ours = std::string(host) + "-" + std::to_string(::getpid()) + "-";
+  callbacks.on_sample = [&quiet, ours](plan_service::PlanProgress&& s, const transport::fdds::SampleInfo&) {
+    if (quiet || s.request_id().rfind(ours, 0) != 0) return;
     std::fprintf(
         stderr,
         "[%6.2fs] expanded %llu  frontier %u  roadmap nodes %llu  best h %.1f  back-propagations %llu  "
@@ -140,6 +163,21 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   // Generous: the search's limit plus extraction, validation and the wait for workers.
   const Deadline reply_deadline = Deadline::in(std::chrono::duration<double>(2 * o.time_limit + 120));
   auto reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
+  // A coordinator lost mid-request (paused past its lease, or restarted by its supervisor under the
+  // same id) has dropped the request: when it answers again within --wait-coordinator, the request
+  // is sent again under a new id (the plan is the same: same inputs and seed).
+  for (int resend = 1; resend <= kPlanResends && reply.status.code() == StatusCode::kUnavailable; ++resend) {
+    std::fprintf(stderr,
+                 "; coordinator %s lost during the request (%s); waiting up to %g s for it, then sending "
+                 "the request again (%d/%d)\n",
+                 coordinator.c_str(), reply.status.message().c_str(), o.wait_coordinator, resend,
+                 kPlanResends);
+    const Deadline back = Deadline::in(std::chrono::duration<double>(o.wait_coordinator));
+    if (!(*client)->waitForServer(back).isOk()) break;
+    request.request_id(std::string(host) + "-" + std::to_string(::getpid()) + "-" +
+                       std::to_string(resend + 1));
+    reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
+  }
   progress->reset();
   if (!reply.status.isOk()) {
     if (reply.status.code() == StatusCode::kUnavailable) {
@@ -170,7 +208,20 @@ int runPlanDistributed(const PlanCommandOptions& o) {
                 << diagnostics.toString();
       return kExitInternalError;
     }
-    // The inputs as this client knows them (the coordinator planned from temporary copies).
+    // The inputs as this client knows them (the coordinator planned from temporary copies): the
+    // files the scene reads were beside the coordinator's copy, they are beside this client's scene.
+    const fs::path their_folder = fs::path(plan->scene_file).parent_path();
+    const fs::path our_folder = fs::path(absolute(o.scene)).parent_path();
+    auto mine = [&](std::vector<geometry::Shape>& shapes) {
+      for (auto& s : shapes) {
+        if (s.file.empty()) continue;
+        const fs::path relative = fs::path(s.file).lexically_relative(their_folder);
+        if (!relative.empty() && geometry::checkSceneFileName(relative.generic_string()).isOk())
+          s.file = (our_folder / relative).lexically_normal().string();
+      }
+    };
+    for (auto& obstacle : plan->obstacles) mine(obstacle.shapes);
+    for (auto& body : plan->bodies) mine(body.shapes);
     plan->scene_file = absolute(o.scene);
     plan->domain_file = absolute(o.domain);
     plan->problem_file = absolute(o.problem);

@@ -13,9 +13,11 @@
 #include <thread>
 
 #include "asymov/core/diagnostics.h"
+#include "asymov/geometry/scene_files.h"
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/idl/roadmapPubSubTypes.h"
 #include "asymov/roadmap_rpc/roadmap_codec.h"
+#include "asymov/roadmap_rpc/scene_files_wire.h"
 
 namespace asymov::roadmap_worker {
 
@@ -188,8 +190,9 @@ StatusOr<std::shared_ptr<RoadmapWorkerApp::Entry>> RoadmapWorkerApp::roadmapFor(
 StatusOr<Bytes> RoadmapWorkerApp::handleLoadScene(const RequestContext& /*context*/, const Bytes& payload) {
   auto request = decodeMessage<wire::LoadSceneRequest>(payload, "load_scene");
   if (!request.isOk()) return request.status();
-  if (auto current = currentWorld();
-      current && current->file_name == request->file_name() && current->yaml_text == request->yaml_text()) {
+  if (auto current = currentWorld(); current && current->file_name == request->file_name() &&
+                                     current->yaml_text == request->yaml_text() &&
+                                     current->files == request->files()) {
     // The same scene again (a new request, a restarted coordinator): keep the roadmaps.
     wire::LoadSceneReply reply;
     reply.protocol_version(transport::protocolVersion());
@@ -198,8 +201,21 @@ StatusOr<Bytes> RoadmapWorkerApp::handleLoadScene(const RequestContext& /*contex
     reply.num_objects(static_cast<std::uint32_t>(current->scene.objects.size()));
     return encodeMessage(reply);
   }
+  auto world = std::make_shared<World>();
+  // The files the scene reads go into a private folder, the scene is read as if it lay there.
+  std::string load_as = request->file_name();
+  if (!request->files().empty()) {
+    world->files_dir =
+        std::filesystem::temp_directory_path() / ("asymov-roadmap-worker-" + std::to_string(::getpid()) +
+                                                  "-scene-" + std::to_string(scene_loads_.fetch_add(1)));
+    if (Status st = geometry::writeSceneFiles(world->files_dir, wire::sceneFilesFromWire(request->files()));
+        !st.isOk()) {
+      return Status(st.code(), request->file_name() + ": " + st.message());
+    }
+    load_as = (world->files_dir / std::filesystem::path(request->file_name()).filename()).string();
+  }
   Diagnostics diagnostics;
-  auto scene = geometry::loadSceneFromString(request->yaml_text(), request->file_name(), diagnostics);
+  auto scene = geometry::loadSceneFromString(request->yaml_text(), load_as, diagnostics);
   if (!scene.isOk()) {
     return Status(scene.status().code(),
                   diagnostics.empty() ? scene.status().message() : diagnostics.toString());
@@ -208,9 +224,9 @@ StatusOr<Bytes> RoadmapWorkerApp::handleLoadScene(const RequestContext& /*contex
   if (!collision.isOk()) {
     return Status(collision.status().code(), request->file_name() + ": " + collision.status().message());
   }
-  auto world = std::make_shared<World>();
   world->file_name = request->file_name();
   world->yaml_text = request->yaml_text();
+  world->files = request->files();
   world->scene = std::move(*scene);
   world->collision = *collision;
   wire::LoadSceneReply reply;

@@ -8,7 +8,11 @@
 // without regrowing.
 #pragma once
 
+#include <asymov/idl/common.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -82,6 +86,12 @@ class RoadmapWorkerApp {
   struct World {
     std::string file_name;
     std::string yaml_text;
+    std::vector<common::SceneFile> files;  // what the scene reads, as sent
+    std::filesystem::path files_dir;       // where they were written (removed with the world)
+    ~World() {
+      std::error_code ignored;
+      if (!files_dir.empty()) std::filesystem::remove_all(files_dir, ignored);
+    }
     geometry::Scene scene;
     std::shared_ptr<const geometry::CollisionWorld> collision;
     std::mutex roadmaps_mutex;
@@ -112,6 +122,7 @@ class RoadmapWorkerApp {
   std::atomic<std::uint64_t> grow_requests_{0}, grow_reused_{0}, grow_loaded_{0}, validations_{0};
   mutable std::mutex world_mutex_;
   std::shared_ptr<World> world_;
+  std::atomic<std::uint64_t> scene_loads_{0};  // names the folders of scene files
   std::unique_ptr<transport::RpcServer> server_;
 };
 

@@ -3,6 +3,7 @@
 add_library(asymov_geometry
   src/scene.cpp
   src/scene_loader.cpp
+  src/scene_files.cpp
   src/yaml_reader.cpp
   src/hash.cpp
   src/mesh_reader.cpp
@@ -56,6 +57,7 @@ if(ASYMOV_BUILD_TESTS)
     test/b5_scene_test.cpp
     test/mesh_urdf_test.cpp
     test/prism_distance_test.cpp
+    test/scene_files_test.cpp
   )
   target_link_libraries(geometry_test PRIVATE asymov::geometry asymov::warnings GTest::gtest_main)
   target_include_directories(geometry_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # prism_distance.h

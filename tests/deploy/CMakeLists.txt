@@ -1,5 +1,7 @@
 # deploy/ end to end: launch.sh starts a team that plans and stops cleanly on SIGINT; the systemd
-# units' command lines start the real processes as the service user, notify systemd and plan.
+# units' command lines start the real processes as the service user, notify systemd and plan; a short
+# soak and chaos run (deploy/soak.sh) checks every answer while workers are killed, paused, stopped and
+# the coordinator is paused once.
 if(TARGET asymov-coordinator)
   add_test(NAME deploy.LaunchScriptTeamPlansAndStops
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
@@ -15,4 +17,10 @@ if(TARGET asymov-coordinator)
   set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
                        deploy.SystemdUnitsStartTheRealProcesses
                        PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")
+  add_test(NAME deploy.SoakWithChaosAnswersEveryRequest
+           COMMAND ${CMAKE_SOURCE_DIR}/deploy/soak.sh --duration 90 --requests 30 --clients 3 --workers 2
+                   --chaos-min 8 --chaos-max 14 --pause-coordinator-at 45 --domain 214
+                   --bin $<TARGET_FILE_DIR:asymov> --out ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  set_tests_properties(deploy.SoakWithChaosAnswersEveryRequest
+                       PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE LABELS "distributed;deploy")
 endif()

@@ -94,6 +94,18 @@ TEST_F(DistributedTest, WorkerKilledMidPlan) {
   EXPECT_GE(stats["resent_requests"].get<int>() + moved, 1) << stats.dump();
 }
 
+// 2b. A scene that reads an OctoMap file (B7): the client sends the file with the scene, the
+// coordinator and the worker write it beside their copies; the plan is the embedded one.
+TEST_F(DistributedTest, SceneFilesTravelWithTheScene) {
+  const auto reference = embeddedActions("b7");
+  startWorker("w1");
+  startCoordinator("c", {"--min-workers", "1"});
+  auto& plan = startPlan("octomap", "b7", true);
+  ASSERT_EQ(finish(plan), 0) << plan.log();
+  EXPECT_EQ(validate("octomap"), 0);
+  EXPECT_EQ(actions(readPlan("octomap")), reference);
+}
+
 // 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same; resumed,
 // it restarts its participant and is re-admitted.
 // w2's growth is slow enough that the plan outlasts the 3 s worker timeout after the stop (with

@@ -407,7 +407,8 @@ class SceneParser {
     if (const YAML::Node n = node["urdf"]; n) {
       // Collision geometry from a URDF file (link names become part names), plus any listed shapes.
       if (auto file = reader_.string(n, what + " urdf file")) {
-        auto shapes = internal::urdfCollisionShapes(resolve(*file));
+        scene_.urdf_files.push_back(resolve(*file));
+        auto shapes = internal::urdfCollisionShapes(scene_.urdf_files.back());
         if (shapes.isOk()) {
           robot.shapes = *shapes;
         } else {

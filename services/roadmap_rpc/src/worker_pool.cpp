@@ -79,6 +79,7 @@ struct WorkerPool::Impl {
   std::map<std::string, std::string> affinity;  // body -> worker holding its roadmap
   std::uint64_t scene_generation = 0;
   std::string scene_file, scene_text;
+  std::vector<common::SceneFile> scene_files;
   Clock::time_point last_worker_seen = Clock::now();
   // Pause detection: the dispatcher's last tick, and the end of the last pause it saw.
   std::atomic<Clock::rep> last_tick{Clock::now().time_since_epoch().count()};
@@ -370,11 +371,13 @@ void WorkerPool::Impl::run() {
 Status WorkerPool::Impl::ensureScene(const std::shared_ptr<Worker>& worker, const Deadline& deadline) {
   std::uint64_t generation;
   std::string file, text;
+  std::vector<common::SceneFile> files;
   {
     std::lock_guard<std::mutex> lock(mutex);
     generation = scene_generation;
     file = scene_file;
     text = scene_text;
+    files = scene_files;
   }
   if (generation == 0) return failedPrecondition("worker pool: no scene set");
   std::lock_guard<std::mutex> scene_lock(worker->scene_mutex);
@@ -383,6 +386,7 @@ Status WorkerPool::Impl::ensureScene(const std::shared_ptr<Worker>& worker, cons
   request.protocol_version(transport::protocolVersion());
   request.file_name(file);
   request.yaml_text(text);
+  request.files(std::move(files));
   auto reply = worker->client->call(kLoadSceneMethod, encodeMessage(request), deadline).get();
   if (!reply.status.isOk()) return reply.status;
   worker->scene_generation = generation;
@@ -554,12 +558,15 @@ std::vector<std::string> WorkerPool::usableWorkers() const {
   return out;
 }
 
-void WorkerPool::setScene(const std::string& file_name, const std::string& yaml_text) {
+void WorkerPool::setScene(const std::string& file_name, const std::string& yaml_text,
+                          std::vector<common::SceneFile> files) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  if (impl_->scene_generation != 0 && impl_->scene_file == file_name && impl_->scene_text == yaml_text)
+  if (impl_->scene_generation != 0 && impl_->scene_file == file_name && impl_->scene_text == yaml_text &&
+      impl_->scene_files == files)
     return;
   impl_->scene_file = file_name;
   impl_->scene_text = yaml_text;
+  impl_->scene_files = std::move(files);
   ++impl_->scene_generation;
   impl_->affinity.clear();  // the workers drop their roadmaps with a new scene
 }

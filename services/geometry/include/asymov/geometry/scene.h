@@ -73,6 +73,8 @@ struct Scene {
   std::vector<GraspModel> grasps;
   std::vector<Region> regions;
   std::map<std::string, Pose2> named_configurations;
+  // Files the loader read besides the YAML that shapes do not name (URDF files), absolute.
+  std::vector<std::string> urdf_files;
 
   // nullptr when unknown.
   const RobotModel* robot(std::string_view name) const;

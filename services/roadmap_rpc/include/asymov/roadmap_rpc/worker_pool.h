@@ -9,6 +9,8 @@
 // that joins late takes work at once; a dropped worker that comes back (presence again) is re-admitted.
 #pragma once
 
+#include <asymov/idl/common.h>
+
 #include <chrono>
 #include <cstdint>
 #include <future>
@@ -66,8 +68,10 @@ class WorkerPool {
   std::vector<std::string> usableWorkers() const;
   // Usable workers plus dropped ones that may be re-admitted soon (being probed, or seen live again).
   std::size_t recoverableWorkers() const;
-  // The scene every worker loads (load_scene) before serving a request that needs it.
-  void setScene(const std::string& file_name, const std::string& yaml_text);
+  // The scene every worker loads (load_scene) before serving a request that needs it, with the files
+  // it reads (meshes, OctoMaps, URDFs; names relative to its folder).
+  void setScene(const std::string& file_name, const std::string& yaml_text,
+                std::vector<common::SceneFile> files = {});
 
   class Ticket;
   // Queues a request; the future always resolves (at the latest at request.deadline).
