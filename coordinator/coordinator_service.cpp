@@ -2,6 +2,7 @@
 // -> PlanResult; progress samples while planning; shutdown semantics.
 #include "coordinator_service.h"
 
+#include <malloc.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -143,6 +144,10 @@ plan_service::PlanResult CoordinatorService::plan(const plan_service::PlanReques
     std::lock_guard<std::mutex> lock(running_mutex_);
     running_ = CancelToken();
   }
+  // A request's search, roadmaps and validation are freed by now: give the freed pages back to the
+  // system (glibc keeps them in its per-thread arenas otherwise, and a long-running coordinator's
+  // RSS then climbs with every request thread and worker fault although its heap does not).
+  ::malloc_trim(0);
   Observer observer;
   {
     std::lock_guard<std::mutex> lock(observer_mutex_);

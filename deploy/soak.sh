@@ -12,7 +12,7 @@
 #
 # Usage: deploy/soak.sh [--duration S] [--requests R] [--clients C] [--workers N] [--chaos-min S]
 #                       [--chaos-max S] [--pause-coordinator-at S|off] [--recovery S] [--time-limit S]
-#                       [--domain D] [--bin DIR] [--out DIR] [--seed K]
+#                       [--domain D] [--bin DIR] [--out DIR] [--seed K] [--transport MODE]
 # Defaults: the soak of deploy/README.md: 600 s, 200 requests, 4 clients, 2 workers, chaos every
 # 15-30 s, the coordinator paused once at 300 s, recovery 20 s.
 # Prints a summary (answers by exit code, plans validated, faults injected, RSS curve) and writes it
@@ -21,7 +21,7 @@ set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 duration=600 requests=200 clients=4 workers=2 chaos_min=15 chaos_max=30 pause_at=300 recovery=20
-time_limit=60 domain=$(( 100 + $$ % 100 )) bin="$repo/build/bin" out="" seed=1
+time_limit=60 domain=$(( 100 + $$ % 100 )) bin="$repo/build/bin" out="" seed=1 transport=shm+udp
 
 usage() { sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 number() { [[ "$2" =~ ^[0-9]+$ ]] || { echo "soak.sh: $1 needs a whole number, got '$2'" >&2; exit 2; }; }
@@ -40,6 +40,7 @@ while [[ $# -gt 0 ]]; do
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --seed) number "$1" "$2"; seed="$2"; shift 2 ;;
+    --transport) transport="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "soak.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -62,7 +63,7 @@ t0=$(date +%s.%N)
 now() { awk -v t0="$t0" -v t="$(date +%s.%N)" 'BEGIN { printf "%.1f", t - t0 }'; }
 
 "$repo/deploy/launch.sh" --workers "$workers" --domain "$domain" --bin "$bin" --log-dir "$out/team" \
-  --max-restarts 1000 >"$out/launch.log" 2>&1 &
+  --max-restarts 1000 -- --transport "$transport" >"$out/launch.log" 2>&1 &
 launch=$!
 cleanup() {
   kill -CONT $(pgrep -f -- "--domain $domain" 2>/dev/null) 2>/dev/null || true
@@ -72,7 +73,7 @@ cleanup() {
 trap cleanup EXIT
 for _ in $(seq 600); do grep -q "team ready" "$out/launch.log" && break; sleep 0.1; done
 grep -q "team ready" "$out/launch.log" || { echo "soak.sh: the team did not start:" >&2; cat "$out/launch.log" >&2; exit 1; }
-coordinator_pid() { pgrep -f -- "asymov-coordinator --domain $domain" | head -1; }
+coordinator_pid() { pgrep -f -- "asymov-coordinator --domain $domain " | head -1; }
 worker_pids() { pgrep -f -- "asymov-roadmap-worker --id roadmap-[0-9]+-$launch " || true; }
 
 # client K: requests K, K+C, ...; request i starts at i * duration / R s.
@@ -86,7 +87,7 @@ client() {
     start=$(now)
     timeout $(( time_limit + 120 )) "$bin/asymov" plan "$p/scene.yaml" "$p/domain.pddl" "$p/problem.pddl" \
       -o "$out/plans/$i.json" --seed "$i" --time-limit "$time_limit" --distributed --domain "$domain" \
-      --wait-coordinator 60 >"$out/plans/$i.log" 2>&1 || rc=$?
+      --wait-coordinator 60 --transport "$transport" >"$out/plans/$i.log" 2>&1 || rc=$?
     if (( rc == 0 )); then
       valid=0
       "$bin/asymov" validate "$out/plans/$i.json" >"$out/plans/$i.validate.log" 2>&1 || valid=$?
@@ -131,7 +132,7 @@ rss() {
 }
 
 echo "soak.sh: $requests requests from $clients clients over $duration s, $workers workers, chaos every" \
-     "$chaos_min-$chaos_max s, coordinator pause at $pause_at; domain $domain; files in $out"
+     "$chaos_min-$chaos_max s, coordinator pause at $pause_at; domain $domain, $transport; files in $out"
 chaos & chaos_pid=$!
 rss & rss_pid=$!
 client_pids=()

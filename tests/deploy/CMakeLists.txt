@@ -19,7 +19,7 @@ if(TARGET asymov-coordinator)
                        PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")
   add_test(NAME deploy.SoakWithChaosAnswersEveryRequest
            COMMAND ${CMAKE_SOURCE_DIR}/deploy/soak.sh --duration 90 --requests 30 --clients 3 --workers 2
-                   --chaos-min 8 --chaos-max 14 --pause-coordinator-at 45 --domain 214
+                   --chaos-min 8 --chaos-max 14 --pause-coordinator-at 45 --domain 214 --transport udp-only
                    --bin $<TARGET_FILE_DIR:asymov> --out ${CMAKE_CURRENT_BINARY_DIR}/soak)
   set_tests_properties(deploy.SoakWithChaosAnswersEveryRequest
                        PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE LABELS "distributed;deploy")

@@ -106,6 +106,22 @@ TEST_F(DistributedTest, SceneFilesTravelWithTheScene) {
   EXPECT_EQ(actions(readPlan("octomap")), reference);
 }
 
+// 2c. The coordinator paused mid-request past its lease: the client sees it lost, waits for it and
+// sends the request again; the plan is the embedded one.
+TEST_F(DistributedTest, ClientSendsAgainAfterItsCoordinatorPaused) {
+  const auto reference = embeddedActions("b1");
+  startWorker("w1", {"--grow-delay-ms", "700"});
+  auto& coordinator = startCoordinator("c", {"--min-workers", "1"});
+  auto& plan = startPlan("paused", "b1", true);
+  ASSERT_TRUE(coordinator.waitForLog("request ", kPlan)) << coordinator.log();
+  coordinator.signal(SIGSTOP);
+  ASSERT_TRUE(plan.waitForLog("sending the request again", kStart)) << plan.log();
+  coordinator.signal(SIGCONT);
+  ASSERT_EQ(finish(plan), 0) << plan.log() << "\n--- coordinator:\n" << coordinator.log();
+  EXPECT_EQ(validate("paused"), 0);
+  EXPECT_EQ(actions(readPlan("paused")), reference);
+}
+
 // 3a. A worker SIGSTOPped (hung process) mid-plan: dropped, the plan still comes out the same; resumed,
 // it restarts its participant and is re-admitted.
 // w2's growth is slow enough that the plan outlasts the 3 s worker timeout after the stop (with
