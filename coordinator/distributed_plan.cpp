@@ -65,7 +65,9 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.protocol_version(transport::protocolVersion());
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
-  request.request_id(std::string(host) + "-" + std::to_string(::getpid()) + "-1");
+  // This process's requests: "<host>-<pid>-<n>" (n > 1 after a re-send).
+  const std::string ours = std::string(host) + "-" + std::to_string(::getpid()) + "-";
+  request.request_id(ours + "1");
   auto scene = readInput(o.scene);
   auto domain = readInput(o.domain);
   auto problem = readInput(o.problem);
@@ -142,8 +144,6 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   // Progress of this request only.
   std::atomic<bool> quiet{o.quiet};
   transport::Subscriber<plan_service::PlanProgressPubSubType>::Callbacks callbacks;
-  // This process's requests: "<host>-<pid>-<n>" (n > 1 after a re-send).
-  const std::string ours = std::string(host) + "-" + std::to_string(::getpid()) + "-";
   callbacks.on_sample = [&quiet, ours](plan_service::PlanProgress&& s, const transport::fdds::SampleInfo&) {
     if (quiet || s.request_id().rfind(ours, 0) != 0) return;
     std::fprintf(
@@ -174,8 +174,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
                  kPlanResends);
     const Deadline back = Deadline::in(std::chrono::duration<double>(o.wait_coordinator));
     if (!(*client)->waitForServer(back).isOk()) break;
-    request.request_id(std::string(host) + "-" + std::to_string(::getpid()) + "-" +
-                       std::to_string(resend + 1));
+    request.request_id(ours + std::to_string(resend + 1));
     reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
   }
   progress->reset();
@@ -215,9 +214,8 @@ int runPlanDistributed(const PlanCommandOptions& o) {
     auto mine = [&](std::vector<geometry::Shape>& shapes) {
       for (auto& s : shapes) {
         if (s.file.empty()) continue;
-        const fs::path relative = fs::path(s.file).lexically_relative(their_folder);
-        if (!relative.empty() && geometry::checkSceneFileName(relative.generic_string()).isOk())
-          s.file = (our_folder / relative).lexically_normal().string();
+        const std::string name = geometry::nameInFolder(s.file, their_folder);
+        if (!name.empty()) s.file = (our_folder / name).lexically_normal().string();
       }
     };
     for (auto& obstacle : plan->obstacles) mine(obstacle.shapes);

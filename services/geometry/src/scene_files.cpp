@@ -27,15 +27,21 @@ StatusOr<std::vector<SceneFile>> sceneFilesOf(const Scene& scene) {
   const fs::path folder = fs::absolute(parent.empty() ? fs::path(".") : parent).lexically_normal();
   std::vector<SceneFile> out;
   for (const auto& file : files) {
-    const fs::path relative = fs::path(file).lexically_normal().lexically_relative(folder);
-    if (relative.empty() || !checkSceneFileName(relative.generic_string()).isOk()) continue;
+    const std::string name = nameInFolder(file, folder);
+    if (name.empty()) continue;
     std::ifstream in(file, std::ios::binary);
     if (!in) return notFound(scene.file + ": cannot read '" + file + "', a file the scene names");
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    out.push_back({relative.generic_string(), bytes.str()});
+    out.push_back({name, bytes.str()});
   }
   return out;
+}
+
+std::string nameInFolder(const fs::path& file, const fs::path& folder) {
+  const std::string name =
+      file.lexically_normal().lexically_relative(folder.lexically_normal()).generic_string();
+  return !name.empty() && checkSceneFileName(name).isOk() ? name : std::string();
 }
 
 Status checkSceneFileName(const std::string& name) {

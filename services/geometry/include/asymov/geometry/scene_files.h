@@ -22,6 +22,9 @@ struct SceneFile {
 // finds them under the same absolute path, or says it cannot.
 StatusOr<std::vector<SceneFile>> sceneFilesOf(const Scene& scene);
 
+// `file`'s name relative to `folder` when it lies in it or below ("maps/floor.bt"); empty otherwise.
+std::string nameInFolder(const std::filesystem::path& file, const std::filesystem::path& folder);
+
 // INVALID_ARGUMENT unless `name` is a relative path without "." / ".." parts.
 Status checkSceneFileName(const std::string& name);
 
