@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (tests/fuzz) in build-fuzz/ with clang and runs one or all of them:
-#   deploy/fuzz.sh pddl|scene|plan|all SECONDS
+#   deploy/fuzz.sh pddl|scene|plan|wire|all SECONDS
 # Corpora live in build-fuzz/corpus/<target> (seeded from problems/), crashes in
-# build-fuzz/crashes/<target>. Exit status 1 when a harness found a crash.
+# build-fuzz/crashes/<target>. Exit status 1 when a harness found a crash. FUZZ_SEED=N makes a run
+# repeatable (CI uses it); FUZZ_RUNS=N stops after N inputs (SECONDS 0: no time limit), e.g.
+#   FUZZ_RUNS=1000000 deploy/fuzz.sh wire 0
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
 seconds=${2:-60}
 "$(dirname "$0")/install-deps.sh" --fuzz
-if [ "$target" = all ]; then targets=(pddl scene plan); else targets=("$target"); fi
+if [ "$target" = all ]; then targets=(pddl scene plan wire); else targets=("$target"); fi
 for t in "${targets[@]}"; do
-  case "$t" in pddl|scene|plan) ;; *) echo "fuzz.sh: unknown target '$t' (pddl, scene, plan, all)" >&2; exit 2 ;; esac
+  case "$t" in pddl|scene|plan|wire) ;; *) echo "fuzz.sh: unknown target '$t' (pddl, scene, plan, wire, all)" >&2; exit 2 ;; esac
 done
 
 if [ ! -f build-fuzz/build.ninja ]; then
@@ -39,6 +41,8 @@ seed() {  # seed corpus of a target, from the shipped problems
           -o "$dir/b5.json" --quiet --time-limit 60 || true
       fi
       printf '{"format": "asymov-plan", "version": 1}' > "$dir/minimal.json" ;;
+    wire)  # one well-formed message per receiver, written by the harness itself
+      ASYMOV_FUZZ_SEED_DIR="$dir" build-fuzz/bin/fuzz_wire -runs=0 >/dev/null 2>&1 ;;
   esac
 }
 
@@ -47,12 +51,18 @@ for t in "${targets[@]}"; do
   seed "$t"
   mkdir -p "build-fuzz/crashes/$t"
   echo "fuzz.sh: $t for $seconds s"
-  if ! build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 \
+  extra=()
+  # The wire harness keeps workers between inputs (loading a scene per input would cost most of the
+  # time), so a per-input leak check would flag their state; LeakSanitizer still checks at exit.
+  [ "$t" = wire ] && extra+=(-detect_leaks=0)
+  [ -n "${FUZZ_SEED:-}" ] && extra+=(-seed="$FUZZ_SEED")
+  [ -n "${FUZZ_RUNS:-}" ] && extra+=(-runs="$FUZZ_RUNS")
+  if ! build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 -artifact_prefix="build-fuzz/crashes/$t/" \
       2>&1 | tee "build-fuzz/$t.log" | grep -E "^#[0-9]+.*(DONE|pulse)|ERROR|SUMMARY|stat::"; then
     :
   fi
-  if ls "build-fuzz/crashes/$t"/crash-* "build-fuzz/crashes/$t"/timeout-* >/dev/null 2>&1; then
+  if ls "build-fuzz/crashes/$t"/{crash,timeout,oom,leak}-* >/dev/null 2>&1; then
     echo "fuzz.sh: $t found crashes: $(ls "build-fuzz/crashes/$t")"
     status=1
   fi

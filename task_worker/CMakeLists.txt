@@ -10,13 +10,13 @@ target_compile_definitions(asymov-task PRIVATE
   ASYMOV_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")  # bench default in a build tree
 target_link_libraries(asymov-task PRIVATE asymov::symbolic asymov::core CLI11::CLI11 asymov::warnings)
 
-add_executable(asymov-task-worker
-  src/worker_main.cpp
-  src/task_worker_app.cpp
-)
-target_include_directories(asymov-task-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(asymov-task-worker PRIVATE asymov::symbolic_rpc asymov::symbolic asymov::transport
-                      asymov::core CLI11::CLI11 asymov::warnings)
+# The app class (handlers, registration) as a private library: the worker and the wire fuzzer use it.
+add_library(asymov_task_worker_app STATIC src/task_worker_app.cpp)
+target_include_directories(asymov_task_worker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov_task_worker_app PUBLIC asymov::symbolic_rpc asymov::symbolic asymov::transport
+                      asymov::core PRIVATE asymov::warnings)
+add_executable(asymov-task-worker src/worker_main.cpp)
+target_link_libraries(asymov-task-worker PRIVATE asymov_task_worker_app CLI11::CLI11 asymov::warnings)
 
 if(ASYMOV_BUILD_TESTS)
     # Multi-process: starts the real asymov-task-worker and talks to it with TaskServiceClient.

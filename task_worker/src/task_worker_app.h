@@ -43,6 +43,8 @@ class LoadedProblem {
 
 class TaskWorkerApp {
  public:
+  // Without DDS (handlers called directly).
+  explicit TaskWorkerApp(TaskWorkerOptions options) : options_(std::move(options)) {}
   // Creates the RpcServer on `participant` and registers the handlers.
   static StatusOr<std::unique_ptr<TaskWorkerApp>> create(std::shared_ptr<transport::Participant> participant,
                                                          TaskWorkerOptions options);
@@ -68,7 +70,6 @@ class TaskWorkerApp {
   const std::string& workerId() const { return options_.worker_id; }
 
  private:
-  explicit TaskWorkerApp(TaskWorkerOptions options) : options_(std::move(options)) {}
   StatusOr<std::shared_ptr<LoadedProblem>> find(const std::string& problem_id) const;
 
   TaskWorkerOptions options_;

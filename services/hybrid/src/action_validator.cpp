@@ -384,7 +384,8 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
 
 std::vector<ActionValidator::DeliveryZone> ActionValidator::deliveryZones(const WorldModel& model) {
   std::vector<DeliveryZone> out;
-  for (const auto& [name, pm] : model.binding().positions()) {
+  for (const auto& entry : model.binding().positions()) {
+    const auto& pm = entry.second;  // not a binding: the lambda below captures it (clang 14)
     if ((pm.kind != PositionKind::kPlaced && pm.kind != PositionKind::kRelease) || pm.region.empty())
       continue;
     const geometry::Region* z = model.scene().region(pm.region);

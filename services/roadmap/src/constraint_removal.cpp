@@ -113,7 +113,9 @@ Roadmap::RemovalCorridor Roadmap::addRemovalCorridor(NodeId start, std::span<con
   std::size_t goal = states;
   std::uint64_t expansions = 0;
   while (!open.empty()) {
-    const auto [f, s] = open.top();
+    // A plain variable, not a binding: the lambdas below capture it (clang 14 cannot capture bindings).
+    const double f = open.top().first;
+    const std::size_t s = open.top().second;
     open.pop();
     const Pose2 p = poseOf(s);
     if (f > g[s] + heuristic(p) + 1e-9) continue;  // stale entry
