@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (tests/fuzz) in build-fuzz/ with clang and runs one or all of them:
 #   deploy/fuzz.sh pddl|scene|plan|wire|all SECONDS
-# Corpora live in build-fuzz/corpus/<target> (seeded from problems/), crashes in
+# Corpora live in build-fuzz/corpus/<target> (seeded from problems/; tests/fuzz/regressions/<target>
+# holds the inputs that once crashed, run every time), crashes in
 # build-fuzz/crashes/<target>. Exit status 1 when a harness found a crash. FUZZ_SEED=N makes a run
 # repeatable (CI uses it); FUZZ_RUNS=N stops after N inputs (SECONDS 0: no time limit), e.g.
 #   FUZZ_RUNS=1000000 deploy/fuzz.sh wire 0
@@ -57,7 +58,10 @@ for t in "${targets[@]}"; do
   [ "$t" = wire ] && extra+=(-detect_leaks=0)
   [ -n "${FUZZ_SEED:-}" ] && extra+=(-seed="$FUZZ_SEED")
   [ -n "${FUZZ_RUNS:-}" ] && extra+=(-runs="$FUZZ_RUNS")
-  if ! build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=10 \
+  # Inputs that once crashed (tests/fuzz/regressions/<target>) run first, every time.
+  regressions=()
+  [ -d "tests/fuzz/regressions/$t" ] && regressions+=("tests/fuzz/regressions/$t")
+  if ! build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" "${regressions[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 -artifact_prefix="build-fuzz/crashes/$t/" \
       2>&1 | tee "build-fuzz/$t.log" | grep -E "^#[0-9]+.*(DONE|pulse)|ERROR|SUMMARY|stat::"; then
     :

@@ -14,6 +14,7 @@
 
 #include "asymov/core/diagnostics.h"
 #include "asymov/geometry/scene_files.h"
+#include "asymov/geometry/scene_limits.h"
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/idl/roadmapPubSubTypes.h"
 #include "asymov/roadmap_rpc/roadmap_codec.h"
@@ -309,6 +310,15 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
   if (body == kNoBody) return notFound(world->file_name + ": no body named '" + request->body() + "'");
   const roadmap::RoadmapSettings settings = roadmap_rpc::settingsFromWire(request->settings());
   if (Status st = roadmap_rpc::checkSettings(settings); !st.isOk()) return st;
+  if (settings.steering == geometry::Steering::kReedsShepp) {
+    const auto& b = world->scene.bounds;
+    const double min_radius = geometry::minTurningRadius(std::hypot(b.xmax - b.xmin, b.ymax - b.ymin));
+    if (settings.turning_radius < min_radius) {
+      return invalidArgument("grow: settings.turning_radius " + std::to_string(settings.turning_radius) +
+                             " is below " + std::to_string(min_radius) + " for the bounds of " +
+                             world->file_name);
+    }
+  }
   const auto type = request->transfer() ? roadmap::RoadmapType::kTransfer : roadmap::RoadmapType::kTransit;
   std::vector<Pose2> inserted;
   inserted.reserve(request->inserted().size());

@@ -156,6 +156,21 @@ TEST_F(GrowTest, BadRequestsGiveClearStatuses) {
   s.connection_radius = -1;
   bad_settings.settings(wire::settingsToWire(s));
   EXPECT_EQ(grow(*worker, bad_settings).status().code(), StatusCode::kInvalidArgument);
+  // A Reeds-Shepp radius far below the scene's size aborted the worker in OMPL's precision asserts
+  // (the wire fuzzer's crash: 8e-96 m); poses far outside the bounds never reach the steering.
+  auto tiny_radius = request(0, 0, 50);
+  s = settings_;
+  s.steering = geometry::Steering::kReedsShepp;
+  s.turning_radius = 8.04e-96;
+  tiny_radius.settings(wire::settingsToWire(s));
+  auto r0 = grow(*worker, tiny_radius);
+  EXPECT_EQ(r0.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(r0.status().message().find("turning_radius"), std::string::npos) << r0.status().toString();
+  auto far_away = request(0, 0, 5);
+  s.turning_radius = 1.0;
+  far_away.settings(wire::settingsToWire(s));
+  far_away.inserted({wire::poseToWire({1e300, -1e300, 0})});
+  EXPECT_TRUE(grow(*worker, far_away).isOk());
   auto first = grow(*worker, request(0, 0, 20));
   ASSERT_TRUE(first.isOk());
   auto diverged = request(first->history_hash(), first->num_nodes() + 3, 10);

@@ -2,6 +2,7 @@
 // then builds a CollisionWorld to report bodies that start outside the bounds or in collision.
 #include "asymov/geometry/scene_loader.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -390,6 +391,13 @@ class SceneParser {
     if (const YAML::Node n = node["turning_radius"]; n) {
       auto r = reader_.positive(n, what + " turning_radius");
       robot.turning_radius = r.value_or(0);
+      const double diagonal =
+          std::hypot(scene_.bounds.xmax - scene_.bounds.xmin, scene_.bounds.ymax - scene_.bounds.ymin);
+      if (r && bounds_ok_ && *r < minTurningRadius(diagonal)) {
+        reader_.error(n, what + " turning_radius " + n.Scalar() + " is too small for bounds " +
+                             std::to_string(diagonal) + " m across: at least " +
+                             std::to_string(minTurningRadius(diagonal)) + " (docs/scene-format.md, Limits)");
+      }
     } else if (robot.steering == Steering::kReedsShepp) {
       reader_.error(node, "missing field 'turning_radius' in " + what + " (needed by reeds_shepp steering)");
     }

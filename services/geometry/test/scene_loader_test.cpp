@@ -359,6 +359,16 @@ TEST(SceneLimits, CoordinatesBeyondTheLimitAreInputErrors) {
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, 2, "bounds x must be a finite number within ±1e6")) << r.text();
 }
 
+TEST(SceneLimits, TurningRadiusTooSmallForTheBoundsIsAnInputError) {
+  // The wire fuzzer's grow request with a 8e-96 m radius aborted in OMPL's Reeds-Shepp precision
+  // asserts; a scene could ask for the same. The bounds are 11.66 m across: at least 1.166e-7 m.
+  auto r = load(replaced(kBase, "    turning_radius: 1.5\n", "    turning_radius: 1e-8\n"));
+  ASSERT_FALSE(r.scene.isOk());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, 9, "turning_radius 1e-8 is too small for bounds 11.66"))
+      << r.text();
+  EXPECT_TRUE(load(replaced(kBase, "    turning_radius: 1.5\n", "    turning_radius: 2e-7\n")).scene.isOk());
+}
+
 TEST(SceneLimits, MaxSpeedOutsideItsRangeIsAnInputError) {
   for (const char* speed : {"1000", "1e-300"}) {
     auto r = load(replaced(kBase, "    turning_radius: 1.5\n",

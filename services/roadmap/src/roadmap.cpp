@@ -340,9 +340,11 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
 
 std::optional<NodeId> Roadmap::addNode(const Pose2& q_in) {
   const Pose2 q{q_in.x, q_in.y, geometry::normalizeAngle(q_in.yaw)};
+  // Validity first: a pose far outside the bounds never reaches the steering's distance (OMPL's
+  // Reeds-Shepp curves abort on their own precision checks at ~1e9 turning radii).
+  if (!world_->isStaticValid(body_, q)) return std::nullopt;
   if (auto nearest = nearestNode(q); nearest && steering_.distance(q, node(*nearest)) < kSamePoseEpsilon)
     return nearest;
-  if (!world_->isStaticValid(body_, q)) return std::nullopt;
   const auto k = static_cast<std::size_t>(settings_.max_neighbours);
   std::vector<NodeId> candidates = nearestK(q, k);
   const NodeId id = insertNode(q);
