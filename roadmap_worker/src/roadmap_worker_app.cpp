@@ -98,10 +98,12 @@ bool footprintInside(const geometry::ObjectModel& object, const Pose2& pose, con
 
 int firstInvalidWaypoint(const geometry::CollisionWorld& world, BodyId body,
                          const std::vector<Pose2>& waypoints, const std::vector<PlacedBody>& others,
-                         bool allow_grasp_overlap) {
+                         bool allow_grasp_overlap, const Deadline& deadline) {
   constexpr double kStep = 0.02;             // m
   constexpr double kYawStep = M_PI / 180.0;  // 1 degree
+  std::uint64_t checks = 0;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    if ((++checks & 255u) == 0 && deadline.expired()) return kDeadlineReached;
     if (!world.isValid(body, waypoints[i], others, allow_grasp_overlap)) return static_cast<int>(i);
     if (i == 0) continue;
     const Pose2& a = waypoints[i - 1];
@@ -113,6 +115,7 @@ int firstInvalidWaypoint(const geometry::CollisionWorld& world, BodyId body,
       const double t = static_cast<double>(k) / steps;
       Pose2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), geometry::normalizeAngle(a.yaw + t * dyaw)};
       if (!world.isValid(body, p, others, allow_grasp_overlap)) return static_cast<int>(i);
+      if ((++checks & 255u) == 0 && deadline.expired()) return kDeadlineReached;
     }
   }
   return -1;
@@ -491,8 +494,7 @@ StatusOr<Bytes> RoadmapWorkerApp::handlePath(const RequestContext& context, cons
   return encodeMessage(reply);
 }
 
-StatusOr<Bytes> RoadmapWorkerApp::handleValidatePath(const RequestContext& /*context*/,
-                                                     const Bytes& payload) {
+StatusOr<Bytes> RoadmapWorkerApp::handleValidatePath(const RequestContext& context, const Bytes& payload) {
   auto request = decodeMessage<wire::ValidatePathRequest>(payload, "validate_path");
   if (!request.isOk()) return request.status();
   ++validations_;
@@ -510,8 +512,12 @@ StatusOr<Bytes> RoadmapWorkerApp::handleValidatePath(const RequestContext& /*con
       return invalidArgument("validate_path: waypoints[" + std::to_string(i) + "] is not finite");
     }
   }
-  const int first_invalid =
-      firstInvalidWaypoint(*world->collision, body, waypoints, *others, request->allow_grasp_overlap());
+  const int first_invalid = firstInvalidWaypoint(*world->collision, body, waypoints, *others,
+                                                 request->allow_grasp_overlap(), context.deadline);
+  if (first_invalid == kDeadlineReached) {
+    return deadlineExceeded("validate_path: the deadline passed after checking part of " +
+                            std::to_string(waypoints.size()) + " waypoints");
+  }
   wire::ValidatePathReply reply;
   reply.protocol_version(transport::protocolVersion());
   reply.valid(first_invalid < 0);

@@ -22,6 +22,7 @@
 #include <tuple>
 #include <vector>
 
+#include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
 #include "asymov/geometry/collision_world.h"
 #include "asymov/geometry/scene.h"
@@ -131,14 +132,17 @@ geometry::BodyId findBody(const geometry::CollisionWorld& world, const std::stri
 // The roadmap settings the worker uses for a robot of the scene (steering and turning radius from
 // the robot model, everything else the library's defaults).
 roadmap::RoadmapSettings settingsFor(const geometry::RobotModel& robot, std::uint64_t seed);
-// Validity of `body` along the waypoints and the straight interpolation between consecutive ones
-// (every <= 2 cm and <= 1 degree): -1 when valid, else the index of the first invalid waypoint (or
-// of the end of the first invalid segment).
 // Is the object's xy footprint (every shape's corners; circles by their bounding square) inside r?
 bool footprintInside(const geometry::ObjectModel& object, const geometry::Pose2& pose,
                      const geometry::Region& r);
+// Validity of `body` along the waypoints and the straight interpolation between consecutive ones
+// (every <= 2 cm and <= 1 degree): -1 when valid, else the index of the first invalid waypoint (or
+// of the end of the first invalid segment).
+// kDeadlineReached when `deadline` passed first (a path across a large scene is ~1e8 checks).
+inline constexpr int kDeadlineReached = -2;
 int firstInvalidWaypoint(const geometry::CollisionWorld& world, geometry::BodyId body,
                          const std::vector<geometry::Pose2>& waypoints,
-                         const std::vector<geometry::PlacedBody>& others, bool allow_grasp_overlap);
+                         const std::vector<geometry::PlacedBody>& others, bool allow_grasp_overlap,
+                         const Deadline& deadline = Deadline::never());
 
 }  // namespace asymov::roadmap_worker

@@ -180,6 +180,25 @@ TEST_F(GrowTest, BadRequestsGiveClearStatuses) {
   EXPECT_EQ(grow(no_scene, request(0, 0, 10)).status().code(), StatusCode::kFailedPrecondition);
 }
 
+// validate_path honours the request's deadline (a path across a large scene is ~1e8 checks).
+TEST_F(GrowTest, ValidatePathStopsAtItsDeadline) {
+  auto worker = app();
+  wire::ValidatePathRequest r;
+  r.protocol_version(transport::protocolVersion());
+  r.body("f1");
+  r.waypoints({wire::poseToWire({2, 2, 0}), wire::poseToWire({8, 2, 0})});  // 300 checks at 2 cm
+  transport::RequestContext context;
+  context.deadline = Deadline::in(std::chrono::seconds(60));
+  auto reply = worker->handleValidatePath(context, encodeMessage(r));
+  ASSERT_TRUE(reply.isOk()) << reply.status().toString();
+  auto decoded = decodeMessage<wire::ValidatePathReply>(*reply, "validate_path reply");
+  ASSERT_TRUE(decoded.isOk());
+  EXPECT_TRUE(decoded->valid());
+  context.deadline = Deadline::in(std::chrono::seconds(0));
+  auto late = worker->handleValidatePath(context, encodeMessage(r));
+  EXPECT_EQ(late.status().code(), StatusCode::kDeadlineExceeded) << late.status().toString();
+}
+
 // grasp_set / placement_set (issue 4's queries) on the roadmaps grown by "extend" (B1: f2 takes fb
 // from under the beam, which f1 is too tall for).
 TEST_F(GrowTest, GraspAndPlacementSets) {
