@@ -114,18 +114,25 @@ void SteeringSpace::interpolate(const geometry::Pose2& a, const geometry::Pose2&
     setPose(states.a(), a);
     setPose(states.b(), b);
     ob::ReedsSheppStateSpace::ReedsSheppPath path = rs.reedsShepp(states.a(), states.b());
-    // Along a Reeds–Shepp curve the yaw changes by at most ds / turning_radius. Each segment (arc or
-    // straight, forwards or backwards) is sampled on its own so that cusps are waypoints.
-    const double step = std::min(resolution_, turning_radius_ * max_yaw_step_);
+    // Along a Reeds–Shepp arc the yaw changes by ds / turning_radius. Each segment (arc or
+    // straight, forwards or backwards) is sampled on its own so that cusps are waypoints. Straight
+    // segments keep their yaw: their step is the arcs' one but never below half the resolution, so
+    // that a tiny turning radius cannot make an edge millions of poses (the wire fuzzer's grow with a
+    // 3e-5 m radius spent 12 s on one sample's edges); for radii >= 0.57 m (2 cm, 1 degree) nothing changes.
+    const double arc_step = std::min(resolution_, turning_radius_ * max_yaw_step_);
+    const double straight_step = std::min(resolution_, std::max(arc_step, 0.5 * resolution_));
     const double total = path.length();
     out.push_back(a);
     if (total > 0.0) {
       bool first_time = false;  // `path` is already computed
       double done = 0.0;        // in units of the turning radius
-      for (double segment : path.length_) {
-        const double len = std::fabs(segment);
+      for (int k = 0; k < 5; ++k) {
+        const double len = std::fabs(path.length_[k]);
         if (len <= 0.0) continue;
-        const int n = std::max(1, static_cast<int>(std::ceil(len * turning_radius_ / (step * kStepShrink))));
+        const bool straight = path.type_[k] == ob::ReedsSheppStateSpace::RS_STRAIGHT;
+        const double step = straight ? straight_step : arc_step;
+        const int n = std::max(
+            1, static_cast<int>(std::min(1e9, std::ceil(len * turning_radius_ / (step * kStepShrink)))));
         for (int i = 1; i <= n; ++i) {
           const double t = (done + len * i / n) / total;
           if (t >= 1.0 - 1e-12) break;
