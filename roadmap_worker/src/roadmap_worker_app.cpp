@@ -313,9 +313,17 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
   if (body == kNoBody) return notFound(world->file_name + ": no body named '" + request->body() + "'");
   const roadmap::RoadmapSettings settings = roadmap_rpc::settingsFromWire(request->settings());
   if (Status st = roadmap_rpc::checkSettings(settings); !st.isOk()) return st;
+  const auto& b = world->scene.bounds;
+  const double diagonal = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  // Edges longer than twice the bounds' diagonal never help, and each costs length / resolution
+  // collision checks (a fuzzed 6e175 m radius with a 5e117 m turning radius took 37 s).
+  if (settings.connection_radius > 2 * diagonal) {
+    return invalidArgument("grow: settings.connection_radius " + std::to_string(settings.connection_radius) +
+                           " exceeds twice the diagonal of the bounds of " + world->file_name + " (" +
+                           std::to_string(2 * diagonal) + ")");
+  }
   if (settings.steering == geometry::Steering::kReedsShepp) {
-    const auto& b = world->scene.bounds;
-    const double min_radius = geometry::minTurningRadius(std::hypot(b.xmax - b.xmin, b.ymax - b.ymin));
+    const double min_radius = geometry::minTurningRadius(diagonal);
     if (settings.turning_radius < min_radius) {
       return invalidArgument("grow: settings.turning_radius " + std::to_string(settings.turning_radius) +
                              " is below " + std::to_string(min_radius) + " for the bounds of " +

@@ -166,6 +166,17 @@ TEST_F(GrowTest, BadRequestsGiveClearStatuses) {
   auto r0 = grow(*worker, tiny_radius);
   EXPECT_EQ(r0.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(r0.status().message().find("turning_radius"), std::string::npos) << r0.status().toString();
+  // Edges longer than twice the bounds' diagonal (B1: 2 x 22.4 m) are refused: each one costs
+  // length / resolution checks (the fuzzer's 6e175 m radius took 37 s).
+  auto long_edges = request(0, 0, 5);
+  s = settings_;
+  s.connection_radius = 6e175;
+  long_edges.settings(wire::settingsToWire(s));
+  auto r3 = grow(*worker, long_edges);
+  EXPECT_EQ(r3.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(r3.status().message().find("connection_radius"), std::string::npos) << r3.status().toString();
+  s = settings_;
+  s.steering = geometry::Steering::kReedsShepp;
   auto far_away = request(0, 0, 5);
   s.turning_radius = 1.0;
   far_away.settings(wire::settingsToWire(s));

@@ -305,7 +305,14 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
     std::vector<std::pair<NodeId, double>> accepted;  // (neighbour, edge length)
     std::vector<NodeId> roots;                        // components seen through accepted edges
     bool useful = false;
+    bool interrupted = false;
     for (NodeId b : candidates) {
+      // One sample's edges can cost seconds (long Reeds-Shepp edges, many neighbours, a fine
+      // resolution): the deadline is checked between them too, and a sample cut short is dropped.
+      if (deadline.expired()) {
+        interrupted = true;
+        break;
+      }
       const double d = steering_.distance(q, node(b));
       if (d > settings_.connection_radius) continue;
       if (d < kSamePoseEpsilon) {  // duplicate sample
@@ -324,6 +331,7 @@ int Roadmap::extend(int n_nodes, const Deadline& deadline) {
       accepted.emplace_back(b, d);
       if (new_component) roots.push_back(root);
     }
+    if (interrupted) break;
     const bool duplicate = !roots.empty() && roots.front() == -2;
     if (!duplicate && (accepted.empty() || useful)) {
       // Guard (sees nothing) or connector / cycle node.
