@@ -53,9 +53,11 @@ for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/crashes/$t"
   echo "fuzz.sh: $t for $seconds s"
   extra=()
-  # The wire harness keeps workers between inputs (loading a scene per input would cost most of the
-  # time), so a per-input leak check would flag their state; LeakSanitizer still checks at exit.
-  [ "$t" = wire ] && extra+=(-detect_leaks=0)
+  # No per-input leak check for wire and scene: the wire harness keeps workers between inputs
+  # (loading a scene per input would cost most of the time) and the scene loader's libraries keep
+  # static state, so nearly every input looked like a leak and LeakSanitizer's scan after it took
+  # 75% of the time. LeakSanitizer still checks when the run ends (a report fails the run below).
+  case "$t" in wire|scene) extra+=(-detect_leaks=0) ;; esac
   [ -n "${FUZZ_SEED:-}" ] && extra+=(-seed="$FUZZ_SEED")
   [ -n "${FUZZ_RUNS:-}" ] && extra+=(-runs="$FUZZ_RUNS")
   # Inputs that once crashed (tests/fuzz/regressions/<target>) run first, every time.
@@ -68,6 +70,10 @@ for t in "${targets[@]}"; do
   fi
   if ls "build-fuzz/crashes/$t"/{crash,timeout,oom,leak}-* >/dev/null 2>&1; then
     echo "fuzz.sh: $t found crashes: $(ls "build-fuzz/crashes/$t")"
+    status=1
+  fi
+  if grep -qE "ERROR: (LeakSanitizer|AddressSanitizer)" "build-fuzz/$t.log"; then
+    echo "fuzz.sh: $t: a sanitizer reported an error (build-fuzz/$t.log)"
     status=1
   fi
 done
