@@ -313,8 +313,7 @@ StatusOr<Bytes> RoadmapWorkerApp::handleGrow(const RequestContext& context, cons
   if (body == kNoBody) return notFound(world->file_name + ": no body named '" + request->body() + "'");
   const roadmap::RoadmapSettings settings = roadmap_rpc::settingsFromWire(request->settings());
   if (Status st = roadmap_rpc::checkSettings(settings); !st.isOk()) return st;
-  const auto& b = world->scene.bounds;
-  const double diagonal = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+  const double diagonal = world->scene.bounds.diagonal();
   // Edges longer than twice the bounds' diagonal never help, and each costs length / resolution
   // collision checks (a fuzzed 6e175 m radius with a 5e117 m turning radius took 37 s).
   if (settings.connection_radius > 2 * diagonal) {

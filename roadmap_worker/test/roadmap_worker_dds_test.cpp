@@ -17,6 +17,7 @@
 #include "asymov/geometry/scene_loader.h"
 #include "asymov/idl/roadmapPubSubTypes.h"
 #include "asymov/roadmap/roadmap.h"
+#include "asymov/roadmap_rpc/roadmap_codec.h"
 #include "asymov/transport/participant.h"
 #include "asymov/transport/rpc_client.h"
 #include "asymov/transport/shm_cleanup.h"
@@ -44,14 +45,6 @@ std::string readFile(const std::string& path) {
 }
 
 std::string sceneFile() { return std::string(ASYMOV_PROBLEMS_DIR) + "/b1/scene.yaml"; }
-
-wire::Pose pose(double x, double y, double yaw) {
-  wire::Pose p;
-  p.x(x);
-  p.y(y);
-  p.yaw(yaw);
-  return p;
-}
 
 class RoadmapWorkerDdsTest : public ::testing::Test {
  protected:
@@ -150,8 +143,8 @@ TEST_F(RoadmapWorkerDdsTest, ExtendAndPathMatchTheLibrary) {
   const Pose2 start{5, 5, M_PI / 2}, target{14, 7, 0};
   wire::PathRequest path_request;
   path_request.robot("f2");
-  path_request.start(pose(start.x, start.y, start.yaw));
-  path_request.targets().push_back(pose(target.x, target.y, target.yaw));
+  path_request.start(wire::poseToWire(start));
+  path_request.targets().push_back(wire::poseToWire(target));
   auto remote = call<wire::PathReply>("path", path_request);
   ASSERT_TRUE(remote.isOk()) << remote.status().toString();
 
@@ -182,7 +175,7 @@ TEST_F(RoadmapWorkerDdsTest, ExtendAndPathMatchTheLibrary) {
   EXPECT_EQ(valid->first_invalid(), -1);
   wire::PlacedBody f1_in_door;
   f1_in_door.name("f1");
-  f1_in_door.pose(pose(10, 5, 0));
+  f1_in_door.pose(wire::poseToWire({10, 5, 0}));
   validate.others().push_back(f1_in_door);
   auto blocked = call<wire::ValidatePathReply>("validate_path", validate);
   ASSERT_TRUE(blocked.isOk()) << blocked.status().toString();
@@ -212,13 +205,14 @@ TEST_F(RoadmapWorkerDdsTest, ValidatePathRejectsAPathThroughAWall) {
   // both end poses are free, the segment between them is not.
   wire::ValidatePathRequest request;
   request.body("f2");
-  request.waypoints({pose(7, 2, 0), pose(7.5, 2, 0), pose(12, 2, 0), pose(13, 2, 0)});
+  request.waypoints({wire::poseToWire({7, 2, 0}), wire::poseToWire({7.5, 2, 0}), wire::poseToWire({12, 2, 0}),
+                     wire::poseToWire({13, 2, 0})});
   auto reply = call<wire::ValidatePathReply>("validate_path", request);
   ASSERT_TRUE(reply.isOk()) << reply.status().toString();
   EXPECT_FALSE(reply->valid());
   EXPECT_EQ(reply->first_invalid(), 2);
   // The same ends through the door are fine.
-  request.waypoints({pose(7, 5, 0), pose(13, 5, 0)});
+  request.waypoints({wire::poseToWire({7, 5, 0}), wire::poseToWire({13, 5, 0})});
   reply = call<wire::ValidatePathReply>("validate_path", request);
   ASSERT_TRUE(reply.isOk()) << reply.status().toString();
   EXPECT_TRUE(reply->valid());
@@ -247,8 +241,8 @@ TEST_F(RoadmapWorkerDdsTest, BadInputGivesClearStatus) {
   // Path before the roadmap exists.
   wire::PathRequest path;
   path.robot("f1");
-  path.start(pose(2, 2, 0));
-  path.targets().push_back(pose(3, 3, 0));
+  path.start(wire::poseToWire({2, 2, 0}));
+  path.targets().push_back(wire::poseToWire({3, 3, 0}));
   auto no_roadmap = call<wire::PathReply>("path", path);
   EXPECT_EQ(no_roadmap.status().code(), StatusCode::kFailedPrecondition) << no_roadmap.status().toString();
   // Garbage payload.

@@ -232,14 +232,6 @@ struct Target {
   Bytes seed;  // one well-formed payload
 };
 
-wire::Pose pose(double x, double y, double yaw) {
-  wire::Pose p;
-  p.x(x);
-  p.y(y);
-  p.yaw(yaw);
-  return p;
-}
-
 std::vector<Target> makeTargets() {
   using App = asymov::roadmap_worker::RoadmapWorkerApp;
   using TaskApp = asymov::task_worker::TaskWorkerApp;
@@ -266,15 +258,15 @@ std::vector<Target> makeTargets() {
     wire::PathRequest r;
     r.protocol_version(v);
     r.robot("f1");
-    r.start(pose(1, 1, 0));
-    r.targets({pose(3, 2, 1.5)});
+    r.start(wire::poseToWire({1, 1, 0}));
+    r.targets({wire::poseToWire({3, 2, 1.5})});
     t.push_back({"path", roadmap(&App::handlePath), encodeMessage(r)});
   }
   {
     wire::ValidatePathRequest r;
     r.protocol_version(v);
     r.body("f1");
-    r.waypoints({pose(1, 1, 0), pose(2, 1, 0)});
+    r.waypoints({wire::poseToWire({1, 1, 0}), wire::poseToWire({2, 1, 0})});
     t.push_back({"validate_path", roadmap(&App::handleValidatePath), encodeMessage(r)});
   }
   {
@@ -282,7 +274,7 @@ std::vector<Target> makeTargets() {
     r.protocol_version(v);
     r.robot("f1");
     r.object("bb");
-    r.object_pose(pose(4, 4, 0));
+    r.object_pose(wire::poseToWire({4, 4, 0}));
     t.push_back({"grasp_set", roadmap(&App::handleGraspSet), encodeMessage(r)});
   }
   {
@@ -343,7 +335,7 @@ std::vector<Target> makeTargets() {
     wire::GraspSetReply r;
     r.protocol_version(v);
     r.nodes({1, 2});
-    r.robot_poses({pose(1, 2, 3), pose(4, 5, 6)});
+    r.robot_poses({wire::poseToWire({1, 2, 3}), wire::poseToWire({4, 5, 6})});
     r.reversed({false, true});
     t.push_back({"client_replies", clientReplies, encodeMessage(r)});
   }

@@ -391,8 +391,7 @@ class SceneParser {
     if (const YAML::Node n = node["turning_radius"]; n) {
       auto r = reader_.positive(n, what + " turning_radius");
       robot.turning_radius = r.value_or(0);
-      const double diagonal =
-          std::hypot(scene_.bounds.xmax - scene_.bounds.xmin, scene_.bounds.ymax - scene_.bounds.ymin);
+      const double diagonal = scene_.bounds.diagonal();
       if (r && bounds_ok_ && *r < minTurningRadius(diagonal)) {
         reader_.error(n, what + " turning_radius " + n.Scalar() + " is too small for bounds " +
                              std::to_string(diagonal) + " m across: at least " +

@@ -2,6 +2,7 @@
 // conditional obstacles, planar robots, movable objects, grasps, named regions and configurations.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <string_view>
@@ -16,6 +17,7 @@ namespace asymov::geometry {
 struct Bounds2 {
   double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;
   bool contains(double x, double y) const { return x >= xmin && x <= xmax && y >= ymin && y <= ymax; }
+  double diagonal() const { return std::hypot(xmax - xmin, ymax - ymin); }
   bool operator==(const Bounds2&) const = default;
 };
 
