@@ -41,6 +41,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libssl-dev: explains DDS Security refusals (services/transport/src/security.cpp)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 # OMPL ships no imported target; wrap it (Debian's OMPL config also names Boost libraries that

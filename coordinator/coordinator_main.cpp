@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     running->service = std::move(*service);
     if (ros2) {
       auto frontend = coordinator::Ros2Frontend::create(participant, *running->service);
-      if (!frontend.isOk()) return unavailable("--ros2: " + frontend.status().message());
+      if (!frontend.isOk()) return Status(frontend.status().code(), "--ros2: " + frontend.status().message());
       running->ros2 = std::move(*frontend);
     }
     std::string what = options.embedded_roadmaps ? "embedded roadmaps" : "roadmap workers";

@@ -20,6 +20,7 @@
 #include "asymov/transport/cdr_codec.h"
 #include "asymov/transport/presence.h"
 #include "asymov/transport/rpc_client.h"
+#include "asymov/transport/security.h"
 #include "asymov/transport/subscriber.h"
 #include "coordinator_service.h"
 #include "planner_app.h"
@@ -36,6 +37,13 @@ constexpr int kPlanResends = 2;
 int unavailableError(const std::string& message) {
   std::cerr << "error: " << message << "\n";
   return kExitUnavailable;
+}
+
+// Joining DDS or creating an endpoint failed: exit 30 when the configuration is at fault (an
+// enclave DDS Security refused, permissions that do not grant the topic), else 40.
+int joinError(const std::string& what, const Status& status) {
+  std::cerr << "error: " << what << status.toString() << "\n";
+  return transport::joinFailureExitCode(status);
 }
 
 StatusOr<plan_service::InputFile> readInput(const std::string& path) {
@@ -108,9 +116,9 @@ int runPlanDistributed(const PlanCommandOptions& o) {
 
   auto participant =
       transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
-  if (!participant.isOk()) return unavailableError("cannot join DDS: " + participant.status().toString());
+  if (!participant.isOk()) return joinError("cannot join DDS: ", participant.status());
   auto monitor = transport::PresenceMonitor::create(*participant);
-  if (!monitor.isOk()) return unavailableError(monitor.status().toString());
+  if (!monitor.isOk()) return joinError("", monitor.status());
   const Deadline find_deadline = Deadline::in(std::chrono::duration<double>(o.wait_coordinator));
   std::string coordinator = o.coordinator_id;
   while (coordinator.empty() || !(*monitor)->worker(coordinator)) {
@@ -137,7 +145,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   client_options.server_id = coordinator;
   client_options.flush_delay = std::chrono::microseconds(0);
   auto client = transport::RpcClient::create(*participant, client_options);
-  if (!client.isOk()) return unavailableError(client.status().toString());
+  if (!client.isOk()) return joinError("", client.status());
   if (Status st = (*client)->waitForServer(find_deadline.within(std::chrono::seconds(5))); !st.isOk()) {
     return unavailableError("coordinator " + coordinator + " does not answer: " + st.toString());
   }
@@ -157,7 +165,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   };
   auto progress = transport::Subscriber<plan_service::PlanProgressPubSubType>::create(
       *participant, kPlanProgressTopic, transport::kRpcReaderProfile, callbacks);
-  if (!progress.isOk()) return unavailableError(progress.status().toString());
+  if (!progress.isOk()) return joinError("", progress.status());
   if (!o.quiet) std::fprintf(stderr, "; sent to coordinator %s\n", coordinator.c_str());
 
   // Generous: the search's limit plus extraction, validation and the wait for workers.

@@ -7,8 +7,10 @@
 #   build/bin/asymov plan --distributed --domain D scene.yaml domain.pddl problem.pddl
 #
 # Usage: deploy/launch.sh [--workers N] [--task-workers M] [--domain D] [--bin DIR] [--log-dir DIR]
-#                         [--roadmap-dir DIR] [--ros2] [--max-restarts K]
+#                         [--roadmap-dir DIR] [--ros2] [--max-restarts K] [--security KEYSTORE]
 #                         [-- extra transport flags for every process]
+# --security KEYSTORE: DDS Security with the enclaves of deploy/security/make-ca.sh KEYSTORE team
+# (coordinator, roadmap-I, task-I); plan with --security KEYSTORE/enclaves/client (docs/security.md).
 # Extra transport flags (after --) are passed to every process, e.g. -- --transport udp-only, or
 # -- --discovery-server 10.0.0.1:11811, or -- --peers 10.0.0.1,10.0.0.2.
 # Exit status: 0 after a clean stop, 40 if a process did not become ready, 1 on bad arguments or when
@@ -32,11 +34,12 @@ bin="$repo/build/bin"
 log_dir=""
 roadmap_dir=""
 ros2=0
+keystore=""
 ready_timeout=30
 max_restarts=10
 extra=()
 
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -49,6 +52,7 @@ while [[ $# -gt 0 ]]; do
     --ros2) ros2=1; shift ;;
     --ready-timeout) ready_timeout="$2"; shift 2 ;;
     --max-restarts) max_restarts="$2"; shift 2 ;;
+    --security) keystore="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "launch.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
@@ -65,6 +69,21 @@ done
 [[ -n "$log_dir" ]] || log_dir="$(mktemp -d "${TMPDIR:-/tmp}/asymov-team.XXXXXX")"
 mkdir -p "$log_dir"
 [[ -z "$roadmap_dir" ]] || mkdir -p "$roadmap_dir"
+# --security: every process's enclave must be there before anything starts.
+if [[ -n "$keystore" ]]; then
+  enclaves=(coordinator)
+  for i in $(seq 1 "$workers"); do enclaves+=("roadmap-$i"); done
+  for i in $(seq 1 "$task_workers"); do enclaves+=("task-$i"); done
+  for e in "${enclaves[@]}"; do
+    [[ -d "$keystore/enclaves/$e" ]] || {
+      echo "launch.sh: $keystore/enclaves/$e not found (make it with deploy/security/make-ca.sh $keystore team" \
+           "--workers $workers --task-workers $task_workers)" >&2
+      exit 1
+    }
+  done
+fi
+# sec=(--security KEYSTORE/enclaves/NAME), or empty without --security.
+enclave() { sec=(); [[ -z "$keystore" ]] || sec=(--security "$keystore/enclaves/$1"); }
 
 pids=()
 names=()
@@ -145,16 +164,20 @@ common=(--domain "$domain" "${extra[@]}")
 worker_flags=()
 [[ -z "$roadmap_dir" ]] || worker_flags+=(--roadmap-dir "$roadmap_dir")
 for i in $(seq 1 "$workers"); do
-  start "roadmap-worker-$i" "$bin/asymov-roadmap-worker" --id "roadmap-$i-$$" "${common[@]}" "${worker_flags[@]}"
+  enclave "roadmap-$i"
+  start "roadmap-worker-$i" "$bin/asymov-roadmap-worker" --id "roadmap-$i-$$" "${common[@]}" "${worker_flags[@]}" \
+    "${sec[@]}"
 done
 for i in $(seq 1 "$task_workers"); do
-  start "task-worker-$i" "$bin/asymov-task-worker" --id "task-$i-$$" "${common[@]}"
+  enclave "task-$i"
+  start "task-worker-$i" "$bin/asymov-task-worker" --id "task-$i-$$" "${common[@]}" "${sec[@]}"
 done
 coordinator_flags=(--min-workers "$workers")
 [[ $ros2 == 0 ]] || coordinator_flags+=(--ros2)
 [[ $task_workers == 0 ]] || coordinator_flags+=(--task-worker any)
 [[ $workers != 0 ]] || coordinator_flags=(--embedded-roadmaps)
-start coordinator "$bin/asymov-coordinator" "${common[@]}" "${coordinator_flags[@]}"
+enclave coordinator
+start coordinator "$bin/asymov-coordinator" "${common[@]}" "${coordinator_flags[@]}" "${sec[@]}"
 
 for idx in "${!pids[@]}"; do wait_ready "${names[$idx]}" "${pids[$idx]}"; done
 echo "launch.sh: team ready on domain $domain: coordinator + $workers roadmap worker(s) + $task_workers task" \

@@ -11,13 +11,14 @@ add_library(asymov_transport
   src/guarded_type.cpp
   src/service_main.cpp
   src/systemd_notify.cpp
+  src/security.cpp
 )
 add_library(asymov::transport ALIAS asymov_transport)
 target_include_directories(asymov_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_transport
   PUBLIC asymov::core asymov::idl fastrtps fastcdr spdlog::spdlog Threads::Threads
-  PRIVATE CLI11::CLI11 asymov::warnings)
+  PRIVATE CLI11::CLI11 OpenSSL::Crypto asymov::warnings)
 target_compile_definitions(asymov_transport PRIVATE ASYMOV_PROFILES_DIR="${ASYMOV_PROFILES_DIR}")
 target_compile_options(asymov_transport PRIVATE ${ASYMOV_REGEX_WARNING_EXCEPTION})  # shm_cleanup.cpp
 asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/include)

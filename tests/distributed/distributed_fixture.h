@@ -119,6 +119,7 @@ class DistributedTest : public ::testing::Test {
     if (!participant_) {
       transport::TransportOptions options;
       options.domain_id = domain_;
+      options.security_enclave = security_enclave_;
       auto p = transport::ParticipantFactory::create(options, "test-" + tag_);
       EXPECT_TRUE(p.isOk()) << p.status().toString();
       if (p.isOk()) participant_ = *p;
@@ -152,6 +153,7 @@ class DistributedTest : public ::testing::Test {
   fs::path dir_;
   std::vector<std::unique_ptr<ChildProcess>> children_;
   std::shared_ptr<transport::Participant> participant_;
+  std::string security_enclave_;  // the test's own participant's DDS Security enclave ("" = none)
   std::map<std::string, std::unique_ptr<roadmap_rpc::RoadmapClient>> clients_;
 };
 

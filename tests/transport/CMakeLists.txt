@@ -15,3 +15,4 @@ gtest_discover_tests(transport_multiprocess_test PROPERTIES TIMEOUT 120 LABELS "
 
 add_executable(transport_bench transport_bench.cpp)
 target_link_libraries(transport_bench PRIVATE asymov::transport CLI11::CLI11 asymov::warnings)
+target_compile_definitions(transport_bench PRIVATE MAKE_CA="${PROJECT_SOURCE_DIR}/deploy/security/make-ca.sh")

@@ -1,11 +1,15 @@
 // transport_bench: request round-trip latency (p50/p99) and throughput of RpcClient/RpcServer over
 // SHM and UDP, for 1 and 100 requests per batch. Spawns its own server process (itself, --serve).
-//   transport_bench [--rounds N] [--domain D]
+// --security adds the same measurements with DDS Security on (a keystore made by
+// deploy/security/make-ca.sh in a temporary folder: the server as a worker, the client as a
+// coordinator), one after the other in the same run.
+//   transport_bench [--rounds N] [--domain D] [--modes M...] [--security]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <vector>
 
@@ -72,24 +76,48 @@ int main(int argc, char** argv) {
   // shm+udp is the default mode; between processes of one host its data goes over shared memory.
   std::vector<std::string> modes{"shm+udp", "udp-only", "shm-only"};
   app.add_option("--modes", modes, "transports to measure (shm+udp udp-only shm-only)");
+  bool secure = false;
+  std::string enclave;
+  app.add_flag("--security", secure, "also measure with DDS Security on (needs openssl)");
+  app.add_option("--enclave", enclave, "internal: the server's DDS Security enclave");
   CLI11_PARSE(app, argc, argv);
 
   if (serve) {
     TransportOptions options;
     options.domain_id = domain;
     options.mode = *parseTransportMode(transport);
+    options.security_enclave = enclave;
     return testing::runPeerServer(options, testing::PeerServerConfig{serve_id, "", 2, 0});
   }
 
-  std::printf("%-9s %-6s %10s %10s %12s\n", "transport", "batch", "p50_us", "p99_us", "requests/s");
+  std::string keystore;
+  if (secure) {
+    keystore = "/tmp/transport_bench_keystore_" + std::to_string(::getpid());
+    const std::string make = std::string(MAKE_CA) + " " + keystore + " ";
+    const std::string commands = make + "init && " + make +
+                                 "identity server roadmap-worker --id 'bench-*' && " + make +
+                                 "identity client coordinator --id 'bench-client*'";
+    if (std::system(("(" + commands + ") > /dev/null").c_str()) != 0) {
+      std::fprintf(stderr, "cannot make the keystore: %s\n", commands.c_str());
+      return 1;
+    }
+  }
+  std::printf("%-9s %-8s %-6s %10s %10s %12s\n", "transport", "security", "batch", "p50_us", "p99_us",
+              "requests/s");
   int exit_code = 0;
+  std::vector<std::pair<std::string, bool>> runs;
   for (const std::string& mode : modes) {
-    std::string id = "bench-" + std::to_string(::getpid()) + "-" + mode;
+    runs.emplace_back(mode, false);
+    if (secure) runs.emplace_back(mode, true);
+  }
+  for (const auto& [mode, with_security] : runs) {
+    std::string id = "bench-" + std::to_string(::getpid()) + "-" + mode + (with_security ? "-sec" : "");
     std::replace(id.begin(), id.end(), '+', '_');
     std::string log = "/tmp/transport_bench_server_" + std::to_string(::getpid()) + ".log";
-    testing::ChildProcess server(
-        "/proc/self/exe", {"--serve", "--id", id, "--transport", mode, "--domain", std::to_string(domain)},
-        log);
+    std::vector<std::string> server_args{
+        "--serve", "--id", id, "--transport", mode, "--domain", std::to_string(domain)};
+    if (with_security) server_args.insert(server_args.end(), {"--enclave", keystore + "/enclaves/server"});
+    testing::ChildProcess server("/proc/self/exe", server_args, log);
     if (!server.waitForLog("READY", std::chrono::seconds(20))) {
       std::fprintf(stderr, "server did not start: %s\n", server.log().c_str());
       return 1;
@@ -97,6 +125,7 @@ int main(int argc, char** argv) {
     TransportOptions options;
     options.domain_id = domain;
     options.mode = *parseTransportMode(mode);
+    if (with_security) options.security_enclave = keystore + "/enclaves/client";
     auto participant = ParticipantFactory::create(options, "bench-client");
     if (!participant.isOk()) {
       std::fprintf(stderr, "%s\n", participant.status().toString().c_str());
@@ -127,11 +156,14 @@ int main(int argc, char** argv) {
         exit_code = 1;
         continue;
       }
-      std::printf("%-9s %-6d %10.1f %10.1f %12.0f\n", mode.c_str(), batch, figures->p50_us, figures->p99_us,
-                  figures->requests_per_s);
+      std::printf("%-9s %-8s %-6d %10.1f %10.1f %12.0f\n", mode.c_str(), with_security ? "on" : "off", batch,
+                  figures->p50_us, figures->p99_us, figures->requests_per_s);
       std::fflush(stdout);
     }
     ::unlink(log.c_str());
+  }
+  if (!keystore.empty() && std::system(("rm -rf " + keystore).c_str()) != 0) {
+    std::fprintf(stderr, "cannot remove %s\n", keystore.c_str());
   }
   return exit_code;
 }

@@ -95,7 +95,7 @@ StatusOr<fdds::DataWriter*> makeWriter(transport::Participant& participant, cons
   if (!topic.isOk()) return topic.status();
   fdds::DataWriter* writer =
       participant.publisher()->create_datawriter(*topic, internal::rosWriterQos(latching));
-  if (writer == nullptr) return internalError("ros2: cannot create a writer on topic '" + topic_name + "'");
+  if (writer == nullptr) return participant.endpointRefused(true, topic_name, "ros2: ");
   return writer;
 }
 
@@ -159,7 +159,7 @@ StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(
   e.request = e.subscriber->create_datareader(*request_topic, internal::rosReaderQos(Latching::kVolatile),
                                               &e.request_listener, fdds::StatusMask::data_available());
   if (e.request == nullptr) {
-    return internalError(std::string("ros2: cannot create a reader on topic '") + kPlanRequestTopic + "'");
+    return participant->endpointRefused(false, kPlanRequestTopic, "ros2: ");
   }
   return bridge;
 }

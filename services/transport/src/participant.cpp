@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <set>
 
+#include "asymov/transport/security.h"
+
 namespace asymov::transport {
 namespace {
 
@@ -111,6 +113,17 @@ StatusOr<fdds::Topic*> Participant::topicFor(const std::string& name, fdds::Type
     return internalError("cannot create DDS topic '" + name + "' of type '" + type_name + "'");
   topics_[name] = topic;
   return topic;
+}
+
+Status Participant::endpointRefused(bool writer, const std::string& topic_name,
+                                    const std::string& what) const {
+  const std::string kind = writer ? "writer" : "reader";
+  if (!options_.security_enclave.empty()) {
+    return permissionDenied(what + "cannot create a " + kind + " on topic '" + topic_name +
+                            "': the permissions of enclave " + options_.security_enclave + " do not grant " +
+                            (writer ? "publishing" : "subscribing to") + " it" + securityLogSuffix());
+  }
+  return internalError(what + "cannot create a " + kind + " on topic '" + topic_name + "'");
 }
 
 StatusOr<fdds::ContentFilteredTopic*> Participant::filteredTopic(const std::string& name, fdds::Topic* topic,
@@ -215,10 +228,28 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
       peers.push_back(locator);
     }
   }
+  const bool secure = !options.security_enclave.empty();
+  if (secure) {
+    if (Status s = checkEnclave(options.security_enclave); !s.isOk()) return s;
+    captureSecurityLog();
+    takeSecurityLog();  // what an earlier participant's plugins said is not about this one
+    applySecurity(options.security_enclave, qos);
+    // Participant announcements (SPDP) stay in the clear under DDS Security: do not name the process
+    // in them (its id is in the encrypted presence topic for those allowed to read it).
+    qos.name("asymov");
+  }
   auto listener = std::make_unique<Participant::DiscoveryListener>();
   fdds::DomainParticipant* raw =
       factory->create_participant(options.domain_id, qos, listener.get(), fdds::StatusMask::none());
   if (raw == nullptr) {
+    if (secure) {
+      // The plugins refused the enclave (a bad signature, an expired certificate, a key that is not
+      // the certificate's, a grant for another subject...): an input error, said as Fast DDS said it.
+      const std::string why = explainEnclaveRefusal(options.security_enclave);
+      return failedPrecondition("--security " + options.security_enclave +
+                                ": DDS Security refused this enclave" + (why.empty() ? "" : ": " + why) +
+                                securityLogSuffix());
+    }
     return unavailable("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
                        " with transport " + std::string(transportModeName(options.mode)));
   }

@@ -14,6 +14,7 @@
 #include "asymov/core/version.h"
 #include "asymov/transport/participant.h"
 #include "asymov/transport/presence.h"
+#include "asymov/transport/security.h"
 #include "asymov/transport/transport_options.h"
 #include "systemd_notify.h"
 
@@ -75,7 +76,7 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   auto participant = ParticipantFactory::create(*options, spec.program + "-" + id);
   if (!participant.isOk()) {
     std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), participant.status().toString().c_str());
-    return kExitUnavailable;
+    return joinFailureExitCode(participant.status());
   }
   if (options->mode == TransportMode::kDiscoveryClient ||
       options->mode == TransportMode::kDiscoveryClientUdp) {
@@ -117,7 +118,7 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   auto service = spec.start(*participant, id);
   if (!service.isOk()) {
     std::fprintf(stderr, "%s: %s\n", spec.program.c_str(), service.status().toString().c_str());
-    return service.status().code() == StatusCode::kInvalidArgument ? kExitInputError : kExitUnavailable;
+    return joinFailureExitCode(service.status());
   }
   const std::string what = service->describe ? service->describe() : std::string();
   std::printf("READY %s (domain %u, %s%s%s)\n", id.c_str(), options->domain_id,

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "asymov/core/data_paths.h"
+#include "asymov/transport/security.h"
 
 namespace asymov::transport {
 namespace {
@@ -121,6 +122,11 @@ void addTransportFlags(CLI::App& app, TransportFlagValues& values) {
          "--profiles", [&values](const std::string& v) { values.profiles_dir = v; },
          "directory of the XML QoS profiles (env ASYMOV_PROFILES)")
       ->group("Transport");
+  app.add_option_function<std::string>(
+         "--security", [&values](const std::string& v) { values.security = v; },
+         "DDS Security enclave directory (deploy/security/make-ca.sh; docs/security.md): authenticated, "
+         "access-controlled and encrypted participants only (env ASYMOV_SECURITY)")
+      ->group("Transport");
 }
 
 StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& flags, const EnvLookup& env) {
@@ -192,6 +198,10 @@ StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& fl
     return invalidArgument("transport static-peers needs --peers IP,IP,... (or ASYMOV_PEERS)");
   }
   if (auto dir = pick(flags.profiles_dir, "--profiles", "ASYMOV_PROFILES")) options.profiles_dir = dir->first;
+  if (auto enclave = pick(flags.security, "--security", "ASYMOV_SECURITY")) {
+    options.security_enclave = enclave->first;
+    if (Status s = checkEnclave(enclave->first); !s.isOk()) return s;
+  }
   return options;
 }
 

@@ -3,12 +3,17 @@
 
 #include <asymov/idl/common.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
+#include "asymov/core/exit_codes.h"
 #include "asymov/transport/participant.h"
 #include "asymov/transport/rpc_types.h"
+#include "asymov/transport/security.h"
 
 namespace asymov::transport {
 namespace {
@@ -139,6 +144,34 @@ TEST(TransportOptions, PeersImplyStaticPeersAndAreChecked) {
   auto client = resolveTransportOptions(udp_client, fakeEnv({}));
   ASSERT_TRUE(client.isOk()) << client.status().toString();
   EXPECT_EQ(client->mode, TransportMode::kDiscoveryClientUdp);
+}
+
+TEST(TransportOptions, SecurityNeedsACompleteEnclave) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("asymov_enclave_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  TransportFlagValues flags;
+  flags.security = dir.string();
+  auto missing = resolveTransportOptions(flags, fakeEnv({}));
+  ASSERT_FALSE(missing.isOk());
+  EXPECT_EQ(missing.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(missing.status().message().find("no such enclave directory"), std::string::npos);
+  fs::create_directories(dir);
+  for (const char* name : kEnclaveFiles) {
+    auto partial =
+        resolveTransportOptions(TransportFlagValues{}, fakeEnv({{"ASYMOV_SECURITY", dir.string()}}));
+    ASSERT_FALSE(partial.isOk()) << name;
+    EXPECT_NE(partial.status().message().find((dir / name).string() + ": missing from the enclave"),
+              std::string::npos)
+        << partial.status().message();
+    std::ofstream(dir / name) << "x";
+  }
+  auto complete = resolveTransportOptions(flags, fakeEnv({}));
+  ASSERT_TRUE(complete.isOk()) << complete.status().toString();
+  EXPECT_EQ(complete->security_enclave, dir.string());
+  EXPECT_EQ(joinFailureExitCode(permissionDenied("x")), kExitInputError);
+  EXPECT_EQ(joinFailureExitCode(unavailable("x")), kExitUnavailable);
+  fs::remove_all(dir);
 }
 
 TEST(TransportOptions, CliFlagsAreParsed) {

@@ -19,6 +19,7 @@ enum class StatusCode : std::int32_t {
   kDeadlineExceeded = 4,
   kNotFound = 5,
   kAlreadyExists = 6,
+  kPermissionDenied = 7,   // DDS Security: the enclave's permissions do not grant it
   kResourceExhausted = 8,  // a size bound (memory) was hit
   kFailedPrecondition = 9,
   kUnimplemented = 12,
@@ -59,6 +60,7 @@ inline Status internalError(std::string m) { return {StatusCode::kInternal, std:
 inline Status failedPrecondition(std::string m) { return {StatusCode::kFailedPrecondition, std::move(m)}; }
 inline Status cancelled(std::string m) { return {StatusCode::kCancelled, std::move(m)}; }
 inline Status resourceExhausted(std::string m) { return {StatusCode::kResourceExhausted, std::move(m)}; }
+inline Status permissionDenied(std::string m) { return {StatusCode::kPermissionDenied, std::move(m)}; }
 
 // A value or the Status explaining why there is none.
 template <typename T>

@@ -54,6 +54,10 @@ class Participant {
     return topicFor(name, fdds::TypeSupport(new GuardedType<PubSubT>()));
   }
   StatusOr<fdds::Topic*> topicFor(const std::string& name, fdds::TypeSupport type);
+  // Why a writer (`writer` true) or reader on `topic_name` could not be created: under DDS Security
+  // PERMISSION_DENIED naming the enclave and what Fast DDS said, otherwise INTERNAL. `what` prefixes
+  // the message (e.g. "ros2: ").
+  Status endpointRefused(bool writer, const std::string& topic_name, const std::string& what = {}) const;
   // A content-filtered view of `topic` (DDS-SQL, e.g. "client_id = %0"); created once per name.
   StatusOr<fdds::ContentFilteredTopic*> filteredTopic(const std::string& name, fdds::Topic* topic,
                                                       const std::string& expression,

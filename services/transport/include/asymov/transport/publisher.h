@@ -42,8 +42,7 @@ class Publisher {
     self->writer_ = self->participant_->publisher()->create_datawriter(
         *topic, qos, &self->listener_, fdds::StatusMask::publication_matched());
     if (self->writer_ == nullptr) {
-      return internalError("cannot create a writer on topic '" + topic_name + "' with profile '" + profile +
-                           "'");
+      return self->participant_->endpointRefused(true, topic_name);
     }
     return self;
   }

@@ -67,8 +67,7 @@ class Subscriber {
     self->reader_ =
         self->participant_->subscriber()->create_datareader(description, qos, &self->listener_, mask);
     if (self->reader_ == nullptr) {
-      return internalError("cannot create a reader on topic '" + topic_name + "' with profile '" + profile +
-                           "'");
+      return self->participant_->endpointRefused(false, topic_name);
     }
     return self;
   }

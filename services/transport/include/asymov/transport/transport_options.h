@@ -1,7 +1,7 @@
 // TransportOptions: which DDS domain and transport a process uses, from command-line flags or the
 // environment (ASYMOV_DOMAIN_ID, ASYMOV_TRANSPORT, ASYMOV_DISCOVERY_SERVER, ASYMOV_PEERS,
-// ASYMOV_PROFILES), plus a
-// CLI11 helper that adds --domain/--transport/--discovery-server/--profiles to any app.
+// ASYMOV_PROFILES, ASYMOV_SECURITY), plus a CLI11 helper that adds --domain/--transport/
+// --discovery-server/--peers/--profiles/--security to any app.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +41,8 @@ struct TransportOptions {
   // Directory holding the XML profiles; empty = ASYMOV_PROFILES, else <prefix>/share/asymov/profiles of an
   // installed binary, else the source tree's deploy/profiles.
   std::string profiles_dir;
+  // DDS Security enclave directory (security.h); empty = no security.
+  std::string security_enclave;
 };
 
 // "shm+udp" | "default", "udp-only" | "udp", "shm-only" | "shm", "discovery-client" | "client",
@@ -62,10 +64,12 @@ struct TransportFlagValues {
   std::optional<std::string> transport;
   std::optional<std::string> discovery_server;
   std::optional<std::string> profiles_dir;
-  std::optional<std::string> peers;  // "IP,IP,..."
+  std::optional<std::string> peers;     // "IP,IP,..."
+  std::optional<std::string> security;  // enclave directory
 };
 
-// Adds --domain, --transport, --discovery-server, --peers and --profiles to `app`, storing into `values`.
+// Adds --domain, --transport, --discovery-server, --peers, --profiles and --security to `app`, storing into
+// `values`.
 void addTransportFlags(CLI::App& app, TransportFlagValues& values);
 
 using EnvLookup = std::function<const char*(const char*)>;
