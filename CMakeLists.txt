@@ -89,6 +89,7 @@ install(TARGETS ${ASYMOV_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL
 install(DIRECTORY deploy/profiles/ DESTINATION ${CMAKE_INSTALL_DATADIR}/asymov/profiles COMPONENT runtime
         FILES_MATCHING PATTERN "*.xml")
 install(DIRECTORY problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/asymov/problems COMPONENT runtime)
+install(PROGRAMS deploy/security/make-ca.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/asymov/security COMPONENT runtime)
 install(CODE "set(ASYMOV_SYSTEMD_DIR \"${CMAKE_SOURCE_DIR}/deploy/systemd\")
               include(\"${CMAKE_SOURCE_DIR}/cmake/InstallPrefixedFiles.cmake\")" COMPONENT runtime)
 install(FILES README.md ARCHITECTURE.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)

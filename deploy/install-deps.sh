@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format dpkg-dev
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools libssl-dev openssl
   libeigen3-dev libfcl-dev libccd-dev libompl-dev liboctomap-dev libassimp-dev liburdfdom-dev
   libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev

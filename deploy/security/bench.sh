@@ -71,7 +71,7 @@ for seed in $seeds; do
   "$bin/asymov" plan "${args[@]}" -o "$work/secure.json" --domain "$secure_domain" --coordinator coordinator-secure \
     --security "$ks/enclaves/client" >/dev/null 2>"$work/secure.err" || { cat "$work/secure.err" >&2; exit 1; }
   t2=$(now)
-  python3 - "$seed" "$t0" "$t1" "$t2" "$work/plain.json" "$work/secure.json" <<'PY'
+  python3 - "$seed" "$t0" "$t1" "$t2" "$work/plain.json" "$work/secure.json" "$work/times" <<'PY'
 import json, sys
 seed = sys.argv[1]
 t0, t1, t2 = map(float, sys.argv[2:5])
@@ -84,8 +84,19 @@ a, b = t1 - t0, t2 - t1
 sa, sb = search(plain), search(secure)
 print(f"{seed:<5} {a:9.2f} {b:9.2f} {b / a:6.2f} {sa:11.2f} {sb:11.2f} {sb / sa if sa else 0:6.2f} "
       f"{'yes' if actions(plain) == actions(secure) else 'NO'}")
+with open(sys.argv[7], "a") as out:
+    out.write(f"{a} {b} {sa} {sb}\n")
 PY
 done
+python3 - "$work/times" <<'PY'
+import statistics, sys
+rows = [list(map(float, line.split())) for line in open(sys.argv[1])]
+cols = list(zip(*rows))
+med = [statistics.median(c) for c in cols]
+tot = [sum(c) for c in cols]
+print(f"median wall {med[0]:.2f} s vs {med[1]:.2f} s (ratio of medians {med[1] / med[0]:.2f}, of totals "
+      f"{tot[1] / tot[0]:.2f}); median search {med[2]:.2f} s vs {med[3]:.2f} s (ratio of totals {tot[3] / tot[2]:.2f})")
+PY
 echo
 echo "# request/reply round trips (transport_bench --security --rounds $rounds)"
 "$bin/transport_bench" --security --rounds "$rounds"

@@ -63,6 +63,12 @@ class SecurityTest : public DistributedTest {
     security_enclave_ = enclave("probe");
   }
 
+  static std::string readFile(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
   static std::string enclave(const std::string& name) { return (keystore_ / "enclaves" / name).string(); }
   static std::vector<std::string> security(const std::string& name) { return {"--security", enclave(name)}; }
 
@@ -161,9 +167,10 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesDiscoversAndReadsNothing) {
   while (samples.load() == 0 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(20ms);
   EXPECT_GT(samples.load(), 0) << "the outsider did not even see a worker without security";
   // What DDS Security leaves in the clear: participant announcements (SPDP), counted here.
-  std::printf("the outsider discovered %zu participants (the team's 4, the client's and the plain worker's "
-              "announcements)\n",
-              (*outsider)->discoveredParticipants());
+  std::printf(
+      "the outsider discovered %zu participants (the team's 4, the client's and the plain worker's "
+      "announcements)\n",
+      (*outsider)->discoveredParticipants());
   // Nobody of the team discovered the outsider either: the coordinator planned with its two workers
   // and the outsider's endpoints never matched (checked above); its own participant discovery of
   // the team's SPDP announcements is what DDS Security leaves in the clear (docs/security.md).
@@ -176,12 +183,35 @@ TEST_F(SecurityTest, AWorkersIdentityCannotSendPlanRequests) {
   auto& intruder = startPlan("intruder", "b1", true, args);
   EXPECT_EQ(finish(intruder), kExitInputError) << intruder.log();
   EXPECT_NE(intruder.log().find("PERMISSION_DENIED"), std::string::npos) << intruder.log();
-  EXPECT_NE(intruder.log().find("asymov/rpc/" + id("coordinator") + "/"), std::string::npos) << intruder.log();
+  EXPECT_NE(intruder.log().find("asymov/rpc/" + id("coordinator") + "/"), std::string::npos)
+      << intruder.log();
   EXPECT_FALSE(fs::exists(planPath("intruder")));
   // The coordinator still serves its own client.
   auto client = security("client");
   client.insert(client.end(), {"--coordinator", id("coordinator")});
   EXPECT_EQ(finish(startPlan("secure", "b5", true, client)), 0) << children_.back()->log();
+}
+
+// Rotating an identity (make-ca.sh identity again: a new key and certificate, the same grant) and
+// restarting the process under it: the team takes it back.
+TEST_F(SecurityTest, ARotatedIdentityRejoinsTheTeam) {
+  startSecureTeam();
+  const std::string before = readFile(fs::path(enclave("roadmap-2")) / "cert.pem");
+  ASSERT_EQ(std::system((std::string(MAKE_CA) + " " + keystore_.string() +
+                         " identity roadmap-2 roadmap-worker --id " + id("roadmap-2") + " > /dev/null")
+                            .c_str()),
+            0);
+  EXPECT_NE(readFile(fs::path(enclave("roadmap-2")) / "cert.pem"), before);
+  auto& old = *children_[1];
+  old.signal(SIGTERM);
+  ASSERT_TRUE(old.waitExit(kStart));
+  clients_.erase("roadmap-2");
+  startWorker("roadmap-2", security("roadmap-2"));  // READY, and the test's probe reaches it
+  auto client = security("client");
+  client.insert(client.end(), {"--coordinator", id("coordinator")});
+  ASSERT_EQ(finish(startPlan("secure", "b5", true, client)), 0) << children_.back()->log();
+  const auto stats = readPlan("secure")["statistics"]["distributed"];
+  EXPECT_EQ(stats["local_fallbacks"], 0) << stats.dump();
 }
 
 // The ROS 2 topics are the gateway's: a coordinator identity without the --ros2 grant cannot serve

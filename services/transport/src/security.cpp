@@ -12,11 +12,11 @@
 
 #include <ctime>
 #include <deque>
-#include <fstream>
-#include <sstream>
 #include <fastdds/dds/log/Log.hpp>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
 #include "asymov/core/exit_codes.h"
 
@@ -49,7 +49,9 @@ class SecurityLogConsumer : public eprosima::fastdds::dds::LogConsumer {
   }
 };
 
-std::string fileUri(const fs::path& path) { return "file://" + fs::absolute(path).lexically_normal().string(); }
+std::string fileUri(const fs::path& path) {
+  return "file://" + fs::absolute(path).lexically_normal().string();
+}
 
 template <typename T, void (*Free)(T*)>
 struct Owned {

@@ -13,9 +13,9 @@
 namespace asymov::transport {
 
 // The files of an enclave, as make-ca.sh writes them (and SROS2 keystores hold them).
-inline constexpr const char* kEnclaveFiles[] = {"identity_ca.cert.pem", "cert.pem", "key.pem",
-                                                "permissions_ca.cert.pem", "governance.p7s",
-                                                "permissions.p7s"};
+inline constexpr const char* kEnclaveFiles[] = {
+    "identity_ca.cert.pem",    "cert.pem",       "key.pem",
+    "permissions_ca.cert.pem", "governance.p7s", "permissions.p7s"};
 
 // Checks that `enclave_dir` holds every file of an enclave, readable by this process; the error
 // names the missing or unreadable file.
