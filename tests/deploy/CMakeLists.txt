@@ -6,6 +6,9 @@ if(TARGET asymov-coordinator)
   add_test(NAME deploy.LaunchScriptTeamPlansAndStops
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
                    ${CMAKE_SOURCE_DIR}/problems/b5 211)
+  add_test(NAME deploy.LaunchScriptSecureTeamPlans
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
+                   ${CMAKE_SOURCE_DIR}/problems/b5 215 --security)
   add_test(NAME deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launch_supervision_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov>
                    ${CMAKE_SOURCE_DIR}/problems/b5 213)
@@ -14,7 +17,8 @@ if(TARGET asymov-coordinator)
   add_test(NAME deploy.SystemdUnitsStartTheRealProcesses
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:asymov> 212
                    $<TARGET_FILE:notify_socket_listener>)
-  set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
+  set_tests_properties(deploy.LaunchScriptTeamPlansAndStops deploy.LaunchScriptSecureTeamPlans
+                       deploy.LaunchScriptRestartsADeadWorkerAndStopsOnSigint
                        deploy.SystemdUnitsStartTheRealProcesses
                        PROPERTIES TIMEOUT 180 LABELS "distributed;deploy")
   add_test(NAME deploy.SoakWithChaosAnswersEveryRequest
