@@ -25,7 +25,9 @@ asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/in
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(transport_options_test test/transport_options_test.cpp test/shm_cleanup_test.cpp
-                                        test/participant_test.cpp test/malformed_sample_test.cpp)
+                                        test/participant_test.cpp test/malformed_sample_test.cpp
+                                        test/security_explain_test.cpp)
+  target_compile_definitions(transport_options_test PRIVATE MAKE_CA="${PROJECT_SOURCE_DIR}/deploy/security/make-ca.sh")
   target_link_libraries(transport_options_test PRIVATE asymov::transport asymov::ros2_idl CLI11::CLI11 asymov::warnings
                                                        GTest::gtest_main)
   gtest_discover_tests(transport_options_test)
