@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   plan->add_option("problem", po.problem, "PDDL problem")->required()->check(CLI::ExistingFile);
   plan->add_option("-o,--output", po.output, "plan file (JSON)");
   plan->add_option("--svg", po.svg, "write a picture of the plan (SVG)");
+  plan->add_option("--html", po.html, "write the plan viewer (HTML: animation, schedule, actions)");
   plan->add_option("--seed", po.seed, "random seed");
   plan->add_option("--time-limit", po.time_limit, "seconds (> 0; inf = no limit)")
       ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
@@ -66,6 +67,14 @@ int main(int argc, char** argv) {
       ->add_flag("--self-contained", vo.self_contained,
                  "check the plan file alone: do not compare its world with the scene and problem")
       ->excludes(v_scene);
+  asymov::coordinator::ViewCommandOptions wo;
+  auto* view =
+      app.add_subcommand("view", "write the plan viewer (one self-contained HTML file) of PLAN.json");
+  view->add_option("plan", wo.plan_file, "plan file (JSON)")->required()->check(CLI::ExistingFile);
+  view->add_option("-o,--output", wo.output,
+                   "HTML file to write (open it in any browser; no network needed)");
+  view->add_option("--at", wo.at, "print every body's pose at this plan time (JSON; repeatable)");
+  view->add_flag("--quiet", wo.quiet);
   asymov::coordinator::InitCommandOptions io;
   auto* init = app.add_subcommand("init", "write the basic problem and a domain skeleton for SCENE");
   init->add_option("scene", io.scene, "scene YAML")->required()->check(CLI::ExistingFile);
@@ -84,6 +93,7 @@ int main(int argc, char** argv) {
     if (auto rc = bench_commands->dispatch()) return *rc;
     if (*plan) return asymov::coordinator::runPlan(po);
     if (*init) return asymov::coordinator::runInit(io);
+    if (*view) return asymov::coordinator::runView(wo);
     return asymov::coordinator::runValidate(vo);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());

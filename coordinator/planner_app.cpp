@@ -83,11 +83,18 @@ int reportPlanningResult(const PlanCommandOptions& o, const hybrid::PlanningResu
       return kExitInputError;
     }
   }
+  if (!o.html.empty()) {
+    if (auto st = plan::writePlanHtml(plan, o.html); !st.isOk()) {
+      std::cerr << "error: " << st.toString() << "\n";
+      return kExitInputError;
+    }
+  }
   if (!o.quiet) {
     std::cout << plan.ipc_plan << "; actions = " << plan.actions.size()
               << "\n; makespan = " << plan.makespan() << " s (sequential " << result.sequential_duration
               << " s)\n";
-    std::cout << "; plan written to " << o.output << (o.svg.empty() ? "" : ", picture to " + o.svg) << "\n";
+    std::cout << "; plan written to " << o.output << (o.svg.empty() ? "" : ", picture to " + o.svg)
+              << (o.html.empty() ? "" : ", viewer to " + o.html) << "\n";
   }
   if (o.json_stats) std::cout << plan.statistics.dump() << "\n";
   return kExitSolved;
@@ -105,6 +112,25 @@ int runValidate(const ValidateCommandOptions& o) {
   auto report = plan::validatePlan(*plan, options);
   if (!o.quiet) std::cout << report.toString() << "\n";
   return report.valid ? kExitSolved : kExitPlanInvalid;
+}
+
+int runView(const ViewCommandOptions& o) {
+  Diagnostics diagnostics;
+  auto plan = plan::readPlanJson(o.plan_file, diagnostics);
+  if (!plan.isOk()) return inputError(diagnostics, plan.status());
+  if (!o.output.empty()) {
+    if (auto st = plan::writePlanHtml(*plan, o.output); !st.isOk()) {
+      std::cerr << "error: " << st.toString() << "\n";
+      return kExitInputError;
+    }
+    if (!o.quiet) std::cout << "; viewer written to " << o.output << "\n";
+  }
+  for (double t : o.at) {
+    nlohmann::json bodies = nlohmann::json::object();
+    for (const auto& [name, p] : plan::bodyPosesAt(*plan, t)) bodies[name] = {p.x, p.y, p.yaw};
+    std::cout << nlohmann::json{{"t", t}, {"bodies", bodies}}.dump() << "\n";
+  }
+  return kExitSolved;
 }
 
 int runInit(const InitCommandOptions& o) {

@@ -13,7 +13,7 @@
 namespace asymov::coordinator {
 
 struct PlanCommandOptions {
-  std::string scene, domain, problem, output = "plan.json", svg;
+  std::string scene, domain, problem, output = "plan.json", svg, html;
   std::uint64_t seed = 1;
   double time_limit = 60;
   bool quiet = false, json_stats = false;
@@ -50,5 +50,13 @@ struct ValidateCommandOptions {
 };
 int runValidate(const ValidateCommandOptions& options);
 int runInit(const InitCommandOptions& options);
+// `asymov view PLAN [-o plan.html] [--at T]...`: the HTML viewer; --at prints every body's pose at T
+// (JSON, one line per T) from the plan's world timeline.
+struct ViewCommandOptions {
+  std::string plan_file, output;
+  std::vector<double> at;
+  bool quiet = false;
+};
+int runView(const ViewCommandOptions& options);
 
 }  // namespace asymov::coordinator

@@ -17,7 +17,7 @@ deploy/install-deps.sh
 deploy/build.sh release
 mkdir -p out
 build/bin/asymov plan "$scene" problems/b1/domain.pddl problems/b1/problem.pddl \
-  -o out/b1-plan.json --svg out/b1-plan.svg --seed "$seed" --time-limit 120
+  -o out/b1-plan.json --svg out/b1-plan.svg --html out/b1-plan.html --seed "$seed" --time-limit 120
 echo "--- independent validation of out/b1-plan.json"
 build/bin/asymov validate out/b1-plan.json
-echo "plan: $(pwd)/out/b1-plan.json   picture: $(pwd)/out/b1-plan.svg"
+echo "plan: $(pwd)/out/b1-plan.json   picture: $(pwd)/out/b1-plan.svg   viewer: $(pwd)/out/b1-plan.html"

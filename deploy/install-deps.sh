@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   iproute2 procps
+  chromium fonts-dejavu-core
 )
 
 # --fuzz: also clang and libFuzzer (deploy/fuzz.sh; not needed by the default build).

@@ -1,8 +1,15 @@
-# asymov::plan — the plan model (JSON file, SVG picture) and its independent validator.
+# asymov::plan — the plan model (JSON file, SVG picture, HTML viewer) and its independent validator.
+# The viewer page is written in src/viewer_page.html and embedded as a string at configure time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer_page.html ASYMOV_VIEWER_PAGE)
+configure_file(src/viewer_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer_page.html)
 add_library(asymov_plan
   src/plan_file.cpp
   src/plan_json.cpp
   src/plan_svg.cpp
+  src/plan_drawing.cpp
+  src/plan_viewer.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp
   src/gantt_strip.cpp
   src/trajectory.cpp
   src/fcl_body.cpp
@@ -42,6 +49,7 @@ if(ASYMOV_BUILD_TESTS)
     test/plan_fixture.cpp
     test/plan_json_test.cpp
     test/plan_svg_test.cpp
+    test/plan_viewer_test.cpp
     test/trajectory_test.cpp
     test/plan_validator_test.cpp
     test/plan_file_shapes_test.cpp

@@ -1,18 +1,19 @@
 // SVG rendering of a plan in the style of the aSyMov paper's Fig. 2: top view plus one panel per action.
 #include "asymov/plan/plan_svg.h"
 
-#include <octomap/octomap.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "asymov/plan/plan_colours.h"
 #include "asymov/plan/trajectory.h"
 #include "fcl_body.h"
 #include "gantt_strip.h"
+#include "plan_drawing.h"
 #include "world_timeline.h"
 
 namespace asymov::plan {
@@ -22,10 +23,8 @@ using geometry::Shape;
 
 namespace {
 
-constexpr const char* kRobotColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
-                                         "#ff7f0e", "#17becf", "#e377c2"};
-constexpr const char* kObjectColour = "#8c6d31";
-constexpr const char* kObstacleColour = "#9e9e9e";
+const std::string kObjectColour = plan::kObjectColour.hex();
+const std::string kObstacleColour = plan::kObstacleColour.hex();
 
 std::string num(double v) {
   char buf[32];
@@ -63,43 +62,18 @@ struct View {
   double py(double y) const { return oy + (ymax - y) * scale; }
 };
 
-// Occupied OctoMap cells projected to xy, for drawing (capped).
-std::vector<internal::Rect> octreeFootprint(const Shape& s) {
-  std::vector<internal::Rect> cells;
-  std::unique_ptr<octomap::AbstractOcTree> any;
-  std::unique_ptr<octomap::OcTree> tree;
-  if (s.file.size() > 3 && s.file.substr(s.file.size() - 3) == ".bt") {
-    tree = std::make_unique<octomap::OcTree>(0.05);
-    if (!tree->readBinary(s.file)) return cells;
-  } else {
-    any.reset(octomap::AbstractOcTree::read(s.file));
-    if (!dynamic_cast<octomap::OcTree*>(any.get())) return cells;
-    tree.reset(static_cast<octomap::OcTree*>(any.release()));
-  }
-  std::set<std::pair<long, long>> seen;
-  const Pose2 frame{s.offset.x, s.offset.y, s.offset.yaw};
-  for (auto it = tree->begin_leafs(); it != tree->end_leafs() && cells.size() < 50000; ++it) {
-    if (!tree->isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
-    const Pose2 c = frame.compose({it.getX(), it.getY(), 0.0});
-    if (!seen.insert({std::lround(c.x / size * 2), std::lround(c.y / size * 2)}).second) continue;
-    cells.push_back({c.x - size / 2, c.x + size / 2, c.y - size / 2, c.y + size / 2});
-  }
-  return cells;
-}
-
 class SvgWriter {
  public:
   SvgWriter(const PlanFile& plan, const SvgOptions& options)
       : plan_(plan), options_(options), timeline_(plan) {
     for (const auto& b : plan.bodies) {
       std::vector<internal::FclShape> shapes;
-      for (const auto& s : b.shapes) shapes.push_back(footprintShape(s));
+      for (const auto& s : b.shapes) shapes.push_back(internal::footprintShape(s));
       body_shapes_.push_back(std::move(shapes));
     }
     int k = 0;
     for (const auto& b : plan.bodies)
-      if (b.kind == "robot") robot_colour_[b.name] = kRobotColours[k++ % std::size(kRobotColours)];
+      if (b.kind == "robot") robot_colour_[b.name] = robotColour(static_cast<std::size_t>(k++)).hex();
     buildTimeline();
   }
 
@@ -114,26 +88,31 @@ class SvgWriter {
          << "\" font-size=\"16\" font-family=\"sans-serif\">"
          << escape("Plan: " + std::to_string(plan_.actions.size()) + " actions, makespan " +
                    num(plan_.makespan()) + " s" +
-                   (plan_.problem_file.empty() ? "" : " — " + plan_.problem_file))
+                   (plan_.problem_file.empty()
+                        ? ""
+                        : " — " + std::filesystem::path(plan_.problem_file).filename().string()))
          << "</text>\n";
     drawWorld(body, main, -1, true);
-    // Action list (two columns) under the top view.
-    const int rows = static_cast<int>((plan_.actions.size() + 1) / 2);
+    scaleBar(body, main, main.oy + wy * scale + 14.0);
+    y += 22.0;
+    y = legend(body, margin, y, width);
+    // Action list (one column: names may be as wide as the picture) under the top view.
+    const std::size_t chars = static_cast<std::size_t>(width / 7.3);  // monospace 12 px
     for (std::size_t i = 0; i < plan_.actions.size(); ++i) {
-      const double col = (i < static_cast<std::size_t>(rows)) ? 0.0 : width / 2;
-      const double row =
-          static_cast<double>(i < static_cast<std::size_t>(rows) ? i : i - static_cast<std::size_t>(rows));
-      body << "<text class=\"action-list\" x=\"" << num(margin + col) << "\" y=\"" << num(y + 14 * (row + 1))
+      body << "<text class=\"action-list\" x=\"" << num(margin) << "\" y=\""
+           << num(y + 14.0 * static_cast<double>(i + 1))
            << "\" font-size=\"12\" font-family=\"monospace\" fill=\"" << actionColour(plan_.actions[i])
-           << "\">" << escape(std::to_string(i + 1) + ". " + plan_.actions[i].pddl) << "</text>\n";
+           << "\">" << escape(clip(std::to_string(i + 1) + ". " + plan_.actions[i].pddl, chars))
+           << "</text>\n";
     }
-    y += 14.0 * rows + 24.0;
+    y += 14.0 * static_cast<double>(plan_.actions.size()) + 24.0;
     if (options_.gantt_strip && !plan_.actions.empty()) {
       double strip_height = 0;
       body << internal::renderGanttStrip(plan_, robot_colour_, margin, y, width, strip_height);
       y += strip_height + 10.0;
     }
-    if (options_.action_panels && !plan_.actions.empty()) {
+    if (options_.action_panels && !plan_.actions.empty() &&
+        static_cast<int>(plan_.actions.size()) <= options_.max_action_panels) {
       const int per_row = std::max(1, options_.panels_per_row);
       const double gap = 12.0;
       const double pw = (width - gap * (per_row - 1)) / per_row;
@@ -143,7 +122,9 @@ class SvgWriter {
         const double x0 = margin + c * (pw + gap), y0 = y + r * (ph + 30.0) + 14.0;
         body << "<g class=\"panel\">\n<text x=\"" << num(x0) << "\" y=\"" << num(y0 - 4)
              << "\" font-size=\"10\" font-family=\"monospace\">"
-             << escape(std::to_string(i + 1) + ". " + plan_.actions[i].pddl) << "</text>\n";
+             << escape(clip(std::to_string(i + 1) + ". " + plan_.actions[i].pddl,
+                            static_cast<std::size_t>(pw / 6.1)))
+             << "</text>\n";
         drawWorld(body, View{x0, y0, ps, plan_.xmin, plan_.ymax}, static_cast<int>(i), false);
         body << "</g>\n";
       }
@@ -160,19 +141,54 @@ class SvgWriter {
   }
 
  private:
-  static internal::FclShape footprintShape(const Shape& s) {
-    // Only the footprint is needed: primitives directly; files via their bounding box when readable.
-    internal::FclShape f;
-    f.shape = s;
-    if (s.kind == Shape::Kind::kBox) {
-      const double hx = s.size_x / 2, hy = s.size_y / 2;
-      f.corners = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-    } else if (s.kind == Shape::Kind::kCylinder || s.kind == Shape::Kind::kSphere) {
-      f.radius = s.size_x;
-    } else if (auto full = internal::makeFclShape(s); full.isOk()) {
-      f = std::move(*full);
+  // `text` cut to `chars` characters, the cut marked with an ellipsis.
+  static std::string clip(const std::string& text, std::size_t chars) {
+    if (text.size() <= chars || chars < 2) return text;
+    return text.substr(0, chars - 1) + "…";
+  }
+
+  // A bar of a round length (about 120 px) under the top view's left corner.
+  void scaleBar(std::ostream& out, const View& v, double y) {
+    double len = 0.05;
+    for (double s : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0})
+      if (s * v.scale <= 120.0) len = s;
+    const double x = v.px(plan_.xmin);
+    out << "<g class=\"scale-bar\"><path d=\"M" << num(x) << " " << num(y - 4) << " v8 M" << num(x) << " "
+        << num(y) << " h" << num(len * v.scale) << " M" << num(x + len * v.scale) << " " << num(y - 4)
+        << " v8\" stroke=\"black\" stroke-width=\"2\" fill=\"none\"/><text x=\"" << num(x + len * v.scale + 6)
+        << "\" y=\"" << num(y + 4) << "\" font-size=\"11\" font-family=\"sans-serif\">" << num(len)
+        << " m</text></g>\n";
+  }
+
+  // Robots' colours, objects, obstacles, goal regions; returns the y below it.
+  double legend(std::ostream& out, double x0, double y, double width) {
+    std::vector<std::pair<std::string, std::string>> items;  // (swatch style, text)
+    for (const auto& b : plan_.bodies)
+      if (b.kind == "robot")
+        items.emplace_back("fill=\"" + robot_colour_.at(b.name) + "\" fill-opacity=\"0.55\"",
+                           "robot " + b.name);
+    items.emplace_back("fill=\"" + kObjectColour + "\" fill-opacity=\"0.45\"", "object");
+    items.emplace_back("fill=\"" + kObstacleColour + "\" fill-opacity=\"0.75\"", "obstacle");
+    if (std::any_of(plan_.obstacles.begin(), plan_.obstacles.end(),
+                    [](const auto& o) { return !o.absent_when.empty(); }))
+      items.emplace_back("fill=\"#e0e0e0\" stroke-dasharray=\"3 2\"", "obstacle removed by an action");
+    if (!plan_.goals.empty()) items.emplace_back("fill=\"#c8f0c8\" stroke-dasharray=\"4 2\"", "goal region");
+    double x = x0;
+    out << "<g class=\"legend\">";
+    for (const auto& [style, text] : items) {
+      const double w = 22.0 + 6.5 * static_cast<double>(text.size()) + 14.0;
+      if (x + w > x0 + width) {
+        x = x0;
+        y += 16.0;
+      }
+      out << "<rect x=\"" << num(x) << "\" y=\"" << num(y - 9)
+          << "\" width=\"12\" height=\"12\" stroke=\"#555\" " << style << "/><text x=\"" << num(x + 16)
+          << "\" y=\"" << num(y + 1) << "\" font-size=\"11\" font-family=\"sans-serif\">" << escape(text)
+          << "</text>";
+      x += w;
     }
-    return f;
+    out << "</g>\n";
+    return y + 10.0;
   }
 
   std::string actionColour(const PlanAction& a) const {
@@ -218,7 +234,7 @@ class SvgWriter {
 
   const std::vector<internal::Rect>& octreeCells(const Shape& s) {
     auto it = octree_cells_.find(s.file);
-    if (it == octree_cells_.end()) it = octree_cells_.emplace(s.file, octreeFootprint(s)).first;
+    if (it == octree_cells_.end()) it = octree_cells_.emplace(s.file, internal::octreeFootprint(s)).first;
     return it->second;
   }
 
@@ -257,13 +273,13 @@ class SvgWriter {
             << "</text>\n";
     }
     for (const auto& o : plan_.obstacles) {
-      const std::string style =
-          o.absent_when.empty()
-              ? std::string("class=\"obstacle\" fill=\"") + kObstacleColour + "\" stroke=\"#616161\""
-              : std::string(
-                    "class=\"obstacle\" fill=\"#e0e0e0\" stroke=\"#616161\" "
-                    "stroke-dasharray=\"3 2\"");
-      for (const auto& s : o.shapes) drawShape(out, v, footprintShape(s), Pose2{}, style);
+      const std::string style = o.absent_when.empty()
+                                    ? std::string("class=\"obstacle\" fill=\"") + kObstacleColour +
+                                          "\" fill-opacity=\"0.75\" stroke=\"#616161\""
+                                    : std::string(
+                                          "class=\"obstacle\" fill=\"#e0e0e0\" stroke=\"#616161\" "
+                                          "stroke-dasharray=\"3 2\"");
+      for (const auto& s : o.shapes) drawShape(out, v, internal::footprintShape(s), Pose2{}, style);
     }
     const double t = step < 0 ? 0.0 : plan_.actions[static_cast<std::size_t>(step)].start;
     for (std::size_t b = 0; b < timeline_.numBodies(); ++b) {

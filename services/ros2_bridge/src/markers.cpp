@@ -3,9 +3,11 @@
 // ("file://" + path); OctoMap shapes are not drawn.
 #include "internal/markers.h"
 
+#include <algorithm>
 #include <array>
 #include <map>
 
+#include "asymov/plan/plan_colours.h"
 #include "asymov/ros2/topics.h"
 #include "internal/dds_conversions.h"
 
@@ -17,20 +19,18 @@ namespace vm = visualization_msgs::msg;
 using Rgba = std::array<float, 4>;
 
 constexpr Rgba kObstacleColor{0.45F, 0.45F, 0.5F, 1.0F};
-constexpr Rgba kObjectColor{0.9F, 0.6F, 0.2F, 1.0F};
+constexpr Rgba kObjectColor{plan::kObjectColour.r, plan::kObjectColour.g, plan::kObjectColour.b, 1.0F};
 constexpr Rgba kPlacementColor{0.9F, 0.6F, 0.2F, 0.5F};
 constexpr Rgba kRegionColor{0.2F, 0.8F, 0.3F, 0.25F};
 constexpr Rgba kGoalColor{0.95F, 0.85F, 0.1F, 0.35F};
 constexpr double kMinThickness = 0.01;  // m: flat shapes stay visible
 constexpr double kPathLineWidth = 0.05;
 constexpr double kPathHeight = 0.05;
-// Robot colours, one per robot in turn.
-constexpr std::array<Rgba, 6> kRobotColors{{{0.1F, 0.4F, 0.9F, 1.0F},
-                                            {0.85F, 0.15F, 0.2F, 1.0F},
-                                            {0.1F, 0.7F, 0.3F, 1.0F},
-                                            {0.6F, 0.2F, 0.8F, 1.0F},
-                                            {0.0F, 0.7F, 0.7F, 1.0F},
-                                            {0.9F, 0.5F, 0.0F, 1.0F}}};
+// Robot k (in scene / plan order) has the colour the SVG and the HTML viewer give it.
+Rgba robotRgba(std::size_t k) {
+  const plan::Colour& c = plan::robotColour(k);
+  return {c.r, c.g, c.b, 1.0F};
+}
 
 std_msgs::msg::ColorRGBA color(const Rgba& c) {
   std_msgs::msg::ColorRGBA out;
@@ -144,8 +144,7 @@ vm::MarkerArray sceneMarkers(const geometry::Scene& scene) {
   }
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const auto& robot = scene.robots[i];
-    addShapes(builder, "robots", robot.name, robot.shapes, robot.initial,
-              kRobotColors[i % kRobotColors.size()], out);
+    addShapes(builder, "robots", robot.name, robot.shapes, robot.initial, robotRgba(i), out);
   }
   for (const auto& region : scene.regions) {
     addArea(builder, "regions", region.name, region.xmin, region.xmax, region.ymin, region.ymax, kRegionColor,
@@ -158,9 +157,13 @@ vm::MarkerArray planMarkers(const plan::PlanFile& plan, const std::vector<RobotP
   vm::MarkerArray out;
   out.markers().push_back(deleteAll());
   MarkerBuilder builder;
+  std::vector<std::string> robots;  // the plan's robots in order: their colour index
+  for (const auto& b : plan.bodies)
+    if (b.kind == "robot") robots.push_back(b.name);
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    vm::Marker m =
-        builder.make("paths", vm::Marker_Constants::LINE_STRIP, kRobotColors[i % kRobotColors.size()]);
+    const auto k =
+        static_cast<std::size_t>(std::find(robots.begin(), robots.end(), paths[i].robot) - robots.begin());
+    vm::Marker m = builder.make("paths", vm::Marker_Constants::LINE_STRIP, robotRgba(k));
     m.text(paths[i].robot);
     setScale(m, kPathLineWidth, 0.0, 0.0);  // LINE_STRIP: scale.x is the line width
     for (const TimedPose& p : paths[i].poses) {

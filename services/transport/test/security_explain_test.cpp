@@ -80,18 +80,21 @@ TEST_F(SecurityExplain, AnotherIdentitysPermissionsHaveNoGrantForThisSubject) {
   fs::copy_file(keystore_ / "enclaves" / "coordinator" / "permissions.p7s", dir / "permissions.p7s",
                 fs::copy_options::overwrite_existing);
   const auto why = explainEnclaveRefusal(dir.string());
-  EXPECT_NE(why.find("borrowed/permissions.p7s: no grant for this identity's subject 'CN=roadmap-1,O=asymov'"),
-            std::string::npos)
+  EXPECT_NE(
+      why.find("borrowed/permissions.p7s: no grant for this identity's subject 'CN=roadmap-1,O=asymov'"),
+      std::string::npos)
       << why;
 }
 
 TEST_F(SecurityExplain, ACertificateOfAnotherCaDoesNotVerify) {
   const fs::path other = keystore_.string() + "-other";
-  ASSERT_EQ(std::system((std::string(MAKE_CA) + " " + other.string() + " team --workers 1 --task-workers 0 > /dev/null")
+  ASSERT_EQ(std::system((std::string(MAKE_CA) + " " + other.string() +
+                         " team --workers 1 --task-workers 0 > /dev/null")
                             .c_str()),
             0);
   const auto dir = copy("roadmap-1", "foreign");
-  fs::copy_file(other / "enclaves" / "roadmap-1" / "cert.pem", dir / "cert.pem", fs::copy_options::overwrite_existing);
+  fs::copy_file(other / "enclaves" / "roadmap-1" / "cert.pem", dir / "cert.pem",
+                fs::copy_options::overwrite_existing);
   const auto why = explainEnclaveRefusal(dir.string());
   fs::remove_all(other);
   EXPECT_NE(why.find("foreign/cert.pem: unable to get local issuer certificate"), std::string::npos) << why;
