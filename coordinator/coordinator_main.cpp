@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   coordinator::CoordinatorOptions options;
   double worker_wait = 10, worker_timeout = 20;
   bool ros2 = false;
+  asymov::ros2::Ros2Options ros2_options;
+  ros2_options.node_name = "coordinator";
   transport::ServiceMainSpec spec;
   spec.program = "asymov-coordinator";
   spec.description = "the aSyMov search as a service, roadmaps grown by roadmap workers";
@@ -60,6 +62,10 @@ int main(int argc, char** argv) {
         "--ros2", ros2,
         "also serve ROS 2 nodes: publish the scene and each plan (nav_msgs/Path, MarkerArray) and take "
         "asymov_msgs/PlanRequest (docs/ros2.md)");
+    app.add_option("--ros-namespace", ros2_options.ros_namespace,
+                   "--ros2: ROS 2 namespace of the topics (default asymov: /asymov/plan_request, ...)");
+    app.add_option("--frame-id", ros2_options.frame_id,
+                   "--ros2: frame of every published pose (default map)");
   };
   spec.start = [&](const std::shared_ptr<transport::Participant>& participant,
                    const std::string& id) -> StatusOr<transport::RunningService> {
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
     auto running = std::make_shared<Running>();
     running->service = std::move(*service);
     if (ros2) {
-      auto frontend = coordinator::Ros2Frontend::create(participant, *running->service);
+      auto frontend = coordinator::Ros2Frontend::create(participant, *running->service, ros2_options);
       if (!frontend.isOk()) return Status(frontend.status().code(), "--ros2: " + frontend.status().message());
       running->ros2 = std::move(*frontend);
     }

@@ -39,8 +39,9 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
 }
 
 StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(
-    std::shared_ptr<transport::Participant> participant, CoordinatorService& service) {
-  auto bridge = ros2::Ros2Bridge::create(std::move(participant));
+    std::shared_ptr<transport::Participant> participant, CoordinatorService& service,
+    const ros2::Ros2Options& ros2) {
+  auto bridge = ros2::Ros2Bridge::create(std::move(participant), ros2);
   if (!bridge.isOk()) return bridge.status();
   std::unique_ptr<Ros2Frontend> self(new Ros2Frontend(std::move(*bridge), service));
   Ros2Frontend* raw = self.get();

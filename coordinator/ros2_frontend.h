@@ -19,7 +19,8 @@ namespace asymov::coordinator {
 class Ros2Frontend {
  public:
   static StatusOr<std::unique_ptr<Ros2Frontend>> create(std::shared_ptr<transport::Participant> participant,
-                                                        CoordinatorService& service);
+                                                        CoordinatorService& service,
+                                                        const ros2::Ros2Options& ros2 = {});
   ~Ros2Frontend();  // cancels the ROS 2 request being planned, drops the queued ones
   Ros2Frontend(const Ros2Frontend&) = delete;
   Ros2Frontend& operator=(const Ros2Frontend&) = delete;

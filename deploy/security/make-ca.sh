@@ -174,7 +174,7 @@ identity() {
         subscribe+=("asymov/rpc/$id/request" "asymov/rpc/$id/cancel" "asymov/watchdog/$id-*")
       done
       if [[ $ros2 == 1 ]]; then
-        publish+=("rt/asymov/*")
+        publish+=("rt/asymov/*" "ros_discovery_info")
         subscribe+=("rt/asymov/plan_request")
       fi
       ;;

@@ -1,5 +1,5 @@
 # asymov::ros2_idl — C++ types for the ROS 2 messages asymov speaks (builtin_interfaces, std_msgs,
-# geometry_msgs, nav_msgs, sensor_msgs, visualization_msgs, asymov_msgs), generated at build time by
+# geometry_msgs, nav_msgs, sensor_msgs, visualization_msgs, asymov_msgs, rmw_dds_common), generated at build time by
 # fastddsgen -typeros2 from the .idl files below (DDS type names pkg::msg::dds_::Name_, wire layout of
 # the ROS 2 interface definitions). Headers: <PKG/msg/Name.h>, <PKG/msg/NamePubSubTypes.h>.
 # The same .idl files feed Cyclone DDS's idlc in tests/ros2_interop (ASYMOV_ROS2_IDL_DIR).
@@ -22,6 +22,9 @@ set(ASYMOV_ROS2_MSGS
   asymov_msgs/msg/PlanRequest
   asymov_msgs/msg/PlanResult
   asymov_msgs/msg/PlanProgress
+  rmw_dds_common/msg/Gid
+  rmw_dds_common/msg/NodeEntitiesInfo
+  rmw_dds_common/msg/ParticipantEntitiesInfo
 )
 set(ASYMOV_ROS2_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "root of the ROS 2 .idl files")
 set(ASYMOV_ROS2_IDL_MSGS ${ASYMOV_ROS2_MSGS} CACHE INTERNAL "pkg/msg/Name of every ROS 2 .idl file")

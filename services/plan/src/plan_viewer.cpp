@@ -74,8 +74,8 @@ json keyframes(const internal::WorldTimeline& timeline, const PlanFile& plan, in
     const Pose2 p = timeline.poseAt(b, t);
     json k = poseJson(t, p);
     // Drop keyframes inside a rest (same pose before and after): they add nothing to the page.
-    if (out.size() >= 2 && k[1] == last[1] && k[2] == last[2] && k[3] == last[3] && out[out.size() - 2][1] == k[1] &&
-        out[out.size() - 2][2] == k[2] && out[out.size() - 2][3] == k[3]) {
+    if (out.size() >= 2 && k[1] == last[1] && k[2] == last[2] && k[3] == last[3] &&
+        out[out.size() - 2][1] == k[1] && out[out.size() - 2][2] == k[2] && out[out.size() - 2][3] == k[3]) {
       out.back() = k;
     } else {
       out.push_back(k);
@@ -121,7 +121,8 @@ json viewModel(const PlanFile& plan) {
   for (const auto& g : plan.goals)
     goals.push_back({{"body", g.body}, {"box", {g.xmin, g.ymin, g.xmax, g.ymax}}});
   for (const auto& g : plan.goal_poses)
-    goals.push_back({{"body", g.body}, {"pose", {g.pose.x, g.pose.y, g.pose.yaw}}, {"tolerance", g.position_tolerance}});
+    goals.push_back(
+        {{"body", g.body}, {"pose", {g.pose.x, g.pose.y, g.pose.yaw}}, {"tolerance", g.position_tolerance}});
   json actions = json::array();
   for (const auto& a : plan.actions) {
     json paths = json::array();
@@ -141,8 +142,9 @@ json viewModel(const PlanFile& plan) {
   }
   double sequential = 0.0;
   for (const auto& a : plan.actions) sequential += a.end - a.start;
-  const std::string problem =
-      plan.problem_file.empty() ? std::string() : std::filesystem::path(plan.problem_file).filename().string();
+  const std::string problem = plan.problem_file.empty()
+                                  ? std::string()
+                                  : std::filesystem::path(plan.problem_file).filename().string();
   const std::string scene =
       plan.scene_file.empty() ? std::string() : std::filesystem::path(plan.scene_file).filename().string();
   return {{"problem", problem},

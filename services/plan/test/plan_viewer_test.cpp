@@ -23,7 +23,9 @@ nlohmann::json viewData(const std::string& html) {
 
 // The page's interpolation of keyframes [t, x, y, yaw] (viewer_page.html poseAt).
 std::array<double, 3> interpolate(const nlohmann::json& keys, double t) {
-  auto at = [&](std::size_t i) { return std::array<double, 4>{keys[i][0], keys[i][1], keys[i][2], keys[i][3]}; };
+  auto at = [&](std::size_t i) {
+    return std::array<double, 4>{keys[i][0], keys[i][1], keys[i][2], keys[i][3]};
+  };
   if (t <= at(0)[0]) return {at(0)[1], at(0)[2], at(0)[3]};
   const std::size_t n = keys.size();
   if (t >= at(n - 1)[0]) return {at(n - 1)[1], at(n - 1)[2], at(n - 1)[3]};

@@ -2,6 +2,7 @@
 #include "internal/dds_conversions.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "asymov/ros2/topics.h"
@@ -43,15 +44,34 @@ double yawOf(const geometry_msgs::msg::Quaternion& q) {
   return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-nav_msgs::msg::Path toDds(const RobotPath& path) {
+builtin_interfaces::msg::Time rosTimeOfNanoseconds(std::int64_t ns) {
+  builtin_interfaces::msg::Time time;
+  if (ns <= 0) return time;
+  time.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+  time.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+  return time;
+}
+
+std::int64_t nanosecondsOf(const builtin_interfaces::msg::Time& time) {
+  return static_cast<std::int64_t>(time.sec()) * 1'000'000'000 + static_cast<std::int64_t>(time.nanosec());
+}
+
+std::int64_t wallClockNanoseconds() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+nav_msgs::msg::Path toDds(const RobotPath& path, const Stamping& stamping) {
   nav_msgs::msg::Path out;
-  out.header().frame_id(kFrameId);
-  if (!path.poses.empty()) out.header().stamp(toRosTime(path.poses.front().t));
+  out.header().frame_id(stamping.frame_id);
+  out.header().stamp(rosTimeOfNanoseconds(stamping.origin_ns));
   out.poses().reserve(path.poses.size());
   for (const TimedPose& p : path.poses) {
     geometry_msgs::msg::PoseStamped stamped;
-    stamped.header().frame_id(kFrameId);
-    stamped.header().stamp(toRosTime(p.t));
+    stamped.header().frame_id(stamping.frame_id);
+    const double t = p.t > 0.0 ? p.t : 0.0;  // also NaN
+    stamped.header().stamp(rosTimeOfNanoseconds(stamping.origin_ns + std::llround(t * 1e9)));
     stamped.pose(toRosPose(p.x, p.y, 0.0, p.yaw));
     out.poses().push_back(std::move(stamped));
   }
@@ -61,14 +81,16 @@ nav_msgs::msg::Path toDds(const RobotPath& path) {
 RobotPath fromDds(const std::string& robot, const nav_msgs::msg::Path& path) {
   RobotPath out;
   out.robot = robot;
+  const std::int64_t origin = nanosecondsOf(path.header().stamp());
   for (const auto& stamped : path.poses()) {
-    out.poses.push_back({fromRosTime(stamped.header().stamp()), stamped.pose().position().x(),
-                         stamped.pose().position().y(), yawOf(stamped.pose().orientation())});
+    out.poses.push_back({static_cast<double>(nanosecondsOf(stamped.header().stamp()) - origin) * 1e-9,
+                         stamped.pose().position().x(), stamped.pose().position().y(),
+                         yawOf(stamped.pose().orientation())});
   }
   return out;
 }
 
-asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result) {
+asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result, const Stamping& stamping) {
   asymov_msgs::msg::PlanResult out;
   out.correlation_id(result.correlation_id);
   out.exit_code(result.exit_code);
@@ -77,7 +99,7 @@ asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result) {
   out.plan_json(result.plan_json);
   for (const RobotPath& path : result.paths) {
     out.robot_names().push_back(path.robot);
-    out.paths().push_back(toDds(path));
+    out.paths().push_back(toDds(path, stamping));
   }
   return out;
 }

@@ -44,9 +44,11 @@ std_msgs::msg::ColorRGBA color(const Rgba& c) {
 // Numbers markers per namespace (RViz identifies a marker by (ns, id)).
 class MarkerBuilder {
  public:
+  explicit MarkerBuilder(const Stamping& stamping) : stamping_(stamping) {}
   vm::Marker make(const std::string& ns, std::int32_t type, const Rgba& rgba) {
     vm::Marker m;
-    m.header().frame_id(kFrameId);
+    m.header().frame_id(stamping_.frame_id);
+    m.header().stamp(rosTimeOfNanoseconds(stamping_.origin_ns));
     m.ns(ns);
     m.id(next_id_[ns]++);
     m.type(type);
@@ -57,12 +59,14 @@ class MarkerBuilder {
   }
 
  private:
+  const Stamping& stamping_;
   std::map<std::string, std::int32_t> next_id_;
 };
 
-vm::Marker deleteAll() {
+vm::Marker deleteAll(const Stamping& stamping) {
   vm::Marker m;
-  m.header().frame_id(kFrameId);
+  m.header().frame_id(stamping.frame_id);
+  m.header().stamp(rosTimeOfNanoseconds(stamping.origin_ns));
   m.action(vm::Marker_Constants::DELETEALL);
   m.pose().orientation().w(1.0);
   return m;
@@ -132,10 +136,10 @@ void addArea(MarkerBuilder& builder, const std::string& ns, const std::string& n
 
 }  // namespace
 
-vm::MarkerArray sceneMarkers(const geometry::Scene& scene) {
+vm::MarkerArray sceneMarkers(const geometry::Scene& scene, const Stamping& stamping) {
   vm::MarkerArray out;
-  out.markers().push_back(deleteAll());
-  MarkerBuilder builder;
+  out.markers().push_back(deleteAll(stamping));
+  MarkerBuilder builder(stamping);
   for (const auto& obstacle : scene.obstacles) {
     addShapes(builder, "obstacles", obstacle.name, obstacle.shapes, geometry::Pose2{}, kObstacleColor, out);
   }
@@ -153,10 +157,11 @@ vm::MarkerArray sceneMarkers(const geometry::Scene& scene) {
   return out;
 }
 
-vm::MarkerArray planMarkers(const plan::PlanFile& plan, const std::vector<RobotPath>& paths) {
+vm::MarkerArray planMarkers(const plan::PlanFile& plan, const std::vector<RobotPath>& paths,
+                            const Stamping& stamping) {
   vm::MarkerArray out;
-  out.markers().push_back(deleteAll());
-  MarkerBuilder builder;
+  out.markers().push_back(deleteAll(stamping));
+  MarkerBuilder builder(stamping);
   std::vector<std::string> robots;  // the plan's robots in order: their colour index
   for (const auto& b : plan.bodies)
     if (b.kind == "robot") robots.push_back(b.name);

@@ -5,11 +5,14 @@
 #include <asymov_msgs/msg/PlanRequestPubSubTypes.h>
 #include <asymov_msgs/msg/PlanResultPubSubTypes.h>
 #include <nav_msgs/msg/PathPubSubTypes.h>
+#include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <spdlog/spdlog.h>
 #include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstring>
 #include <exception>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -73,6 +76,7 @@ struct BridgeEndpoints {
   fdds::DataWriter* progress = nullptr;
   fdds::DataWriter* result = nullptr;
   fdds::DataReader* request = nullptr;
+  fdds::DataWriter* graph = nullptr;  // ros_discovery_info
   RequestListener request_listener;
   mutable std::mutex mutex;                               // guards path_writers and serialises writes
   std::map<std::string, fdds::DataWriter*> path_writers;  // by DDS topic name
@@ -80,6 +84,13 @@ struct BridgeEndpoints {
   std::vector<fdds::DataWriter*> writers() const {
     std::vector<fdds::DataWriter*> all{scene_markers, plan_markers, progress, result};
     for (const auto& [topic, writer] : path_writers) all.push_back(writer);
+    return all;
+  }
+  // The node's endpoints announced on ros_discovery_info (the graph writer belongs to no node).
+  std::vector<fdds::DataWriter*> nodeWriters() const { return writers(); }
+  std::vector<fdds::DataWriter*> allWriters() const {
+    auto all = writers();
+    all.push_back(graph);
     return all;
   }
 };
@@ -115,51 +126,88 @@ Status write(fdds::DataWriter* writer, void* sample) {
   return Status::ok();
 }
 
-}  // namespace
-
-Ros2Bridge::Ros2Bridge(std::shared_ptr<transport::Participant> participant)
-    : participant_(std::move(participant)), endpoints_(std::make_unique<internal::BridgeEndpoints>()) {}
-
-StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(const transport::TransportOptions& options,
-                                                         const std::string& name) {
-  auto participant = transport::ParticipantFactory::create(options, name);
-  if (!participant.isOk()) return participant.status();
-  return create(*participant);
+rmw_dds_common::msg::Gid gidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  rmw_dds_common::msg::Gid gid;
+  std::array<std::uint8_t, 16> data{};
+  std::memcpy(data.data(), guid.guidPrefix.value, 12);
+  std::memcpy(data.data() + 12, guid.entityId.value, 4);
+  gid.data(data);
+  return gid;
 }
 
-StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(
-    std::shared_ptr<transport::Participant> participant) {
+}  // namespace
+
+Status Ros2Bridge::publishGraph() {
+  auto& e = *endpoints_;
+  rmw_dds_common::msg::ParticipantEntitiesInfo info;
+  info.gid(gidOf(participant_->get()->guid()));
+  rmw_dds_common::msg::NodeEntitiesInfo node;
+  node.node_namespace("/" + options_.ros_namespace);
+  node.node_name(options_.node_name);
+  node.reader_gid_seq().push_back(gidOf(e.request->guid()));
+  for (fdds::DataWriter* writer : e.nodeWriters()) node.writer_gid_seq().push_back(gidOf(writer->guid()));
+  info.node_entities_info_seq().push_back(std::move(node));
+  return write(e.graph, &info);
+}
+
+Ros2Bridge::Ros2Bridge(std::shared_ptr<transport::Participant> participant, Ros2Options options)
+    : participant_(std::move(participant)),
+      options_(std::move(options)),
+      topics_(options_.ros_namespace),
+      endpoints_(std::make_unique<internal::BridgeEndpoints>()) {}
+
+StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(const transport::TransportOptions& options,
+                                                         const std::string& name, const Ros2Options& ros2) {
+  auto participant = transport::ParticipantFactory::create(options, name);
+  if (!participant.isOk()) return participant.status();
+  return create(*participant, ros2);
+}
+
+StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(std::shared_ptr<transport::Participant> participant,
+                                                         const Ros2Options& ros2) {
   if (participant == nullptr || participant->get() == nullptr) {
     return invalidArgument("ros2: Ros2Bridge::create needs a participant");
   }
-  std::unique_ptr<Ros2Bridge> bridge(new Ros2Bridge(participant));
+  auto checked = checkRos2Options(ros2);
+  if (!checked.isOk()) return checked.status();
+  std::unique_ptr<Ros2Bridge> bridge(new Ros2Bridge(participant, *checked));
+  const Ros2Topics& topics = bridge->topics_;
   auto& e = *bridge->endpoints_;
   e.publisher = participant->publisher();
   e.subscriber = participant->subscriber();
   using internal::Latching;
-  auto scene = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, kSceneMarkersTopic,
+  auto scene = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, topics.scene_markers,
                                                                           Latching::kTransientLocal);
   if (!scene.isOk()) return scene.status();
   e.scene_markers = *scene;
-  auto plan = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, kPlanMarkersTopic,
+  auto plan = makeWriter<visualization_msgs::msg::MarkerArrayPubSubType>(*participant, topics.plan_markers,
                                                                          Latching::kTransientLocal);
   if (!plan.isOk()) return plan.status();
   e.plan_markers = *plan;
-  auto progress = makeWriter<asymov_msgs::msg::PlanProgressPubSubType>(*participant, kPlanProgressTopic,
+  auto progress = makeWriter<asymov_msgs::msg::PlanProgressPubSubType>(*participant, topics.plan_progress,
                                                                        Latching::kVolatile);
   if (!progress.isOk()) return progress.status();
   e.progress = *progress;
-  auto result =
-      makeWriter<asymov_msgs::msg::PlanResultPubSubType>(*participant, kPlanResultTopic, Latching::kVolatile);
+  auto result = makeWriter<asymov_msgs::msg::PlanResultPubSubType>(*participant, topics.plan_result,
+                                                                   Latching::kVolatile);
   if (!result.isOk()) return result.status();
   e.result = *result;
 
-  auto request_topic = participant->topic<asymov_msgs::msg::PlanRequestPubSubType>(kPlanRequestTopic);
+  auto request_topic = participant->topic<asymov_msgs::msg::PlanRequestPubSubType>(topics.plan_request);
   if (!request_topic.isOk()) return request_topic.status();
   e.request = e.subscriber->create_datareader(*request_topic, internal::rosReaderQos(Latching::kVolatile),
                                               &e.request_listener, fdds::StatusMask::data_available());
   if (e.request == nullptr) {
-    return participant->endpointRefused(false, kPlanRequestTopic, "ros2: ");
+    return participant->endpointRefused(false, topics.plan_request, "ros2: ");
+  }
+  // The node graph: this participant is the ROS 2 node /<namespace>/<node_name>.
+  auto graph = makeWriter<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType>(
+      *participant, kDiscoveryInfoTopic, Latching::kTransientLocal);
+  if (!graph.isOk()) return graph.status();
+  e.graph = *graph;
+  {
+    std::lock_guard lock(e.mutex);
+    if (Status st = bridge->publishGraph(); !st.isOk()) return st;
   }
   return bridge;
 }
@@ -171,13 +219,14 @@ Ros2Bridge::~Ros2Bridge() {
     e.subscriber->delete_datareader(e.request);
   }
   std::lock_guard lock(e.mutex);
-  for (fdds::DataWriter* writer : e.writers()) {
+  for (fdds::DataWriter* writer : e.allWriters()) {
     if (writer != nullptr) e.publisher->delete_datawriter(writer);
   }
 }
 
 Status Ros2Bridge::publishScene(const geometry::Scene& scene) {
-  auto markers = internal::sceneMarkers(scene);
+  const internal::Stamping stamping{options_.frame_id, internal::wallClockNanoseconds()};
+  auto markers = internal::sceneMarkers(scene, stamping);
   std::lock_guard lock(endpoints_->mutex);
   // A new scene clears the last plan: each robot's path becomes its initial pose, the plan markers a
   // lone DELETEALL. These small first samples also bring ROS 2 readers in sync with the writers
@@ -185,24 +234,25 @@ Status Ros2Bridge::publishScene(const geometry::Scene& scene) {
   for (const geometry::RobotModel& robot : scene.robots) {
     auto writer = pathWriter(robot.name);
     if (!writer.isOk()) return writer.status();
-    auto path =
-        internal::toDds(RobotPath{robot.name, {{0.0, robot.initial.x, robot.initial.y, robot.initial.yaw}}});
+    auto path = internal::toDds(
+        RobotPath{robot.name, {{0.0, robot.initial.x, robot.initial.y, robot.initial.yaw}}}, stamping);
     if (Status s = write(*writer, &path); !s.isOk()) return s;
   }
-  auto cleared = internal::planMarkers(plan::PlanFile{}, {});
+  auto cleared = internal::planMarkers(plan::PlanFile{}, {}, stamping);
   if (Status s = write(endpoints_->plan_markers, &cleared); !s.isOk()) return s;
   return write(endpoints_->scene_markers, &markers);
 }
 
 Status Ros2Bridge::publishPlan(const plan::PlanFile& plan) {
   std::vector<RobotPath> paths = robotPaths(plan);
-  auto markers = internal::planMarkers(plan, paths);
+  const internal::Stamping stamping{options_.frame_id, internal::wallClockNanoseconds()};
+  auto markers = internal::planMarkers(plan, paths, stamping);
   auto& e = *endpoints_;
   std::lock_guard lock(e.mutex);
   for (const RobotPath& path : paths) {
     auto writer = pathWriter(path.robot);
     if (!writer.isOk()) return writer.status();
-    auto sample = internal::toDds(path);
+    auto sample = internal::toDds(path, stamping);
     if (Status s = write(*writer, &sample); !s.isOk()) return s;
   }
   return write(e.plan_markers, &markers);
@@ -210,12 +260,14 @@ Status Ros2Bridge::publishPlan(const plan::PlanFile& plan) {
 
 StatusOr<fdds::DataWriter*> Ros2Bridge::pathWriter(const std::string& robot) {
   auto& e = *endpoints_;
-  std::string topic = robotPathTopic(robot);
+  std::string topic = topics_.robotPath(robot);
   if (auto it = e.path_writers.find(topic); it != e.path_writers.end()) return it->second;
   auto writer =
       makeWriter<nav_msgs::msg::PathPubSubType>(*participant_, topic, internal::Latching::kTransientLocal);
   if (!writer.isOk()) return writer.status();
   e.path_writers.emplace(topic, *writer);
+  if (Status st = publishGraph(); !st.isOk())
+    spdlog::warn("ros2: {}", st.toString());  // a new writer of the node
   return *writer;
 }
 
@@ -226,7 +278,8 @@ Status Ros2Bridge::publishProgress(const PlanProgressMsg& progress) {
 }
 
 Status Ros2Bridge::publishResult(const PlanResultMsg& result) {
-  auto sample = internal::toDds(result);
+  auto sample =
+      internal::toDds(result, internal::Stamping{options_.frame_id, internal::wallClockNanoseconds()});
   std::lock_guard lock(endpoints_->mutex);
   return write(endpoints_->result, &sample);
 }

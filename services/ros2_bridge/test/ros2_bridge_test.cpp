@@ -7,10 +7,12 @@
 #include <asymov_msgs/msg/PlanResultPubSubTypes.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/msg/PathPubSubTypes.h>
+#include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
 
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -25,6 +27,7 @@
 #include <set>
 #include <thread>
 
+#include "internal/dds_conversions.h"
 #include "internal/ros2_qos.h"
 #include "private_domain.h"
 
@@ -195,7 +198,12 @@ TEST_F(Ros2BridgeTest, LateJoinersGetTheLastPlanAndScene) {
   EXPECT_EQ(paths[0].header().frame_id(), "map");
   ASSERT_EQ(paths[0].poses().size(), 3U);  // the newer plan
   EXPECT_DOUBLE_EQ(paths[0].poses()[2].pose().position().x(), 4.0);
-  EXPECT_EQ(paths[0].poses()[2].header().stamp().sec(), 4);
+  // ROS time: the header is the plan's start (the wall clock at publication), each pose that plus
+  // its plan time.
+  const auto start = internal::nanosecondsOf(paths[0].header().stamp());
+  EXPECT_NEAR(static_cast<double>(internal::wallClockNanoseconds() - start) * 1e-9, 0.0, 60.0);
+  EXPECT_EQ(internal::nanosecondsOf(paths[0].poses()[2].header().stamp()) - start, 4'000'000'000);
+  EXPECT_EQ(internal::fromDds("f1", paths[0]).poses.back().t, 4.0);
   auto markers = plan_markers.waitFor(1);
   ASSERT_EQ(markers.size(), 1U);
   ASSERT_GE(markers[0].markers().size(), 3U);  // DELETEALL + two LINE_STRIPs
@@ -205,6 +213,64 @@ TEST_F(Ros2BridgeTest, LateJoinersGetTheLastPlanAndScene) {
   ASSERT_EQ(scenes.size(), 1U);
   ASSERT_EQ(scenes[0].markers().size(), 2U);
   EXPECT_EQ(scenes[0].markers()[1].ns(), "regions");
+}
+
+// The node graph: ros_discovery_info says this participant is the ROS 2 node /asymov/asymov_bridge
+// with its request reader and its writers, and says it again when a path writer is added.
+TEST_F(Ros2BridgeTest, TheBridgeIsANodeOfTheRos2Graph) {
+  Collector<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType> graph(
+      *peer_, kDiscoveryInfoTopic, internal::Latching::kTransientLocal);
+  auto first = graph.waitFor(1);
+  ASSERT_GE(first.size(), 1U);
+  const auto& info = first.back();
+  const auto guid = bridge_->participant()->get()->guid();
+  EXPECT_EQ(std::memcmp(info.gid().data().data(), guid.guidPrefix.value, 12), 0);
+  ASSERT_EQ(info.node_entities_info_seq().size(), 1U);
+  const auto& node = info.node_entities_info_seq()[0];
+  EXPECT_EQ(node.node_namespace(), "/asymov");
+  EXPECT_EQ(node.node_name(), "asymov_bridge");
+  EXPECT_EQ(node.reader_gid_seq().size(), 1U);
+  EXPECT_EQ(node.writer_gid_seq().size(), 4U);  // scene and plan markers, progress, result
+  for (const auto& gid : node.writer_gid_seq())
+    EXPECT_EQ(std::memcmp(gid.data().data(), guid.guidPrefix.value, 12), 0)
+        << "a writer of another participant";
+  ASSERT_TRUE(bridge_->publishPlan(smallPlan()).isOk());  // two path writers more
+  auto again = graph.waitFor(first.size() + 2);
+  ASSERT_GE(again.size(), first.size() + 1);
+  EXPECT_EQ(again.back().node_entities_info_seq()[0].writer_gid_seq().size(), 6U);
+}
+
+// --ros-namespace and --frame-id: every topic under the namespace, every pose in the frame.
+TEST(Ros2Options, NamespaceAndFrameAreCheckedAndUsed) {
+  Ros2Options options;
+  options.ros_namespace = "/fleet_a/asymov";
+  options.frame_id = "warehouse";
+  auto checked = checkRos2Options(options);
+  ASSERT_TRUE(checked.isOk()) << checked.status().toString();
+  EXPECT_EQ(checked->ros_namespace, "fleet_a/asymov");
+  const Ros2Topics topics(checked->ros_namespace);
+  EXPECT_EQ(topics.plan_request, "rt/fleet_a/asymov/plan_request");
+  EXPECT_EQ(topics.robotPath("f-1"), "rt/fleet_a/asymov/f_1/path");
+  for (const char* bad : {"", "a//b", "a/", "1a", "a b", "a-b"}) {
+    Ros2Options o;
+    o.ros_namespace = bad;
+    EXPECT_FALSE(checkRos2Options(o).isOk()) << bad;
+  }
+  Ros2Options spaced;
+  spaced.frame_id = "my frame";
+  EXPECT_FALSE(checkRos2Options(spaced).isOk());
+  transport::TransportOptions transport;
+  transport.domain_id = privateDomain();
+  auto bridge = Ros2Bridge::create(transport, "ros2_options_test", *checked);
+  ASSERT_TRUE(bridge.isOk()) << bridge.status().toString();
+  Peer peer(privateDomain());
+  Collector<nav_msgs::msg::PathPubSubType> path(peer, "rt/fleet_a/asymov/f1/path",
+                                                internal::Latching::kTransientLocal);
+  ASSERT_TRUE((*bridge)->publishPlan(smallPlan()).isOk());
+  auto got = path.waitFor(1);
+  ASSERT_EQ(got.size(), 1U);
+  EXPECT_EQ(got[0].header().frame_id(), "warehouse");
+  EXPECT_EQ(got[0].poses()[0].header().frame_id(), "warehouse");
 }
 
 TEST_F(Ros2BridgeTest, ANewSceneResetsPathsAndClearsPlanMarkers) {

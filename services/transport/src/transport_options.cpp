@@ -103,7 +103,7 @@ StatusOr<ServerAddress> parseServerAddress(std::string_view text) {
 void addTransportFlags(CLI::App& app, TransportFlagValues& values) {
   app.add_option_function<std::string>(
          "--domain", [&values](const std::string& v) { values.domain_id = v; },
-         "DDS domain id [0, 232] (env ASYMOV_DOMAIN_ID, default 0)")
+         "DDS domain id [0, 232] (env ASYMOV_DOMAIN_ID, else ROS_DOMAIN_ID, default 0)")
       ->group("Transport");
   app.add_option_function<std::string>(
          "--transport", [&values](const std::string& v) { values.transport = v; },
@@ -144,7 +144,12 @@ StatusOr<TransportOptions> resolveTransportOptions(const TransportFlagValues& fl
   };
 
   TransportOptions options;
-  if (auto domain = pick(flags.domain_id, "--domain", "ASYMOV_DOMAIN_ID")) {
+  auto domain = pick(flags.domain_id, "--domain", "ASYMOV_DOMAIN_ID");
+  // ROS 2's variable, so that asymov joins the ROS 2 system it is run in (ours wins when both are set).
+  if (!domain) {
+    if (auto ros = lookup("ROS_DOMAIN_ID")) domain = std::make_pair(*ros, std::string("ROS_DOMAIN_ID"));
+  }
+  if (domain) {
     auto id = parseDomainId(domain->first);
     if (!id.isOk()) return fromSource(id.status(), domain->second, domain->first);
     options.domain_id = *id;

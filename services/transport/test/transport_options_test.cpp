@@ -146,6 +146,22 @@ TEST(TransportOptions, PeersImplyStaticPeersAndAreChecked) {
   EXPECT_EQ(client->mode, TransportMode::kDiscoveryClientUdp);
 }
 
+TEST(TransportOptions, RosDomainIdIsHonouredAfterOurs) {
+  auto ros = resolveTransportOptions(TransportFlagValues{}, fakeEnv({{"ROS_DOMAIN_ID", "42"}}));
+  ASSERT_TRUE(ros.isOk()) << ros.status().toString();
+  EXPECT_EQ(ros->domain_id, 42u);
+  auto ours = resolveTransportOptions(TransportFlagValues{},
+                                      fakeEnv({{"ROS_DOMAIN_ID", "42"}, {"ASYMOV_DOMAIN_ID", "7"}}));
+  ASSERT_TRUE(ours.isOk());
+  EXPECT_EQ(ours->domain_id, 7u);
+  TransportFlagValues flag;
+  flag.domain_id = "3";
+  EXPECT_EQ(resolveTransportOptions(flag, fakeEnv({{"ROS_DOMAIN_ID", "42"}}))->domain_id, 3u);
+  auto bad = resolveTransportOptions(TransportFlagValues{}, fakeEnv({{"ROS_DOMAIN_ID", "500"}}));
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_NE(bad.status().message().find("ROS_DOMAIN_ID"), std::string::npos) << bad.status().message();
+}
+
 TEST(TransportOptions, SecurityNeedsACompleteEnclave) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("asymov_enclave_" + std::to_string(::getpid()));

@@ -8,6 +8,9 @@
 #include <geometry_msgs/msg/Pose.h>
 #include <nav_msgs/msg/Path.h>
 
+#include <cstdint>
+#include <string>
+
 #include "asymov/ros2/messages.h"
 
 namespace asymov::ros2::internal {
@@ -19,9 +22,21 @@ double fromRosTime(const builtin_interfaces::msg::Time& time);
 geometry_msgs::msg::Pose toRosPose(double x, double y, double z, double yaw);
 double yawOf(const geometry_msgs::msg::Quaternion& q);
 
-nav_msgs::msg::Path toDds(const RobotPath& path);
+// How a plan is stamped: its frame, and the ROS time of plan time 0 (nanoseconds since the epoch;
+// the bridge takes the wall clock when it publishes).
+struct Stamping {
+  std::string frame_id = "map";
+  std::int64_t origin_ns = 0;
+};
+builtin_interfaces::msg::Time rosTimeOfNanoseconds(std::int64_t ns);
+std::int64_t nanosecondsOf(const builtin_interfaces::msg::Time& time);
+std::int64_t wallClockNanoseconds();
+
+// The path's header: frame and origin; each pose: frame and origin + its plan time.
+nav_msgs::msg::Path toDds(const RobotPath& path, const Stamping& stamping = {});
+// Pose times relative to the header's stamp (the plan's start).
 RobotPath fromDds(const std::string& robot, const nav_msgs::msg::Path& path);
-asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result);
+asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result, const Stamping& stamping = {});
 PlanResultMsg fromDds(const asymov_msgs::msg::PlanResult& result);
 asymov_msgs::msg::PlanProgress toDds(const PlanProgressMsg& progress);
 PlanProgressMsg fromDds(const asymov_msgs::msg::PlanProgress& progress);

@@ -25,8 +25,8 @@ inline constexpr std::array<Colour, 7> kRobotColours{{{0.839F, 0.153F, 0.157F}, 
                                                       {1.000F, 0.498F, 0.055F},    // #ff7f0e
                                                       {0.090F, 0.745F, 0.812F},    // #17becf
                                                       {0.890F, 0.467F, 0.761F}}};  // #e377c2
-inline constexpr Colour kObjectColour{0.549F, 0.427F, 0.192F};                      // #8c6d31
-inline constexpr Colour kObstacleColour{0.620F, 0.620F, 0.620F};                    // #9e9e9e
+inline constexpr Colour kObjectColour{0.549F, 0.427F, 0.192F};                     // #8c6d31
+inline constexpr Colour kObstacleColour{0.620F, 0.620F, 0.620F};                   // #9e9e9e
 
 inline const Colour& robotColour(std::size_t k) { return kRobotColours[k % kRobotColours.size()]; }
 

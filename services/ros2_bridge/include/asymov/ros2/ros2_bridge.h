@@ -44,10 +44,13 @@ class Ros2Bridge {
   // The participant's publisher and subscriber must have no partition (ParticipantFactory's have
   // none). A participant with shared memory is fine for Fast DDS peers; Cyclone DDS / ROS 2 nodes
   // with rmw_cyclonedds talk UDP, so prefer TransportMode::kUdpOnly when they are on this host.
-  static StatusOr<std::unique_ptr<Ros2Bridge>> create(std::shared_ptr<transport::Participant> participant);
+  // Topics under ros2.ros_namespace, poses in ros2.frame_id (checked: checkRos2Options).
+  static StatusOr<std::unique_ptr<Ros2Bridge>> create(std::shared_ptr<transport::Participant> participant,
+                                                      const Ros2Options& ros2 = {});
   // Same on a participant of its own (ParticipantFactory::create(options, name)).
   static StatusOr<std::unique_ptr<Ros2Bridge>> create(const transport::TransportOptions& options,
-                                                      const std::string& name = "asymov_ros2_bridge");
+                                                      const std::string& name = "asymov_ros2_bridge",
+                                                      const Ros2Options& ros2 = {});
   ~Ros2Bridge();
   Ros2Bridge(const Ros2Bridge&) = delete;
   Ros2Bridge& operator=(const Ros2Bridge&) = delete;
@@ -58,14 +61,17 @@ class Ros2Bridge {
   //  2. kPlanMarkersTopic gets a lone DELETEALL;
   //  3. kSceneMarkersTopic gets one MarkerArray: a DELETEALL, then obstacles (ns "obstacles"), objects
   //     (ns "objects") and robots (ns "robots") at their initial poses as CUBE / CYLINDER / SPHERE /
-  //     MESH_RESOURCE markers, and regions (ns "regions") as flat translucent CUBEs; frame "map".
+  //     MESH_RESOURCE markers, and regions (ns "regions") as flat translucent CUBEs; in the frame of
+  //     the options, stamped with the wall clock.
   // Call it when a request is accepted, before planning, so readers are in sync when the plan comes.
   Status publishScene(const geometry::Scene& scene);
 
   // robotPathTopic(robot) for every robot of the plan (a nav_msgs/Path of robotPaths(plan); a writer
   // created here, for a robot publishScene did not announce, may miss VOLATILE readers), then
   // kPlanMarkersTopic: a DELETEALL marker, a LINE_STRIP per robot path (ns "paths"), the objects'
-  // shapes at their final placement (ns "placements") and the goal regions (ns "goals").
+  // shapes at their final placement (ns "placements") and the goal regions (ns "goals"). Stamps in ROS
+  // time: plan time 0 is the wall clock now (the paths' and markers' header stamp), each pose is
+  // stamped at that plus its plan time.
   Status publishPlan(const plan::PlanFile& plan);
 
   Status publishProgress(const PlanProgressMsg& progress);  // kPlanProgressTopic
@@ -91,15 +97,21 @@ class Ros2Bridge {
   int requestPublishers() const;
   // Path topics written so far ("rt/asymov/f1/path", ...), sorted.
   std::vector<std::string> pathTopics() const;
+  const Ros2Options& options() const { return options_; }
+  const Ros2Topics& topics() const { return topics_; }
 
   const std::shared_ptr<transport::Participant>& participant() const { return participant_; }
 
  private:
-  explicit Ros2Bridge(std::shared_ptr<transport::Participant> participant);
+  Ros2Bridge(std::shared_ptr<transport::Participant> participant, Ros2Options options);
+  // Announces the bridge's node and its endpoints on ros_discovery_info. Caller holds endpoints_->mutex.
+  Status publishGraph();
   // The writer of robotPathTopic(robot), created on first use. Caller holds endpoints_->mutex.
   StatusOr<eprosima::fastdds::dds::DataWriter*> pathWriter(const std::string& robot);
 
   std::shared_ptr<transport::Participant> participant_;
+  Ros2Options options_;
+  Ros2Topics topics_;
   std::unique_ptr<internal::BridgeEndpoints> endpoints_;
 };
 
