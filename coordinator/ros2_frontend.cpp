@@ -124,6 +124,8 @@ void Ros2Frontend::run() {
       spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway",
                    msg.correlation_id);
     }
+    if (Status st = bridge_->publishAccepted(msg.correlation_id); !st.isOk())
+      spdlog::warn("ros2: accepted answer not published: {}", st.toString());
     const std::string id = msg.correlation_id;
     auto progress = [this, id](const hybrid::SearchStats& s, std::size_t frontier) {
       ros2::PlanProgressMsg p;

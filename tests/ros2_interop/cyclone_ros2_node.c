@@ -6,7 +6,11 @@
  * robots' path topics), then the real one — and checks each PlanResult by its correlation id and
  * everything published for the plan; then a late transient-local subscriber must get the last path.
  *
- * usage: cyclone_ros2_node DOMAIN PROBLEM_DIR ROBOT TIMEOUT_S
+ * With a fifth argument "first-large" the node sends only the real request, as its very first one:
+ * its result (a plan, hundreds of kB) is then the first sample this fresh reader gets from the
+ * result writer (the case where a reader that has had no heartbeat yet may drop a fragmented sample).
+ *
+ * usage: cyclone_ros2_node DOMAIN PROBLEM_DIR ROBOT TIMEOUT_S [first-large]
  * exit: 0 all checks passed, 1 a check failed, 2 timeout / setup error. */
 #include <dds/dds.h>
 #include <stdarg.h>
@@ -164,7 +168,7 @@ static double stamp(const builtin_interfaces_msg_Time* t) { return t->sec + t->n
 struct State {
   const char* robot;
   char ok_id[64], bad_id[64];
-  int ok_result, bad_result, path_samples, plan_marker_samples, scene_marker_samples, progress_ok;
+  int accepted, ok_result, bad_result, path_samples, plan_marker_samples, scene_marker_samples, progress_ok;
   uint32_t path_poses, result_path_poses, line_strip_points;
   double path_last_x, result_last_x;
 };
@@ -215,6 +219,14 @@ static void on_scene_markers(struct State* st, const visualization_msgs_msg_Mark
 }
 
 static void on_result(struct State* st, const asymov_msgs_msg_PlanResult* r) {
+  if (strcmp(r->status, "ACCEPTED") == 0) { /* "taken, being planned": not the answer */
+    if (r->exit_code != -1) fail("ACCEPTED result with exit_code %d, expected -1", r->exit_code);
+    if ((strcmp(r->correlation_id, st->ok_id) == 0 && st->ok_result) ||
+        (strcmp(r->correlation_id, st->bad_id) == 0 && st->bad_result))
+      fail("ACCEPTED after its answer (%s)", r->correlation_id);
+    st->accepted++;
+    return;
+  }
   if (strcmp(r->correlation_id, st->bad_id) == 0) {
     st->bad_result++;
     if (r->exit_code != 30) fail("broken request: exit_code %d, expected 30 (input error)", r->exit_code);
@@ -268,10 +280,11 @@ static void on_progress_v(struct State* st, const void* s) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    fprintf(stderr, "usage: %s DOMAIN PROBLEM_DIR ROBOT TIMEOUT_S\n", argv[0]);
+  if (argc != 5 && !(argc == 6 && strcmp(argv[5], "first-large") == 0)) {
+    fprintf(stderr, "usage: %s DOMAIN PROBLEM_DIR ROBOT TIMEOUT_S [first-large]\n", argv[0]);
     return 2;
   }
+  const int first_large = argc == 6;
   dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
   const char* dir = argv[2];
   struct State st;
@@ -339,16 +352,16 @@ int main(int argc, char** argv) {
   char* padded_domain = with_comment_padding(domain_pddl);
   asymov_msgs_msg_PlanRequest request = {
       st.ok_id, scene, "scene.yaml", padded_domain, "domain.pddl", problem, "problem.pddl", 1, 30.0};
-  if (dds_write(request_w, &broken) < 0) {
+  if (!first_large && dds_write(request_w, &broken) < 0) {
     fprintf(stderr, "cyclone_ros2_node: dds_write failed\n");
     return 2;
   }
-  printf("cyclone_ros2_node: sent request %s\n", st.bad_id);
+  if (!first_large) printf("cyclone_ros2_node: sent request %s\n", st.bad_id);
 
   /* Phase 2: its answer (exit 30) and the scene it announced, which resets the robot's path to its
    * initial pose (one pose) and clears the plan markers (both may precede our match: VOLATILE); the
    * path writer is matched. */
-  while (!(st.bad_result && st.scene_marker_samples && reader_matched(path_r) > 0)) {
+  while (!first_large && !(st.bad_result && st.scene_marker_samples && reader_matched(path_r) > 0)) {
     if (dds_time() > until) {
       fprintf(stderr,
               "cyclone_ros2_node: TIMEOUT: broken result %d, scene %d, path %d (reader matched %d), "
@@ -365,8 +378,11 @@ int main(int argc, char** argv) {
     drain(plan_markers_r, &st, on_plan_markers_v);
   }
   /* The reset path is written as its writer is created: a VOLATILE reader may match too late for it. */
-  check(st.path_samples == 0 || st.path_poses == 1, "the scene did not reset the path to the initial pose");
-  check(st.plan_marker_samples == 0 || st.line_strip_points == 0, "the scene did not clear the plan markers");
+  if (!first_large) {
+    check(st.path_samples == 0 || st.path_poses == 1, "the scene did not reset the path to the initial pose");
+    check(st.plan_marker_samples == 0 || st.line_strip_points == 0,
+          "the scene did not clear the plan markers");
+  }
   if (dds_write(request_w, &request) < 0) {
     fprintf(stderr, "cyclone_ros2_node: dds_write failed\n");
     return 2;
@@ -391,7 +407,8 @@ int main(int argc, char** argv) {
   }
   drain(progress_r, &st, on_progress_v);
 
-  check(st.ok_result == 1 && st.bad_result == 1, "each request answered exactly once");
+  check(st.ok_result == 1 && st.bad_result == (first_large ? 0 : 1), "each request answered exactly once");
+  check(st.accepted >= 1, "no ACCEPTED result before the answer");
   check(st.line_strip_points >= 2, "no LINE_STRIP of >= 2 points for the robot in plan_markers");
   check(st.path_poses == st.result_path_poses, "topic path and result path differ in pose count");
   check(st.path_last_x == st.result_last_x, "topic path and result path end at different poses");

@@ -158,6 +158,9 @@ int main(int argc, char** argv) {
     if (!(*bridge)->waitForResultSubscribers(1, deadline.within(std::chrono::seconds(5)))) {
       std::printf("ros2_gateway_harness: no result subscriber matched yet, answering anyway\n");
     }
+    if (Status s = (*bridge)->publishAccepted(request.correlation_id); !s.isOk()) {
+      std::fprintf(stderr, "ros2_gateway_harness: %s\n", s.toString().c_str());
+    }
     auto result = answer(**bridge, request, fs::path(out_dir) / std::to_string(answered));
     std::ofstream(fs::path(out_dir) / std::to_string(answered) / "correlation_id") << request.correlation_id;
     if (Status s = (*bridge)->publishResult(result); !s.isOk()) {

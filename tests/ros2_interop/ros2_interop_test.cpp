@@ -70,6 +70,43 @@ TEST(Ros2Interop, CycloneNodeSeesPathsAndMarkersAndGetsItsPlanByCorrelationId) {
   if (!::testing::Test::HasFailure()) fs::remove_all(work);
 }
 
+// A fresh ROS 2 node whose very first request has a large answer (B1's result, hundreds of kB, in
+// fragments): 20 nodes one after the other, each a new Cyclone DDS process, against one gateway.
+TEST(Ros2Interop, AFreshNodesFirstLargeResultArrives20Times) {
+  constexpr int kRuns = 20;
+  const auto domain = asymov::ros2::testing::privateDomainId();
+  const fs::path work = fs::temp_directory_path() / ("asymov-ros2-first-large-" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fs::path problem = fs::path(ASYMOV_SOURCE_DIR) / "problems" / "b1";
+  ChildProcess gateway(ROS2_GATEWAY_HARNESS,
+                       {"--out", (work / "received").string(), "--requests", std::to_string(kRuns),
+                        "--timeout", "600", "--domain", std::to_string(domain), "--transport", "udp-only"},
+                       (work / "gateway.log").string());
+  ASSERT_GT(gateway.pid(), 0);
+  ASSERT_TRUE(gateway.waitForLog("ready", 30s)) << gateway.log();
+  ::unsetenv("CYCLONEDDS_URI");
+  int arrived = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    ChildProcess node(CYCLONE_ROS2_NODE,
+                      {std::to_string(domain), problem.string(), "f1", "60", "first-large"},
+                      (work / ("node-" + std::to_string(run) + ".log")).string());
+    ASSERT_GT(node.pid(), 0);
+    ASSERT_TRUE(node.waitExit(90s)) << "cyclone_ros2_node did not finish\n" << node.log();
+    if (node.exitCode() == 0) {
+      ++arrived;
+    } else {
+      ADD_FAILURE() << "run " << run << ": cyclone_ros2_node exit " << node.exitCode().value_or(-1) << "\n"
+                    << node.log();
+    }
+  }
+  EXPECT_EQ(arrived, kRuns);
+  std::cout << arrived << " of " << kRuns << " fresh nodes got their first (large) result\n";
+  ASSERT_TRUE(gateway.waitExit(60s)) << gateway.log();
+  EXPECT_EQ(gateway.exitCode(), 0) << gateway.log();
+  if (!::testing::Test::HasFailure()) fs::remove_all(work);
+}
+
 #ifdef ASYMOV_COORDINATOR
 // The same ROS 2 node against asymov-coordinator --ros2 (embedded roadmaps, UDP only).
 TEST(Ros2Interop, CycloneNodeGetsItsPlanFromTheCoordinator) {

@@ -277,6 +277,15 @@ Status Ros2Bridge::publishProgress(const PlanProgressMsg& progress) {
   return write(endpoints_->progress, &sample);
 }
 
+Status Ros2Bridge::publishAccepted(const std::string& correlation_id) {
+  PlanResultMsg accepted;
+  accepted.correlation_id = correlation_id;
+  accepted.exit_code = kAcceptedExitCode;
+  accepted.status = kAcceptedStatus;
+  accepted.diagnostics = "planning; the result follows with the same correlation_id";
+  return publishResult(accepted);
+}
+
 Status Ros2Bridge::publishResult(const PlanResultMsg& result) {
   auto sample =
       internal::toDds(result, internal::Stamping{options_.frame_id, internal::wallClockNanoseconds()});

@@ -22,6 +22,10 @@ struct PlanRequestMsg {
   bool operator==(const PlanRequestMsg&) const = default;
 };
 
+// The exit_code and status of the PlanResult that says a request was taken (Ros2Bridge::publishAccepted).
+inline constexpr std::int32_t kAcceptedExitCode = -1;
+inline constexpr const char* kAcceptedStatus = "ACCEPTED";
+
 // asymov_msgs/PlanProgress.
 struct PlanProgressMsg {
   std::string correlation_id;

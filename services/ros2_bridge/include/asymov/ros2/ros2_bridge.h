@@ -9,8 +9,9 @@
 // RViz 2 get the last scene and the last plan).
 //
 // Serving a request, recommended order (tests/ros2_interop's harness follows it):
-//   onPlanRequest(queue it)  ->  planning thread: publishScene(scene), publishProgress(...) while
-//   planning, publishPlan(plan) if solved, waitForResultSubscribers(1, 5 s), publishResult(result).
+//   onPlanRequest(queue it)  ->  planning thread: publishScene(scene), waitForResultSubscribers(1, 5 s),
+//   publishAccepted(id), publishProgress(...) while planning, publishPlan(plan) if solved,
+//   publishResult(result).
 #pragma once
 
 #include <functional>
@@ -74,6 +75,10 @@ class Ros2Bridge {
   // stamped at that plus its plan time.
   Status publishPlan(const plan::PlanFile& plan);
 
+  // A small PlanResult (status "ACCEPTED", exit_code kAcceptedExitCode) for a request taken: the
+  // requester knows it is being planned, and its result reader gets this writer's heartbeat before
+  // the large answer (a fresh Cyclone DDS reader may drop a fragmented first sample; docs/ros2.md).
+  Status publishAccepted(const std::string& correlation_id);
   Status publishProgress(const PlanProgressMsg& progress);  // kPlanProgressTopic
   Status publishResult(const PlanResultMsg& result);        // kPlanResultTopic
 
