@@ -26,7 +26,7 @@ if [[ "$secure" == --security ]]; then
   "$repo/deploy/security/make-ca.sh" "$work/keystore" team --workers 2 --task-workers 0 >/dev/null ||
     fail "make-ca.sh could not make the keystore"
   team_security=(--security "$work/keystore")
-  client_security=(--security "$work/keystore/enclaves/client")
+  client_security=(--security "$work/keystore/enclaves/client" --wait-coordinator 40)
 fi
 "$repo/deploy/launch.sh" --workers 2 --domain "$domain" --bin "$bin" --log-dir "$work/logs" "${team_security[@]}" \
   >"$work/launch.out" 2>&1 &

@@ -71,6 +71,13 @@ class SecurityTest : public DistributedTest {
   }
   static std::string enclave(const std::string& name) { return (keystore_ / "enclaves" / name).string(); }
   static std::vector<std::string> security(const std::string& name) { return {"--security", enclave(name)}; }
+  // The client's flags: its enclave, the coordinator, and a generous wait (authenticating with every
+  // participant of the team took more than the default 10 s under a full ctest -j2).
+  std::vector<std::string> secureClient() const {
+    auto args = security("client");
+    args.insert(args.end(), {"--coordinator", id("coordinator"), "--wait-coordinator", "40"});
+    return args;
+  }
 
   // Coordinator (heuristic on the task worker), two roadmap workers and the task worker, each with
   // its own identity.
@@ -97,8 +104,7 @@ TEST_F(SecurityTest, SecureTeamPlansB1AsWithoutSecurity) {
   const auto reference = embeddedActions("b1");
   ASSERT_FALSE(reference.empty());
   startSecureTeam();
-  auto client = security("client");
-  client.insert(client.end(), {"--coordinator", id("coordinator")});
+  auto client = secureClient();
   ASSERT_EQ(finish(startPlan("secure", "b1", true, client)), 0) << children_.back()->log();
   const auto plan = readPlan("secure");
   EXPECT_EQ(actions(plan), reference);
@@ -148,8 +154,7 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesDiscoversAndReadsNothing) {
   ASSERT_TRUE(progress.isOk());
 
   // A secure client plans meanwhile: requests, replies, progress and presence all flow.
-  auto client = security("client");
-  client.insert(client.end(), {"--coordinator", id("coordinator")});
+  auto client = secureClient();
   ASSERT_EQ(finish(startPlan("secure", "b1", true, client)), 0) << children_.back()->log();
   // A client without certificates finds no coordinator.
   auto& plain = startPlan("plain", "b1", true, {"--wait-coordinator", "3"});
@@ -179,7 +184,7 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesDiscoversAndReadsNothing) {
 TEST_F(SecurityTest, AWorkersIdentityCannotSendPlanRequests) {
   startSecureTeam();
   auto args = security("roadmap-1");
-  args.insert(args.end(), {"--coordinator", id("coordinator"), "--wait-coordinator", "10"});
+  args.insert(args.end(), {"--coordinator", id("coordinator"), "--wait-coordinator", "40"});
   auto& intruder = startPlan("intruder", "b1", true, args);
   EXPECT_EQ(finish(intruder), kExitInputError) << intruder.log();
   EXPECT_NE(intruder.log().find("PERMISSION_DENIED"), std::string::npos) << intruder.log();
@@ -187,8 +192,7 @@ TEST_F(SecurityTest, AWorkersIdentityCannotSendPlanRequests) {
       << intruder.log();
   EXPECT_FALSE(fs::exists(planPath("intruder")));
   // The coordinator still serves its own client.
-  auto client = security("client");
-  client.insert(client.end(), {"--coordinator", id("coordinator")});
+  auto client = secureClient();
   EXPECT_EQ(finish(startPlan("secure", "b5", true, client)), 0) << children_.back()->log();
 }
 
@@ -207,8 +211,7 @@ TEST_F(SecurityTest, ARotatedIdentityRejoinsTheTeam) {
   ASSERT_TRUE(old.waitExit(kStart));
   clients_.erase("roadmap-2");
   startWorker("roadmap-2", security("roadmap-2"));  // READY, and the test's probe reaches it
-  auto client = security("client");
-  client.insert(client.end(), {"--coordinator", id("coordinator")});
+  auto client = secureClient();
   ASSERT_EQ(finish(startPlan("secure", "b5", true, client)), 0) << children_.back()->log();
   const auto stats = readPlan("secure")["statistics"]["distributed"];
   EXPECT_EQ(stats["local_fallbacks"], 0) << stats.dump();
