@@ -79,6 +79,20 @@ class SecurityTest : public DistributedTest {
     return args;
   }
 
+  // A roadmap worker started as `process` with enclave `name` stops before READY with exit 30, saying
+  // that DDS Security refused the enclave and why (`reason`).
+  void expectRefusedAtStartUp(const std::string& name, const std::string& process,
+                              const std::string& reason) {
+    auto args = security(name);
+    args.insert(args.begin(), {"--id", id(process)});
+    for (auto& a : domainFlags()) args.push_back(a);
+    auto& worker = spawn(ROADMAP_WORKER_BIN, args, name);
+    EXPECT_EQ(finish(worker), kExitInputError) << worker.log();
+    EXPECT_EQ(worker.log().find("READY"), std::string::npos) << worker.log();
+    EXPECT_NE(worker.log().find("DDS Security refused this enclave: "), std::string::npos) << worker.log();
+    EXPECT_NE(worker.log().find(reason), std::string::npos) << worker.log();
+  }
+
   // Coordinator (heuristic on the task worker), two roadmap workers and the task worker, each with
   // its own identity.
   void startSecureTeam() {
@@ -232,25 +246,11 @@ TEST_F(SecurityTest, TheRos2TopicsNeedTheGatewayGrant) {
 }
 
 TEST_F(SecurityTest, TamperedPermissionsAreRefusedAtStartUp) {
-  auto args = security("tampered");
-  args.insert(args.begin(), {"--id", id("roadmap-1")});
-  for (auto& a : domainFlags()) args.push_back(a);
-  auto& worker = spawn(ROADMAP_WORKER_BIN, args, "tampered");
-  EXPECT_EQ(finish(worker), kExitInputError) << worker.log();
-  EXPECT_EQ(worker.log().find("READY"), std::string::npos) << worker.log();
-  EXPECT_NE(worker.log().find("DDS Security refused this enclave"), std::string::npos) << worker.log();
-  EXPECT_NE(worker.log().find("permissions"), std::string::npos) << worker.log();
+  expectRefusedAtStartUp("tampered", "roadmap-1", "tampered/permissions.p7s: its signature does not verify");
 }
 
 TEST_F(SecurityTest, ExpiredCertificateIsRefusedAtStartUp) {
-  auto args = security("lapsed");
-  args.insert(args.begin(), {"--id", id("roadmap-3")});
-  for (auto& a : domainFlags()) args.push_back(a);
-  auto& worker = spawn(ROADMAP_WORKER_BIN, args, "lapsed");
-  EXPECT_EQ(finish(worker), kExitInputError) << worker.log();
-  EXPECT_EQ(worker.log().find("READY"), std::string::npos) << worker.log();
-  EXPECT_NE(worker.log().find("DDS Security refused this enclave"), std::string::npos) << worker.log();
-  EXPECT_NE(worker.log().find("expired"), std::string::npos) << worker.log();
+  expectRefusedAtStartUp("lapsed", "roadmap-3", "lapsed/cert.pem: certificate has expired");
 }
 
 TEST_F(SecurityTest, AnIncompleteEnclaveIsAnInputError) {
