@@ -41,9 +41,12 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
 StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(
     std::shared_ptr<transport::Participant> participant, CoordinatorService& service,
     const ros2::Ros2Options& ros2) {
-  auto bridge = ros2::Ros2Bridge::create(std::move(participant), ros2);
+  auto bridge = ros2::Ros2Bridge::create(participant, ros2);
   if (!bridge.isOk()) return bridge.status();
+  auto validate = ros2::ValidatePlanService::create(participant, ros2);
+  if (!validate.isOk()) return validate.status();
   std::unique_ptr<Ros2Frontend> self(new Ros2Frontend(std::move(*bridge), service));
+  self->validate_ = std::move(*validate);
   Ros2Frontend* raw = self.get();
   self->bridge_->onPlanRequest([raw](const ros2::PlanRequestMsg& msg) {
     std::lock_guard<std::mutex> lock(raw->mutex_);

@@ -12,6 +12,7 @@
 
 #include "asymov/core/status.h"
 #include "asymov/ros2/ros2_bridge.h"
+#include "asymov/ros2/validate_plan_service.h"
 #include "coordinator_service.h"
 
 namespace asymov::coordinator {
@@ -33,6 +34,7 @@ class Ros2Frontend {
   void publishScene(const std::string& yaml, const std::string& name);
 
   std::unique_ptr<ros2::Ros2Bridge> bridge_;
+  std::unique_ptr<ros2::ValidatePlanService> validate_;  // asymov_msgs/srv/ValidatePlan
   CoordinatorService& service_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -174,8 +174,8 @@ identity() {
         subscribe+=("asymov/rpc/$id/request" "asymov/rpc/$id/cancel" "asymov/watchdog/$id-*")
       done
       if [[ $ros2 == 1 ]]; then
-        publish+=("rt/asymov/*" "ros_discovery_info")
-        subscribe+=("rt/asymov/plan_request")
+        publish+=("rt/asymov/*" "rr/asymov/*" "ros_discovery_info")
+        subscribe+=("rt/asymov/plan_request" "rq/asymov/*")
       fi
       ;;
     roadmap-worker | task-worker)
@@ -191,8 +191,8 @@ identity() {
       subscribe=("asymov/rpc/$servers/reply" "asymov/presence" "asymov/plan_progress")
       ;;
     ros2-node)
-      publish=("rt/asymov/plan_request")
-      subscribe=("rt/asymov/*")
+      publish=("rt/asymov/plan_request" "rq/asymov/*")
+      subscribe=("rt/asymov/*" "rr/asymov/*")
       ;;
     *) die "unknown role '$role' (coordinator, roadmap-worker, task-worker, client, ros2-node)" ;;
   esac

@@ -22,6 +22,8 @@ set(ASYMOV_ROS2_MSGS
   asymov_msgs/msg/PlanRequest
   asymov_msgs/msg/PlanResult
   asymov_msgs/msg/PlanProgress
+  asymov_msgs/srv/ValidatePlan_Request
+  asymov_msgs/srv/ValidatePlan_Response
   rmw_dds_common/msg/Gid
   rmw_dds_common/msg/NodeEntitiesInfo
   rmw_dds_common/msg/ParticipantEntitiesInfo

@@ -7,6 +7,7 @@ add_library(asymov_ros2
   src/dds_conversions.cpp
   src/markers.cpp
   src/ros2_bridge.cpp
+  src/validate_plan_service.cpp
 )
 add_library(asymov::ros2 ALIAS asymov_ros2)
 target_include_directories(asymov_ros2 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -18,9 +19,11 @@ asymov_install_library(asymov_ros2 ros2 ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(ros2_bridge_test test/robot_paths_test.cpp test/markers_test.cpp test/wire_layout_test.cpp
-                                 test/ros2_bridge_test.cpp)
-  # The tests read the DDS types and the internal conversions directly.
-  target_include_directories(ros2_bridge_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                 test/ros2_bridge_test.cpp ${PROJECT_SOURCE_DIR}/services/plan/test/plan_fixture.cpp)
+  # The tests read the DDS types and the internal conversions directly; plans from the plan tests' fixture.
+  target_include_directories(ros2_bridge_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                      ${PROJECT_SOURCE_DIR}/services/plan/test)
+  target_compile_definitions(ros2_bridge_test PRIVATE ASYMOV_PLAN_TEST_DATA="${PROJECT_SOURCE_DIR}/services/plan/test/data")
   target_link_libraries(ros2_bridge_test PRIVATE asymov::ros2 asymov::ros2_idl asymov::warnings GTest::gtest_main)
   gtest_discover_tests(ros2_bridge_test PROPERTIES TIMEOUT 60 LABELS "ros2")
 endif()

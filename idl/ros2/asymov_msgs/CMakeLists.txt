@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PlanRequest.msg"
   "msg/PlanResult.msg"
   "msg/PlanProgress.msg"
+  "srv/ValidatePlan.srv"
   DEPENDENCIES nav_msgs
 )
 

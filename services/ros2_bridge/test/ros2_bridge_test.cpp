@@ -5,11 +5,15 @@
 
 #include <asymov_msgs/msg/PlanRequestPubSubTypes.h>
 #include <asymov_msgs/msg/PlanResultPubSubTypes.h>
+#include <asymov_msgs/srv/ValidatePlan_RequestPubSubTypes.h>
+#include <asymov_msgs/srv/ValidatePlan_ResponsePubSubTypes.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/msg/PathPubSubTypes.h>
 #include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
@@ -24,11 +28,15 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
+#include "asymov/plan/plan_json.h"
+#include "asymov/ros2/validate_plan_service.h"
 #include "internal/dds_conversions.h"
 #include "internal/ros2_qos.h"
+#include "plan_fixture.h"
 #include "private_domain.h"
 
 namespace asymov::ros2 {
@@ -375,6 +383,122 @@ TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
   EXPECT_EQ(got[0].paths()[0].poses().size(), 3U);
   EXPECT_EQ(got[0].paths()[1].header().frame_id(), "map");
   peer_->publisher()->delete_datawriter(writer);
+}
+
+}  // namespace
+}  // namespace asymov::ros2
+
+namespace asymov::ros2 {
+namespace {
+
+// The reply side of a ROS 2 client as rmw_fastrtps_cpp writes it: every reply with its related
+// sample identity.
+class ReplyReader : public fdds::DataReaderListener {
+ public:
+  ReplyReader(Peer& peer, const std::string& topic) : peer_(peer) {
+    reader_ = peer.subscriber()->create_datareader(
+        peer.topic<asymov_msgs::srv::ValidatePlan_ResponsePubSubType>(topic),
+        internal::rosReaderQos(internal::Latching::kVolatile), this, fdds::StatusMask::data_available());
+  }
+  ~ReplyReader() override {
+    reader_->set_listener(nullptr);
+    peer_.subscriber()->delete_datareader(reader_);
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    asymov_msgs::srv::ValidatePlan_Response sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard lock(mutex_);
+      replies_.emplace_back(sample, info.related_sample_identity);
+      changed_.notify_all();
+    }
+  }
+  // The reply whose related sample identity is `request` (waits up to kWait).
+  std::optional<asymov_msgs::srv::ValidatePlan_Response> replyTo(
+      const eprosima::fastrtps::rtps::SampleIdentity& request) {
+    std::unique_lock lock(mutex_);
+    std::optional<asymov_msgs::srv::ValidatePlan_Response> found;
+    changed_.wait_for(lock, kWait, [&] {
+      for (const auto& [reply, related] : replies_)
+        if (related == request) found = reply;
+      return found.has_value();
+    });
+    return found;
+  }
+  fdds::DataReader* reader() const { return reader_; }
+
+ private:
+  Peer& peer_;
+  fdds::DataReader* reader_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::pair<asymov_msgs::srv::ValidatePlan_Response, eprosima::fastrtps::rtps::SampleIdentity>>
+      replies_;
+};
+
+// asymov_msgs/srv/ValidatePlan answered as a ROS 2 service of rmw_fastrtps: a client written to its
+// conventions (rq/…Request, rr/…Reply, the reply reader's GUID in the request's related sample
+// identity) gets, for each request, the reply whose related sample identity names that request.
+TEST(ValidatePlanServiceTest, AnswersAsAnRmwFastrtpsServiceDoes) {
+  transport::TransportOptions options;
+  options.domain_id = privateDomain();
+  auto participant = transport::ParticipantFactory::create(options, "validate_plan_test");
+  ASSERT_TRUE(participant.isOk()) << participant.status().toString();
+  auto service = ValidatePlanService::create(*participant);
+  ASSERT_TRUE(service.isOk()) << service.status().toString();
+  EXPECT_EQ(serviceRequestTopic("asymov", kValidatePlanService), "rq/asymov/validate_planRequest");
+
+  Peer peer(privateDomain());
+  EXPECT_EQ(peer.remoteWriterType("rr/asymov/validate_planReply"),
+            "asymov_msgs::srv::dds_::ValidatePlan_Response_");
+  ReplyReader replies(peer, "rr/asymov/validate_planReply");
+  ASSERT_NE(replies.reader(), nullptr);
+  fdds::DataWriter* requests = peer.publisher()->create_datawriter(
+      peer.topic<asymov_msgs::srv::ValidatePlan_RequestPubSubType>("rq/asymov/validate_planRequest"),
+      internal::rosWriterQos(internal::Latching::kVolatile));
+  ASSERT_NE(requests, nullptr);
+  for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
+    fdds::PublicationMatchedStatus pub;
+    requests->get_publication_matched_status(pub);
+    fdds::SubscriptionMatchedStatus sub;
+    replies.reader()->get_subscription_matched_status(sub);
+    if (pub.current_count > 0 && sub.current_count > 0) break;
+    std::this_thread::sleep_for(5ms);
+  }
+  auto send = [&](const std::string& plan_json) {
+    asymov_msgs::srv::ValidatePlan_Request request;
+    request.plan_json(plan_json);
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity().writer_guid(replies.reader()->guid());
+    EXPECT_TRUE(requests->write(&request, params));
+    // The reply names the request by its sequence number and the client's reply reader.
+    auto expected = params.sample_identity();
+    expected.writer_guid(replies.reader()->guid());
+    return expected;
+  };
+  plan::PlanFile good = plan::testing::makeRoomPlan(true);
+  plan::PlanFile teleport = good;
+  auto go = std::find_if(teleport.actions.begin(), teleport.actions.end(),
+                         [](const plan::PlanAction& a) { return !a.motions.empty(); });
+  ASSERT_NE(go, teleport.actions.end());
+  go->motions[0].waypoints[0].x += 3.0;  // the robot jumps 3 m at the start of its motion
+  const auto a = send(plan::planToJson(good).dump());
+  const auto b = send(plan::planToJson(teleport).dump());
+  const auto c = send("{not json");
+  auto valid = replies.replyTo(a);
+  ASSERT_TRUE(valid.has_value());
+  EXPECT_TRUE(valid->valid()) << valid->report();
+  EXPECT_EQ(valid->exit_code(), 0);
+  auto invalid = replies.replyTo(b);
+  ASSERT_TRUE(invalid.has_value());
+  EXPECT_FALSE(invalid->valid());
+  EXPECT_EQ(invalid->exit_code(), 12);
+  EXPECT_FALSE(invalid->report().empty());
+  auto garbage = replies.replyTo(c);
+  ASSERT_TRUE(garbage.has_value());
+  EXPECT_EQ(garbage->exit_code(), 30);
+  (void)peer.publisher()->delete_datawriter(requests);
 }
 
 }  // namespace
