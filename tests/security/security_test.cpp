@@ -144,28 +144,24 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesDiscoversAndReadsNothing) {
   auto matched = [&](const transport::fdds::SubscriptionMatchedStatus& s) {
     if (s.current_count_change > 0) ++matches;
   };
-  transport::Subscriber<presence::WorkerAnnouncementPubSubType>::Callbacks presence_cb;
-  presence_cb.on_sample = count;
-  presence_cb.on_matched = matched;
-  auto roster = transport::Subscriber<presence::WorkerAnnouncementPubSubType>::create(
-      *outsider, transport::kPresenceTopic, transport::kPresenceReaderProfile, presence_cb);
-  ASSERT_TRUE(roster.isOk());
-  transport::Subscriber<envelope::ReplyBatchPubSubType>::Callbacks reply_cb;
-  reply_cb.on_sample = count;
-  reply_cb.on_matched = matched;
-  auto replies = transport::Subscriber<envelope::ReplyBatchPubSubType>::create(
-      *outsider, "asymov/rpc/" + id("coordinator") + "/reply", transport::kRpcReaderProfile, reply_cb);
-  ASSERT_TRUE(replies.isOk());
-  auto requests = transport::Subscriber<envelope::RequestBatchPubSubType>::create(
-      *outsider, "asymov/rpc/" + id("roadmap-1") + "/request", transport::kRpcReaderProfile,
-      {.on_sample = count, .on_instance_gone = {}, .on_matched = matched, .on_liveliness = {}});
-  ASSERT_TRUE(requests.isOk());
-  transport::Subscriber<plan_service::PlanProgressPubSubType>::Callbacks progress_cb;
-  progress_cb.on_sample = count;
-  progress_cb.on_matched = matched;
-  auto progress = transport::Subscriber<plan_service::PlanProgressPubSubType>::create(
-      *outsider, "asymov/plan_progress", transport::kRpcReaderProfile, progress_cb);
-  ASSERT_TRUE(progress.isOk());
+  // A reader of `topic` on the outsider that counts what it matches and reads.
+  auto listen = [&]<typename PubSubT>(PubSubT*, const std::string& topic, const char* profile) {
+    typename transport::Subscriber<PubSubT>::Callbacks callbacks;
+    callbacks.on_sample = count;
+    callbacks.on_matched = matched;
+    auto subscriber = transport::Subscriber<PubSubT>::create(*outsider, topic, profile, callbacks);
+    EXPECT_TRUE(subscriber.isOk()) << topic;
+    return subscriber.isOk() ? std::move(*subscriber) : nullptr;
+  };
+  auto roster = listen(static_cast<presence::WorkerAnnouncementPubSubType*>(nullptr),
+                       transport::kPresenceTopic, transport::kPresenceReaderProfile);
+  auto replies = listen(static_cast<envelope::ReplyBatchPubSubType*>(nullptr),
+                        "asymov/rpc/" + id("coordinator") + "/reply", transport::kRpcReaderProfile);
+  auto requests = listen(static_cast<envelope::RequestBatchPubSubType*>(nullptr),
+                         "asymov/rpc/" + id("roadmap-1") + "/request", transport::kRpcReaderProfile);
+  auto progress = listen(static_cast<plan_service::PlanProgressPubSubType*>(nullptr), "asymov/plan_progress",
+                         transport::kRpcReaderProfile);
+  ASSERT_TRUE(roster && replies && requests && progress);
 
   // A secure client plans meanwhile: requests, replies, progress and presence all flow.
   auto client = secureClient();

@@ -68,19 +68,16 @@ json keyframes(const internal::WorldTimeline& timeline, const PlanFile& plan, in
       }
     }
   }
+  auto samePose = [](const json& p, const json& q) { return p[1] == q[1] && p[2] == q[2] && p[3] == q[3]; };
   json out = json::array();
-  json last;
   for (double t : times) {
-    const Pose2 p = timeline.poseAt(b, t);
-    json k = poseJson(t, p);
-    // Drop keyframes inside a rest (same pose before and after): they add nothing to the page.
-    if (out.size() >= 2 && k[1] == last[1] && k[2] == last[2] && k[3] == last[3] &&
-        out[out.size() - 2][1] == k[1] && out[out.size() - 2][2] == k[2] && out[out.size() - 2][3] == k[3]) {
-      out.back() = k;
+    json k = poseJson(t, timeline.poseAt(b, t));
+    // Inside a rest (the last two keyframes and this one at one pose) only the rest's ends matter.
+    if (out.size() >= 2 && samePose(k, out.back()) && samePose(k, out[out.size() - 2])) {
+      out.back() = std::move(k);
     } else {
-      out.push_back(k);
+      out.push_back(std::move(k));
     }
-    last = k;
   }
   return out;
 }

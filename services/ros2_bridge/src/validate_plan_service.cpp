@@ -3,6 +3,7 @@
 
 #include <asymov_msgs/srv/ValidatePlan_RequestPubSubTypes.h>
 #include <asymov_msgs/srv/ValidatePlan_ResponsePubSubTypes.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -13,7 +14,6 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/WriteParams.h>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -133,12 +133,14 @@ StatusOr<std::unique_ptr<ValidatePlanService>> ValidatePlanService::create(
   const std::string rr = serviceReplyTopic(checked->ros_namespace, kValidatePlanService);
   auto reply_topic = participant->topic<asymov_msgs::srv::ValidatePlan_ResponsePubSubType>(rr);
   if (!reply_topic.isOk()) return reply_topic.status();
-  e.writer = participant->publisher()->create_datawriter(*reply_topic, internal::rosWriterQos(internal::Latching::kVolatile));
+  e.writer = participant->publisher()->create_datawriter(
+      *reply_topic, internal::rosWriterQos(internal::Latching::kVolatile));
   if (e.writer == nullptr) return participant->endpointRefused(true, rr, "ros2: ");
   auto request_topic = participant->topic<asymov_msgs::srv::ValidatePlan_RequestPubSubType>(rq);
   if (!request_topic.isOk()) return request_topic.status();
-  e.reader = participant->subscriber()->create_datareader(*request_topic, internal::rosReaderQos(internal::Latching::kVolatile),
-                                                          &e, fdds::StatusMask::data_available());
+  e.reader = participant->subscriber()->create_datareader(
+      *request_topic, internal::rosReaderQos(internal::Latching::kVolatile), &e,
+      fdds::StatusMask::data_available());
   if (e.reader == nullptr) return participant->endpointRefused(false, rq, "ros2: ");
   e.thread = std::thread([raw = self.get()] { raw->run(); });
   return self;

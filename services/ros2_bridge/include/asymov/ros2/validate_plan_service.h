@@ -29,8 +29,8 @@ inline constexpr const char* kValidatePlanService = "validate_plan";
 
 class ValidatePlanService {
  public:
-  static StatusOr<std::unique_ptr<ValidatePlanService>> create(std::shared_ptr<transport::Participant> participant,
-                                                               const Ros2Options& ros2 = {});
+  static StatusOr<std::unique_ptr<ValidatePlanService>> create(
+      std::shared_ptr<transport::Participant> participant, const Ros2Options& ros2 = {});
   ~ValidatePlanService();
   ValidatePlanService(const ValidatePlanService&) = delete;
   ValidatePlanService& operator=(const ValidatePlanService&) = delete;
