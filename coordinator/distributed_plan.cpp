@@ -33,6 +33,10 @@ namespace fs = std::filesystem;
 
 // How often a request is sent again to a coordinator lost during it that answers again.
 constexpr int kPlanResends = 2;
+// A coordinator acknowledges a plan request as it arrives (before it queues behind another client's):
+// a request lost in a mutual re-discovery (both sides paused or cut off past the participant lease)
+// is sent again after this instead of waiting out the whole reply deadline.
+constexpr std::chrono::seconds kPlanAckTimeout{10};
 
 int unavailableError(const std::string& message) {
   std::cerr << "error: " << message << "\n";
@@ -144,6 +148,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   transport::RpcClientOptions client_options;
   client_options.server_id = coordinator;
   client_options.flush_delay = std::chrono::microseconds(0);
+  client_options.ack_timeout = kPlanAckTimeout;
   auto client = transport::RpcClient::create(*participant, client_options);
   if (!client.isOk()) return joinError("", client.status());
   if (Status st = (*client)->waitForServer(find_deadline.within(std::chrono::seconds(5))); !st.isOk()) {

@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -44,7 +45,8 @@ class DistributedTest : public ::testing::Test {
     children_.clear();
     // Workers and coordinators killed with SIGKILL leave their shared memory behind.
     transport::cleanStaleSharedMemory();
-    if (!HasFailure()) fs::remove_all(dir_);
+    // ASYMOV_KEEP_TEST_LOGS=1 keeps the processes' logs of passing tests too (timing investigations).
+    if (!HasFailure() && std::getenv("ASYMOV_KEEP_TEST_LOGS") == nullptr) fs::remove_all(dir_);
   }
 
   std::string id(const std::string& name) const { return name + "-" + std::to_string(::getpid()); }

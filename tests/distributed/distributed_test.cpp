@@ -106,8 +106,9 @@ TEST_F(DistributedTest, SceneFilesTravelWithTheScene) {
   EXPECT_EQ(actions(readPlan("octomap")), reference);
 }
 
-// 2c. The coordinator paused mid-request past its lease: the client sees it lost, waits for it and
-// sends the request again; the plan is the embedded one.
+// 2c. The coordinator paused mid-request past its lease: the client sees it lost and waits for it;
+// the coordinator, resumed, restarts its participant (its peers dropped it) and the client sends the
+// request again to it; the plan is the embedded one.
 TEST_F(DistributedTest, ClientSendsAgainAfterItsCoordinatorPaused) {
   const auto reference = embeddedActions("b1");
   startWorker("w1", {"--grow-delay-ms", "700"});
@@ -116,8 +117,12 @@ TEST_F(DistributedTest, ClientSendsAgainAfterItsCoordinatorPaused) {
   ASSERT_TRUE(coordinator.waitForLog("request ", kPlan)) << coordinator.log();
   coordinator.signal(SIGSTOP);
   ASSERT_TRUE(plan.waitForLog("sending the request again", kStart)) << plan.log();
+  // The client drops a participant 1.5-2 s after it stopped; pause it surely past the 1.5 s at which
+  // the coordinator restarts.
+  std::this_thread::sleep_for(500ms);
   coordinator.signal(SIGCONT);
   ASSERT_EQ(finish(plan), 0) << plan.log() << "\n--- coordinator:\n" << coordinator.log();
+  EXPECT_TRUE(coordinator.waitForLog("serving again after the pause", kStart)) << coordinator.log();
   EXPECT_EQ(validate("paused"), 0);
   EXPECT_EQ(actions(readPlan("paused")), reference);
 }

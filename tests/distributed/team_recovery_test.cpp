@@ -47,33 +47,25 @@ TEST_F(DistributedTest, KilledWorkerThenRestartedUnderItsIdServesAgain) {
   EXPECT_FALSE(pool["workers"][id("w1")]["dropped"].get<bool>()) << pool.dump();
 }
 
-// The coordinator SIGSTOPped mid-plan for longer than the worker timeout, then resumed: it does not
-// blame its healthy workers for the deadlines that passed while it was stopped, and the next request
-// is planned with both. (The paused request itself may be lost: its client sees the coordinator's
-// liveliness lapse, as it would for a dead one.) Over UDP: with Fast DDS 2.9's shared-memory
-// transport the workers' ports to a process paused for seconds stay inoperative after it resumes
-// (its listener missed the ports' health checks) and the team cannot talk again; see
-// docs/transport.md.
-// DISABLED: passed 5 of 6 runs (alone, under CPU load and in the suite); in the sixth, run in the full
-// suite, the workers answered nothing after the resume, over UDP too (every re-sent grow and every
-// probe timed out) and the pool dropped both after the 5 s grace. Not understood yet; run it with
-// --gtest_also_run_disabled_tests.
-TEST_F(DistributedTest, DISABLED_PausedCoordinatorKeepsItsWorkers) {
-  const std::vector<std::string> udp{"--transport", "udp-only"};
+// The coordinator SIGSTOPped mid-plan for 4 s (longer than the worker timeout and the participant
+// lease), then resumed: it restarts its participant (Fast DDS left such a participant half-matched,
+// over SHM and UDP alike: re-sent grows and probes were never answered), blames none of its healthy
+// workers, and the next request is planned with both, over the default shm+udp transport. (The
+// paused request may be lost or sent again: its client saw the coordinator lost.)
+TEST_F(DistributedTest, PausedCoordinatorKeepsItsWorkers) {
   const auto reference = embeddedActions("b1");
-  startWorker("w1", {"--grow-delay-ms", "500", "--transport", "udp-only"});
-  startWorker("w2", {"--grow-delay-ms", "500", "--transport", "udp-only"});
-  auto& coordinator =
-      startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "2", "--transport", "udp-only"});
-  auto& plan = startPlan("paused", "b1", true, udp);
+  startWorker("w1", {"--grow-delay-ms", "500"});
+  startWorker("w2", {"--grow-delay-ms", "500"});
+  auto& coordinator = startCoordinator("c", {"--min-workers", "2", "--worker-timeout", "2"});
+  auto& plan = startPlan("paused", "b1", true);
   ASSERT_TRUE(waitForRoadmaps("w1"));
   coordinator.signal(SIGSTOP);
   std::this_thread::sleep_for(4s);  // the pause itself (longer than --worker-timeout)
   coordinator.signal(SIGCONT);
   const int paused_rc = finish(plan);
   EXPECT_TRUE(paused_rc == 0 || paused_rc == 40) << plan.log();
-  EXPECT_TRUE(coordinator.waitForLog("this process was paused for", kStart)) << coordinator.log();
-  auto& next = startPlan("next", "b1", true, udp);
+  EXPECT_TRUE(coordinator.waitForLog("serving again after the pause", kStart)) << coordinator.log();
+  auto& next = startPlan("next", "b1", true);
   ASSERT_EQ(finish(next), 0) << next.log() << coordinator.log();
   EXPECT_EQ(validate("next"), 0);
   const auto doc = readPlan("next");
@@ -82,6 +74,8 @@ TEST_F(DistributedTest, DISABLED_PausedCoordinatorKeepsItsWorkers) {
   EXPECT_FALSE(doc["statistics"]["distributed"].contains("team")) << doc["statistics"].dump();
   const auto& pool = doc["statistics"]["distributed"]["pool_since_start"];
   EXPECT_EQ(pool["dropped_workers"].size(), 0u) << pool.dump();
+  ASSERT_TRUE(pool.contains("workers")) << pool.dump();
+  EXPECT_TRUE(pool["workers"].contains(id("w1")) && pool["workers"].contains(id("w2"))) << pool.dump();
 }
 
 // The client of a running request SIGKILLed: the coordinator cancels the request within seconds

@@ -403,6 +403,79 @@ TEST_F(MultiProcessTest, ReplyWaitsForTheClientsReaderToBeMatched) {
   EXPECT_EQ(toString(reply.replies()[0].payload()), "late reader");
 }
 
+// A request queued behind a long one is acknowledged on arrival, not when its handler starts: with a
+// 500 ms acknowledgement timeout, a call waiting 1.5 s for the server's only thread still succeeds.
+TEST_F(MultiProcessTest, QueuedRequestIsAcknowledgedOnArrival) {
+  auto server = startServer(id("queue"), {"--threads", "1"});
+  auto p = participant();
+  RpcClientOptions options;
+  options.ack_timeout = 500ms;
+  auto client = connect(p, id("queue"), options);
+  ASSERT_TRUE(client);
+  auto slow = client->call("sleep", toBytes("1500"), Deadline::in(kLong));
+  auto queued = client->call("echo", toBytes("behind"), Deadline::in(kLong));
+  client->flush();
+  RpcReply first = slow.get();
+  RpcReply second = queued.get();
+  EXPECT_TRUE(first.status.isOk()) << first.status.toString();
+  ASSERT_TRUE(second.status.isOk()) << second.status.toString();
+  EXPECT_EQ(toString(second.payload), "behind");
+  EXPECT_EQ(client->stats().unacknowledged, 0u);
+}
+
+// A "server" whose endpoints match but that never acknowledges (as when its side of the match was
+// being rebuilt as the request went out): the call is UNAVAILABLE after the acknowledgement timeout,
+// long before its deadline, and the server is told to cancel it.
+TEST_F(MultiProcessTest, UnacknowledgedCallIsUnavailableAndCancelled) {
+  const std::string server_id = id("silent");
+  auto silent = ParticipantFactory::create(options_, "silent-" + tag_);
+  ASSERT_TRUE(silent.isOk()) << silent.status().toString();
+  std::promise<std::uint64_t> asked;
+  std::promise<std::vector<std::uint64_t>> cancelled_ids;
+  Subscriber<envelope::RequestBatchPubSubType>::Callbacks on_request;
+  on_request.on_sample = [&asked, done = false](envelope::RequestBatch&& b, const fdds::SampleInfo&) mutable {
+    if (done || b.requests().empty()) return;
+    done = true;
+    asked.set_value(b.requests()[0].acknowledge() ? b.requests()[0].correlation_id() : 0);
+  };
+  Subscriber<envelope::CancelRequestPubSubType>::Callbacks on_cancel;
+  on_cancel.on_sample = [&cancelled_ids, done = false](envelope::CancelRequest&& c,
+                                                       const fdds::SampleInfo&) mutable {
+    if (done) return;
+    done = true;
+    cancelled_ids.set_value(c.correlation_ids());
+  };
+  auto requests = Subscriber<envelope::RequestBatchPubSubType>::create(
+      *silent, rpcRequestTopic(server_id), kRpcReaderProfile, std::move(on_request));
+  auto cancels = Subscriber<envelope::CancelRequestPubSubType>::create(
+      *silent, rpcCancelTopic(server_id), kRpcReaderProfile, std::move(on_cancel));
+  auto replies =
+      Publisher<envelope::ReplyBatchPubSubType>::create(*silent, rpcReplyTopic(server_id), kRpcWriterProfile);
+  ASSERT_TRUE(requests.isOk() && cancels.isOk() && replies.isOk());
+
+  auto p = participant();
+  RpcClientOptions options;
+  options.ack_timeout = 500ms;
+  auto client = connect(p, server_id, options);
+  ASSERT_TRUE(client);
+  ASSERT_TRUE((*cancels)->waitForMatch(1, Deadline::in(kDiscovery)));
+  const auto sent = Clock::now();
+  RpcReply reply = client->call("echo", toBytes("x"), Deadline::in(kLong)).get();
+  const auto waited = Clock::now() - sent;
+  EXPECT_EQ(reply.status.code(), StatusCode::kUnavailable) << reply.status.toString();
+  EXPECT_NE(reply.status.message().find("did not acknowledge"), std::string::npos) << reply.status.toString();
+  EXPECT_GE(waited, 500ms);
+  EXPECT_LT(waited, kLong);  // not the deadline
+  EXPECT_EQ(client->stats().unacknowledged, 1u);
+  auto asked_future = asked.get_future();
+  ASSERT_EQ(asked_future.wait_for(kDiscovery), std::future_status::ready);
+  const std::uint64_t id = asked_future.get();
+  EXPECT_EQ(id, reply.correlation_id);  // the request asked for an acknowledgement
+  auto cancel_future = cancelled_ids.get_future();
+  ASSERT_EQ(cancel_future.wait_for(kDiscovery), std::future_status::ready);
+  EXPECT_EQ(cancel_future.get(), std::vector<std::uint64_t>{id});
+}
+
 TEST_F(MultiProcessTest, CallWithoutServerIsUnavailableAtOnce) {
   auto p = participant();
   RpcClientOptions options;

@@ -45,6 +45,9 @@ struct RpcClient::Impl {
   struct Pending {
     std::promise<RpcReply> promise;
     Deadline deadline;
+    // Until the server acknowledges the call; Clock::time_point::max() once it has (or when no
+    // acknowledgement is asked).
+    Clock::time_point ack_by = Clock::time_point::max();
   };
 
   std::shared_ptr<Participant> participant;
@@ -70,6 +73,7 @@ struct RpcClient::Impl {
   std::thread timer;
   std::atomic<std::uint64_t> requests_sent{0};
   std::atomic<std::uint64_t> batches_sent{0};
+  std::atomic<std::uint64_t> unacknowledged{0};
 
   bool availableLocked() const {
     return request_writer->matchedCount() > 0 && reply_reader->matchedCount() > 0 && !liveliness_lost;
@@ -183,6 +187,12 @@ struct RpcClient::Impl {
       }
     } else {
       for (auto& r : replies.replies()) {
+        if (r.accepted()) {
+          std::lock_guard lock(mutex);
+          if (auto it = pending.find(r.correlation_id()); it != pending.end())
+            it->second.ack_by = Clock::time_point::max();
+          continue;
+        }
         done.emplace_back(r.correlation_id(),
                           RpcReply{0, statusFromWire(r.status()), std::move(r.payload())});
       }
@@ -241,8 +251,18 @@ struct RpcClient::Impl {
                                                           "' before the deadline"),
                                          {}});
           tell_server.push_back(id);
+        } else if (now >= call.ack_by) {
+          unacknowledged.fetch_add(1);
+          done.emplace_back(
+              id, RpcReply{id,
+                           unavailable(
+                               "server '" + options.server_id + "' did not acknowledge the request within " +
+                               std::to_string(options.ack_timeout.count()) +
+                               " ms (lost while the server and this client re-discovered each other?)"),
+                           {}});
+          tell_server.push_back(id);
         } else {
-          next = std::min(next, call.deadline.at());
+          next = std::min({next, call.deadline.at(), call.ack_by});
         }
       }
       if (!done.empty()) {
@@ -362,12 +382,15 @@ std::future<RpcReply> RpcClient::call(std::string_view method, Bytes payload, De
     request.correlation_id(id);
     request.method(std::string(method));
     request.deadline_ns(deadlineToWireNs(deadline));
+    request.acknowledge(impl_->options.ack_timeout.count() > 0);
     impl_->batch_bytes += payload.size() + method.size() + 32;
     request.payload(std::move(payload));
     // The timer thread wakes by itself at timer_wake_at; notify it only when this call needs it
     // earlier (an earlier deadline, or the flush delay of a new batch).
-    wake_timer = deadline.at() < impl_->timer_wake_at;
-    impl_->pending.emplace(id, Impl::Pending{std::move(promise), std::move(deadline)});
+    Impl::Pending call{std::move(promise), std::move(deadline)};
+    if (impl_->options.ack_timeout.count() > 0) call.ack_by = Clock::now() + impl_->options.ack_timeout;
+    wake_timer = std::min(call.deadline.at(), call.ack_by) < impl_->timer_wake_at;
+    impl_->pending.emplace(id, std::move(call));
     bool was_empty = impl_->batch.empty();
     impl_->batch.push_back(std::move(request));
     if (was_empty) impl_->batch_started = Clock::now();
@@ -400,7 +423,8 @@ std::size_t RpcClient::pendingCount() const {
 }
 
 RpcClientStats RpcClient::stats() const {
-  return RpcClientStats{impl_->requests_sent.load(), impl_->batches_sent.load()};
+  return RpcClientStats{impl_->requests_sent.load(), impl_->batches_sent.load(),
+                        impl_->unacknowledged.load()};
 }
 
 const std::string& RpcClient::clientId() const { return impl_->options.client_id; }

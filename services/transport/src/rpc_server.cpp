@@ -300,11 +300,19 @@ struct RpcServer::Impl {
         tokens[{*client, request.correlation_id()}] = token;
       }
       Deadline deadline = deadlineFromWireNs(request.deadline_ns(), token);
+      const std::uint64_t id = request.correlation_id();
+      const bool acknowledge = request.acknowledge();
+      if (acknowledge) {
+        // Received: the client stops waiting for an acknowledgement (the answer follows, however long
+        // the queue). Written before the answer; parked like any reply until the client's reader is
+        // matched.
+        envelope::Reply accepted = makeReply(id, Status::ok());
+        accepted.accepted(true);
+        enqueueReply(*client, std::move(accepted));
+      }
       auto shared = std::make_shared<envelope::Request>(std::move(request));
       bool queued = pool->submit([this, client, shared, deadline] { run(*client, *shared, deadline); });
-      if (!queued) {
-        enqueueReply(*client, makeReply(shared->correlation_id(), unavailable("server shutting down")));
-      }
+      if (!queued) enqueueReply(*client, makeReply(id, unavailable("server shutting down")));
     }
   }
 

@@ -3,7 +3,7 @@
 // full, after flush_delay, or by flush()). Each call has a deadline (DEADLINE_EXCEEDED when it
 // passes) and can be cancelled through the deadline's CancelToken (CANCELLED, and the server is told).
 // When the server disappears (liveliness lease 1 s / participant lease 2 s) every pending call
-// resolves to UNAVAILABLE.
+// resolves to UNAVAILABLE; with ack_timeout, so does a call the server does not acknowledge in time.
 #pragma once
 
 #include <chrono>
@@ -28,6 +28,12 @@ struct RpcClientOptions {
   // How long a request may wait for others to join its batch; 0 = every call is sent at once.
   std::chrono::microseconds flush_delay{200};
   std::uint32_t protocol_version = 0;  // 0 = protocolVersion(); other values only for tests
+  // > 0: every request asks the server to acknowledge it on arrival, and a call the server has not
+  // acknowledged within this time resolves to UNAVAILABLE (and the server is told to cancel it). For
+  // long calls whose request can be lost without any endpoint being lost: when both sides dropped
+  // each other (a pause past the participant lease) the request may be written while the server's
+  // side of the match is being rebuilt. 0 = no acknowledgements.
+  std::chrono::milliseconds ack_timeout{0};
 };
 
 // Request-topic names for a server id (shared with RpcServer).
@@ -37,7 +43,8 @@ std::string rpcCancelTopic(const std::string& server_id);
 
 struct RpcClientStats {
   std::uint64_t requests_sent = 0;
-  std::uint64_t batches_sent = 0;  // RequestBatch samples written
+  std::uint64_t batches_sent = 0;    // RequestBatch samples written
+  std::uint64_t unacknowledged = 0;  // calls resolved UNAVAILABLE for want of an acknowledgement
 };
 
 class RpcClient {
