@@ -43,17 +43,40 @@ StatusOr<std::unique_ptr<Ros2Frontend>> Ros2Frontend::create(
     const ros2::Ros2Options& ros2) {
   auto bridge = ros2::Ros2Bridge::create(participant, ros2);
   if (!bridge.isOk()) return bridge.status();
-  auto validate = ros2::ValidatePlanService::create(participant, ros2);
-  if (!validate.isOk()) return validate.status();
   std::unique_ptr<Ros2Frontend> self(new Ros2Frontend(std::move(*bridge), service));
-  self->validate_ = std::move(*validate);
   Ros2Frontend* raw = self.get();
+  // At once: a node may send its request as soon as it discovers the request reader (queued until
+  // the planning thread starts below).
   self->bridge_->onPlanRequest([raw](const ros2::PlanRequestMsg& msg) {
     std::lock_guard<std::mutex> lock(raw->mutex_);
     if (raw->stopping_) return;
     raw->queue_.push_back(msg);
     raw->changed_.notify_all();
   });
+  auto validate = ros2::ValidatePlanService::create(participant, ros2);
+  if (!validate.isOk()) return validate.status();
+  self->validate_ = std::move(*validate);
+  auto action = ros2::PlanActionServer::create(
+      participant,
+      [raw](const ros2::PlanRequestMsg& goal, const CancelToken& cancel,
+            const std::function<void(const ros2::PlanProgressMsg&)>& feedback) {
+        spdlog::info("ros2: plan action goal {}", goal.correlation_id);
+        raw->publishScene(goal.scene_yaml, goal.scene_file_name);
+        {
+          std::lock_guard<std::mutex> lock(raw->scene_mutex_);
+          raw->scene_published_for_ = goal.correlation_id;
+        }
+        return raw->planRequest(goal, cancel, feedback);
+      },
+      ros2);
+  if (!action.isOk()) return action.status();
+  self->action_ = std::move(*action);
+  // One ROS 2 node, /<ns>/coordinator: the service's and the action's endpoints are its too.
+  for (const auto& [readers, writers] : {std::pair{self->validate_->readers(), self->validate_->writers()},
+                                         std::pair{self->action_->readers(), self->action_->writers()}}) {
+    if (Status st = self->bridge_->addNodeEndpoints(readers, writers); !st.isOk())
+      spdlog::warn("ros2: node endpoints not announced: {}", st.toString());
+  }
   service.setObserver([raw](const plan_service::PlanRequest& request,
                             const plan_service::PlanResult& result) { raw->publish(request, result); });
   self->thread_ = std::thread([raw] { raw->run(); });
@@ -64,6 +87,7 @@ Ros2Frontend::Ros2Frontend(std::unique_ptr<ros2::Ros2Bridge> bridge, Coordinator
     : bridge_(std::move(bridge)), service_(service) {}
 
 Ros2Frontend::~Ros2Frontend() {
+  action_.reset();  // cancels its running goal
   bridge_->onPlanRequest({});
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -123,37 +147,45 @@ void Ros2Frontend::run() {
       scene_published_for_ = msg.correlation_id;
     }
     // The result topic is VOLATILE: give the requester's reader a moment to match first.
-    if (!bridge_->waitForResultSubscribers(1, Deadline::in(std::chrono::seconds(5), cancel))) {
-      spdlog::warn("ros2: no reader of the result topic matched yet; answering {} anyway",
+    if (!bridge_->waitForRequester(msg, Deadline::in(std::chrono::seconds(5), cancel))) {
+      spdlog::warn("ros2: the requester's result reader is not matched yet; answering {} anyway",
                    msg.correlation_id);
     }
     if (Status st = bridge_->publishAccepted(msg.correlation_id); !st.isOk())
       spdlog::warn("ros2: accepted answer not published: {}", st.toString());
-    const std::string id = msg.correlation_id;
-    auto progress = [this, id](const hybrid::SearchStats& s, std::size_t frontier) {
-      ros2::PlanProgressMsg p;
-      p.correlation_id = id;
-      p.seconds = s.seconds;
-      p.expansions = s.expansions;
-      p.roadmap_nodes = s.roadmap_nodes;
-      p.text = "frontier " + std::to_string(frontier) + ", best h " + std::to_string(s.best_h);
-      (void)bridge_->publishProgress(p);
-    };
-    const auto result = service_.plan(fromRos2(msg), cancel, progress);
-    ros2::PlanResultMsg out;
-    out.correlation_id = id;
-    if (!result.plan_json().empty()) {
-      Diagnostics diagnostics;
-      auto plan =
-          plan::planFromJson(nlohmann::json::parse(result.plan_json(), nullptr, false), "plan", diagnostics);
-      if (plan.isOk()) out = ros2::solvedResult(id, *plan);
-    }
-    out.exit_code = result.exit_code();
-    out.status = result.exit_code() == kExitSolved ? "OK" : result.status_text();
-    out.diagnostics = result.diagnostics();
+    const ros2::PlanResultMsg out = planRequest(
+        msg, cancel, [this](const ros2::PlanProgressMsg& p) { (void)bridge_->publishProgress(p); });
     if (Status st = bridge_->publishResult(out); !st.isOk())
       spdlog::warn("ros2: result not published: {}", st.toString());
   }
+}
+
+ros2::PlanResultMsg Ros2Frontend::planRequest(
+    const ros2::PlanRequestMsg& msg, const CancelToken& cancel,
+    const std::function<void(const ros2::PlanProgressMsg&)>& progress) {
+  const std::string id = msg.correlation_id;
+  auto search_progress = [&progress, id](const hybrid::SearchStats& s, std::size_t frontier) {
+    ros2::PlanProgressMsg p;
+    p.correlation_id = id;
+    p.seconds = s.seconds;
+    p.expansions = s.expansions;
+    p.roadmap_nodes = s.roadmap_nodes;
+    p.text = "frontier " + std::to_string(frontier) + ", best h " + std::to_string(s.best_h);
+    progress(p);
+  };
+  const auto result = service_.plan(fromRos2(msg), cancel, search_progress);
+  ros2::PlanResultMsg out;
+  out.correlation_id = id;
+  if (!result.plan_json().empty()) {
+    Diagnostics diagnostics;
+    auto plan =
+        plan::planFromJson(nlohmann::json::parse(result.plan_json(), nullptr, false), "plan", diagnostics);
+    if (plan.isOk()) out = ros2::solvedResult(id, *plan);
+  }
+  out.exit_code = result.exit_code();
+  out.status = result.exit_code() == kExitSolved ? "OK" : result.status_text();
+  out.diagnostics = result.diagnostics();
+  return out;
 }
 
 }  // namespace asymov::coordinator

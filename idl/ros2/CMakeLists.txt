@@ -1,5 +1,6 @@
 # asymov::ros2_idl — C++ types for the ROS 2 messages asymov speaks (builtin_interfaces, std_msgs,
-# geometry_msgs, nav_msgs, sensor_msgs, visualization_msgs, asymov_msgs, rmw_dds_common), generated at build time by
+# geometry_msgs, nav_msgs, sensor_msgs, visualization_msgs, unique_identifier_msgs, action_msgs, asymov_msgs,
+# rmw_dds_common), generated at build time by
 # fastddsgen -typeros2 from the .idl files below (DDS type names pkg::msg::dds_::Name_, wire layout of
 # the ROS 2 interface definitions). Headers: <PKG/msg/Name.h>, <PKG/msg/NamePubSubTypes.h>.
 # The same .idl files feed Cyclone DDS's idlc in tests/ros2_interop (ASYMOV_ROS2_IDL_DIR).
@@ -24,6 +25,20 @@ set(ASYMOV_ROS2_MSGS
   asymov_msgs/msg/PlanProgress
   asymov_msgs/srv/ValidatePlan_Request
   asymov_msgs/srv/ValidatePlan_Response
+  unique_identifier_msgs/msg/UUID
+  action_msgs/msg/GoalInfo
+  action_msgs/msg/GoalStatus
+  action_msgs/msg/GoalStatusArray
+  action_msgs/srv/CancelGoal_Request
+  action_msgs/srv/CancelGoal_Response
+  asymov_msgs/action/Plan_Goal
+  asymov_msgs/action/Plan_Result
+  asymov_msgs/action/Plan_Feedback
+  asymov_msgs/action/Plan_SendGoal_Request
+  asymov_msgs/action/Plan_SendGoal_Response
+  asymov_msgs/action/Plan_GetResult_Request
+  asymov_msgs/action/Plan_GetResult_Response
+  asymov_msgs/action/Plan_FeedbackMessage
   rmw_dds_common/msg/Gid
   rmw_dds_common/msg/NodeEntitiesInfo
   rmw_dds_common/msg/ParticipantEntitiesInfo

@@ -8,6 +8,7 @@ add_library(asymov_ros2
   src/markers.cpp
   src/ros2_bridge.cpp
   src/validate_plan_service.cpp
+  src/plan_action_server.cpp
 )
 add_library(asymov::ros2 ALIAS asymov_ros2)
 target_include_directories(asymov_ros2 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

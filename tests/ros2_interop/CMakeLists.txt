@@ -18,8 +18,9 @@ set(ros2_c_idl_files)
 foreach(msg ${ASYMOV_ROS2_IDL_MSGS})
   list(APPEND ros2_c_idl_files ${ASYMOV_ROS2_IDL_DIR}/${msg}.idl)
 endforeach()
+# case-sensitive: unique_identifier_msgs/UUID has a field `uuid` (IDL identifiers are case-insensitive).
 idlc_generate(TARGET asymov_ros2_cyclone_types FILES ${ros2_c_idl_files} INCLUDES ${ASYMOV_ROS2_IDL_DIR}
-              BASE_DIR ${ASYMOV_ROS2_IDL_DIR} NO_TYPE_INFO)
+              BASE_DIR ${ASYMOV_ROS2_IDL_DIR} FEATURES case-sensitive NO_TYPE_INFO)
 
 add_executable(cyclone_ros2_node cyclone_ros2_node.c)
 set_target_properties(cyclone_ros2_node PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON)

@@ -155,8 +155,9 @@ int main(int argc, char** argv) {
     }
     ++answered;
     std::printf("ros2_gateway_harness: request '%s'\n", request.correlation_id.c_str());
-    if (!(*bridge)->waitForResultSubscribers(1, deadline.within(std::chrono::seconds(5)))) {
-      std::printf("ros2_gateway_harness: no result subscriber matched yet, answering anyway\n");
+    if (!(*bridge)->waitForRequester(request, deadline.within(std::chrono::seconds(5)))) {
+      std::printf(
+          "ros2_gateway_harness: the requester's result reader is not matched yet, answering anyway\n");
     }
     if (Status s = (*bridge)->publishAccepted(request.correlation_id); !s.isOk()) {
       std::fprintf(stderr, "ros2_gateway_harness: %s\n", s.toString().c_str());

@@ -6,13 +6,15 @@ project(asymov_msgs)
 find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(nav_msgs REQUIRED)
+find_package(action_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PlanRequest.msg"
   "msg/PlanResult.msg"
   "msg/PlanProgress.msg"
   "srv/ValidatePlan.srv"
-  DEPENDENCIES nav_msgs
+  "action/Plan.action"
+  DEPENDENCIES nav_msgs action_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

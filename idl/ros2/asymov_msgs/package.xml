@@ -5,7 +5,7 @@
 <package format="3">
   <name>asymov_msgs</name>
   <version>0.1.0</version>
-  <description>Plan request, result and progress messages of the asymov task-and-motion planner.</description>
+  <description>Plan request, result and progress messages, the Plan action and the ValidatePlan service of the asymov task-and-motion planner.</description>
   <maintainer email="asymov@example.org">asymov</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,7 @@
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
 
   <depend>nav_msgs</depend>
+  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
   <member_of_group>rosidl_interface_packages</member_of_group>

@@ -90,17 +90,40 @@ RobotPath fromDds(const std::string& robot, const nav_msgs::msg::Path& path) {
   return out;
 }
 
-asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result, const Stamping& stamping) {
-  asymov_msgs::msg::PlanResult out;
-  out.correlation_id(result.correlation_id);
-  out.exit_code(result.exit_code);
-  out.status(result.status);
-  out.diagnostics(result.diagnostics);
-  out.plan_json(result.plan_json);
-  for (const RobotPath& path : result.paths) {
+namespace {
+
+// asymov_msgs/PlanRequest and the Plan action's goal share their problem fields.
+template <typename Dds>
+void copyProblem(const Dds& in, PlanRequestMsg& out) {
+  out.scene_yaml = in.scene_yaml();
+  out.scene_file_name = in.scene_file_name();
+  out.domain_pddl = in.domain_pddl();
+  out.domain_file_name = in.domain_file_name();
+  out.problem_pddl = in.problem_pddl();
+  out.problem_file_name = in.problem_file_name();
+  out.seed = in.seed();
+  out.time_limit = in.time_limit();
+}
+
+// asymov_msgs/PlanResult and the Plan action's result share their fields (but correlation_id).
+template <typename Dds>
+void copyResult(const PlanResultMsg& in, const Stamping& stamping, Dds& out) {
+  out.exit_code(in.exit_code);
+  out.status(in.status);
+  out.diagnostics(in.diagnostics);
+  out.plan_json(in.plan_json);
+  for (const RobotPath& path : in.paths) {
     out.robot_names().push_back(path.robot);
     out.paths().push_back(toDds(path, stamping));
   }
+}
+
+}  // namespace
+
+asymov_msgs::msg::PlanResult toDds(const PlanResultMsg& result, const Stamping& stamping) {
+  asymov_msgs::msg::PlanResult out;
+  out.correlation_id(result.correlation_id);
+  copyResult(result, stamping, out);
   return out;
 }
 
@@ -150,14 +173,20 @@ asymov_msgs::msg::PlanRequest toDds(const PlanRequestMsg& request) {
 PlanRequestMsg fromDds(const asymov_msgs::msg::PlanRequest& request) {
   PlanRequestMsg out;
   out.correlation_id = request.correlation_id();
-  out.scene_yaml = request.scene_yaml();
-  out.scene_file_name = request.scene_file_name();
-  out.domain_pddl = request.domain_pddl();
-  out.domain_file_name = request.domain_file_name();
-  out.problem_pddl = request.problem_pddl();
-  out.problem_file_name = request.problem_file_name();
-  out.seed = request.seed();
-  out.time_limit = request.time_limit();
+  copyProblem(request, out);
+  return out;
+}
+
+PlanRequestMsg fromDds(const asymov_msgs::action::Plan_Goal& goal, const std::string& correlation_id) {
+  PlanRequestMsg out;
+  out.correlation_id = correlation_id;
+  copyProblem(goal, out);
+  return out;
+}
+
+asymov_msgs::action::Plan_Result toActionResult(const PlanResultMsg& result, const Stamping& stamping) {
+  asymov_msgs::action::Plan_Result out;
+  copyResult(result, stamping, out);
   return out;
 }
 

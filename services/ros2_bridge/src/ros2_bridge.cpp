@@ -4,6 +4,7 @@
 #include <asymov_msgs/msg/PlanProgressPubSubTypes.h>
 #include <asymov_msgs/msg/PlanRequestPubSubTypes.h>
 #include <asymov_msgs/msg/PlanResultPubSubTypes.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <nav_msgs/msg/PathPubSubTypes.h>
 #include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <spdlog/spdlog.h>
@@ -15,9 +16,13 @@
 #include <cstring>
 #include <exception>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <map>
+#include <mutex>
+#include <string>
 #include <thread>
 
 #include "internal/dds_conversions.h"
@@ -30,6 +35,17 @@ namespace fdds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 namespace internal {
+
+// The GUID prefix of a participant, 24 hex digits.
+std::string prefixHex(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (auto b : prefix.value) {
+    out += digits[(b >> 4) & 0xf];
+    out += digits[b & 0xf];
+  }
+  return out;
+}
 
 // Takes PlanRequest samples on the listener thread and hands them to the current handler.
 class RequestListener : public fdds::DataReaderListener {
@@ -53,7 +69,9 @@ class RequestListener : public fdds::DataReaderListener {
         continue;
       }
       try {
-        handler(fromDds(sample));
+        PlanRequestMsg request = fromDds(sample);
+        request.requester = prefixHex(info.sample_identity.writer_guid().guidPrefix);
+        handler(request);
       } catch (const std::exception& e) {
         spdlog::error("ros2: plan request handler threw: {}", e.what());
       } catch (...) {
@@ -68,6 +86,29 @@ class RequestListener : public fdds::DataReaderListener {
   Ros2Bridge::PlanRequestHandler handler_;
 };
 
+// Counts the matched readers of the result topic per participant (Fast DDS 2.9 does not implement
+// DataWriter::get_matched_subscriptions).
+class ResultMatchListener : public fdds::DataWriterListener {
+ public:
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
+    const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
+    std::lock_guard lock(mutex_);
+    if (status.current_count_change > 0) ++readers_[prefixHex(guid.guidPrefix)];
+    if (status.current_count_change < 0) {
+      auto it = readers_.find(prefixHex(guid.guidPrefix));
+      if (it != readers_.end() && --it->second <= 0) readers_.erase(it);
+    }
+  }
+  bool has(const std::string& participant) const {
+    std::lock_guard lock(mutex_);
+    return readers_.count(participant) > 0;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, int> readers_;
+};
+
 struct BridgeEndpoints {
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -78,8 +119,11 @@ struct BridgeEndpoints {
   fdds::DataReader* request = nullptr;
   fdds::DataWriter* graph = nullptr;  // ros_discovery_info
   RequestListener request_listener;
+  ResultMatchListener result_listener;
   mutable std::mutex mutex;                               // guards path_writers and serialises writes
   std::map<std::string, fdds::DataWriter*> path_writers;  // by DDS topic name
+  // Endpoints of the same node made elsewhere (addNodeEndpoints): services, actions.
+  std::vector<eprosima::fastrtps::rtps::GUID_t> extra_readers, extra_writers;
 
   std::vector<fdds::DataWriter*> writers() const {
     std::vector<fdds::DataWriter*> all{scene_markers, plan_markers, progress, result};
@@ -101,11 +145,13 @@ namespace {
 
 template <typename PubSubT>
 StatusOr<fdds::DataWriter*> makeWriter(transport::Participant& participant, const std::string& topic_name,
-                                       internal::Latching latching) {
+                                       internal::Latching latching,
+                                       fdds::DataWriterListener* listener = nullptr) {
   auto topic = participant.topic<PubSubT>(topic_name);
   if (!topic.isOk()) return topic.status();
-  fdds::DataWriter* writer =
-      participant.publisher()->create_datawriter(*topic, internal::rosWriterQos(latching));
+  fdds::DataWriter* writer = participant.publisher()->create_datawriter(
+      *topic, internal::rosWriterQos(latching), listener,
+      listener != nullptr ? fdds::StatusMask::publication_matched() : fdds::StatusMask::none());
   if (writer == nullptr) return participant.endpointRefused(true, topic_name, "ros2: ");
   return writer;
 }
@@ -145,9 +191,20 @@ Status Ros2Bridge::publishGraph() {
   node.node_namespace("/" + options_.ros_namespace);
   node.node_name(options_.node_name);
   node.reader_gid_seq().push_back(gidOf(e.request->guid()));
+  for (const auto& guid : e.extra_readers) node.reader_gid_seq().push_back(gidOf(guid));
   for (fdds::DataWriter* writer : e.nodeWriters()) node.writer_gid_seq().push_back(gidOf(writer->guid()));
+  for (const auto& guid : e.extra_writers) node.writer_gid_seq().push_back(gidOf(guid));
   info.node_entities_info_seq().push_back(std::move(node));
   return write(e.graph, &info);
+}
+
+Status Ros2Bridge::addNodeEndpoints(const std::vector<eprosima::fastrtps::rtps::GUID_t>& readers,
+                                    const std::vector<eprosima::fastrtps::rtps::GUID_t>& writers) {
+  auto& e = *endpoints_;
+  std::lock_guard lock(e.mutex);
+  e.extra_readers.insert(e.extra_readers.end(), readers.begin(), readers.end());
+  e.extra_writers.insert(e.extra_writers.end(), writers.begin(), writers.end());
+  return publishGraph();
 }
 
 Ros2Bridge::Ros2Bridge(std::shared_ptr<transport::Participant> participant, Ros2Options options)
@@ -189,7 +246,7 @@ StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(std::shared_ptr<transpo
   if (!progress.isOk()) return progress.status();
   e.progress = *progress;
   auto result = makeWriter<asymov_msgs::msg::PlanResultPubSubType>(*participant, topics.plan_result,
-                                                                   Latching::kVolatile);
+                                                                   Latching::kVolatile, &e.result_listener);
   if (!result.isOk()) return result.status();
   e.result = *result;
 
@@ -320,6 +377,15 @@ bool Ros2Bridge::waitForAcknowledgments(const Deadline& deadline) {
 
 bool Ros2Bridge::waitForResultSubscribers(int count, const Deadline& deadline) const {
   while (resultSubscribers() < count) {
+    if (deadline.expired()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+bool Ros2Bridge::waitForRequester(const PlanRequestMsg& request, const Deadline& deadline) const {
+  if (request.requester.empty()) return waitForResultSubscribers(1, deadline);
+  while (!endpoints_->result_listener.has(request.requester)) {
     if (deadline.expired()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -3,17 +3,12 @@
 
 #include <asymov_msgs/srv/ValidatePlan_RequestPubSubTypes.h>
 #include <asymov_msgs/srv/ValidatePlan_ResponsePubSubTypes.h>
-#include <fastdds/rtps/common/WriteParams.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <condition_variable>
 #include <deque>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -24,13 +19,11 @@
 #include "asymov/core/exit_codes.h"
 #include "asymov/plan/plan_json.h"
 #include "asymov/plan/plan_validator.h"
-#include "internal/ros2_qos.h"
+#include "internal/ros_service.h"
 
 namespace asymov::ros2 {
 
-namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
-using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 std::string serviceRequestTopic(std::string_view ros_namespace, std::string_view name) {
   return "rq/" + std::string(ros_namespace) + "/" + std::string(name) + "Request";
@@ -41,38 +34,22 @@ std::string serviceReplyTopic(std::string_view ros_namespace, std::string_view n
 
 namespace internal {
 
+using ValidateService = RosService<asymov_msgs::srv::ValidatePlan_RequestPubSubType,
+                                   asymov_msgs::srv::ValidatePlan_ResponsePubSubType>;
+
 struct PendingRequest {
   asymov_msgs::srv::ValidatePlan_Request request;
   rtps::SampleIdentity reply_to;  // the related sample identity of the reply
 };
 
-struct ValidateEndpoints : fdds::DataReaderListener {
-  fdds::DataReader* reader = nullptr;
-  fdds::DataWriter* writer = nullptr;
+struct ValidateEndpoints {
+  std::unique_ptr<ValidateService> service;
   std::mutex mutex;
   std::condition_variable changed;
   std::deque<PendingRequest> queue;
   bool stopping = false;
   std::atomic<std::size_t> answered{0};
   std::thread thread;
-
-  void on_data_available(fdds::DataReader* r) override {
-    asymov_msgs::srv::ValidatePlan_Request sample;
-    fdds::SampleInfo info;
-    while (r->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      PendingRequest pending{std::move(sample), info.sample_identity};
-      // rmw_fastrtps clients put their reply reader's GUID in the request's related sample identity.
-      if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown())
-        pending.reply_to.writer_guid() = info.related_sample_identity.writer_guid();
-      {
-        std::lock_guard lock(mutex);
-        queue.push_back(std::move(pending));
-      }
-      changed.notify_all();
-      sample = asymov_msgs::srv::ValidatePlan_Request();
-    }
-  }
 };
 
 }  // namespace internal
@@ -129,19 +106,17 @@ StatusOr<std::unique_ptr<ValidatePlanService>> ValidatePlanService::create(
   if (!checked.isOk()) return checked.status();
   std::unique_ptr<ValidatePlanService> self(new ValidatePlanService(participant));
   auto& e = *self->endpoints_;
-  const std::string rq = serviceRequestTopic(checked->ros_namespace, kValidatePlanService);
-  const std::string rr = serviceReplyTopic(checked->ros_namespace, kValidatePlanService);
-  auto reply_topic = participant->topic<asymov_msgs::srv::ValidatePlan_ResponsePubSubType>(rr);
-  if (!reply_topic.isOk()) return reply_topic.status();
-  e.writer = participant->publisher()->create_datawriter(
-      *reply_topic, internal::rosWriterQos(internal::Latching::kVolatile));
-  if (e.writer == nullptr) return participant->endpointRefused(true, rr, "ros2: ");
-  auto request_topic = participant->topic<asymov_msgs::srv::ValidatePlan_RequestPubSubType>(rq);
-  if (!request_topic.isOk()) return request_topic.status();
-  e.reader = participant->subscriber()->create_datareader(
-      *request_topic, internal::rosReaderQos(internal::Latching::kVolatile), &e,
-      fdds::StatusMask::data_available());
-  if (e.reader == nullptr) return participant->endpointRefused(false, rq, "ros2: ");
+  auto service = internal::ValidateService::create(
+      participant, checked->ros_namespace + "/" + kValidatePlanService,
+      [&e](asymov_msgs::srv::ValidatePlan_Request&& request, const rtps::SampleIdentity& reply_to) {
+        {
+          std::lock_guard lock(e.mutex);
+          e.queue.push_back({std::move(request), reply_to});
+        }
+        e.changed.notify_all();
+      });
+  if (!service.isOk()) return service.status();
+  e.service = std::move(*service);
   e.thread = std::thread([raw = self.get()] { raw->run(); });
   return self;
 }
@@ -158,26 +133,30 @@ void ValidatePlanService::run() {
       e.queue.pop_front();
     }
     auto response = validate(pending.request);
-    rtps::WriteParams params;
-    params.related_sample_identity(pending.reply_to);
-    if (!e.writer->write(&response, params)) spdlog::warn("ros2: validate_plan reply not written");
+    if (!e.service->reply(pending.reply_to, response)) spdlog::warn("ros2: validate_plan reply not written");
     ++e.answered;
   }
 }
 
 std::size_t ValidatePlanService::answered() const { return endpoints_->answered.load(); }
 
+std::vector<rtps::GUID_t> ValidatePlanService::readers() const {
+  return {endpoints_->service->reader()->guid()};
+}
+std::vector<rtps::GUID_t> ValidatePlanService::writers() const {
+  return {endpoints_->service->writer()->guid()};
+}
+
 ValidatePlanService::~ValidatePlanService() {
   auto& e = *endpoints_;
-  if (e.reader != nullptr) e.reader->set_listener(nullptr);
+  if (e.service) e.service->reader()->set_listener(nullptr);
   {
     std::lock_guard lock(e.mutex);
     e.stopping = true;
   }
   e.changed.notify_all();
   if (e.thread.joinable()) e.thread.join();
-  if (e.reader != nullptr) participant_->subscriber()->delete_datareader(e.reader);
-  if (e.writer != nullptr) participant_->publisher()->delete_datawriter(e.writer);
+  e.service.reset();
 }
 
 }  // namespace asymov::ros2

@@ -157,6 +157,24 @@ plan::PlanFile smallPlan() {
   return plan;
 }
 
+// Waits (up to kWait) until the bridge's request reader has matched a writer.
+void waitForRequestPublisher(const Ros2Bridge& bridge) {
+  for (auto until = std::chrono::steady_clock::now() + kWait;
+       bridge.requestPublishers() == 0 && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(5ms);
+  }
+}
+
+// Waits (up to kWait) until `writer` has matched a reader.
+void waitForMatch(fdds::DataWriter* writer) {
+  for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
+    fdds::PublicationMatchedStatus status;
+    writer->get_publication_matched_status(status);
+    if (status.current_count > 0) break;
+    std::this_thread::sleep_for(5ms);
+  }
+}
+
 class Ros2BridgeTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -319,6 +337,47 @@ TEST_F(Ros2BridgeTest, ResultTopicIsVolatile) {
   EXPECT_EQ(bridge_->resultSubscribers(), 0);
 }
 
+// A result written once "a" reader is matched can still miss the requester's own reader (another
+// node's, or that of a node that exited and is not unmatched yet, satisfies the count):
+// waitForRequester waits for a result reader of the participant that sent the request.
+TEST_F(Ros2BridgeTest, WaitForRequesterWaitsForTheRequestersOwnReader) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<PlanRequestMsg> received;
+  bridge_->onPlanRequest([&](const PlanRequestMsg& request) {
+    std::lock_guard lock(mutex);
+    received.push_back(request);
+    cv.notify_all();
+  });
+  Collector<asymov_msgs::msg::PlanResultPubSubType> bystander(*peer_, kPlanResultTopic,
+                                                              internal::Latching::kVolatile);
+  ASSERT_TRUE(bridge_->waitForResultSubscribers(1, Deadline::in(kWait)));
+  Peer requester(privateDomain());
+  auto* writer = requester.publisher()->create_datawriter(
+      requester.topic<asymov_msgs::msg::PlanRequestPubSubType>(kPlanRequestTopic),
+      internal::rosWriterQos(internal::Latching::kVolatile));
+  ASSERT_NE(writer, nullptr);
+  waitForRequestPublisher(*bridge_);
+  waitForMatch(writer);
+  asymov_msgs::msg::PlanRequest request;
+  request.correlation_id("from-requester");
+  ASSERT_TRUE(writer->write(&request));
+  PlanRequestMsg got;
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(cv.wait_for(lock, kWait, [&] { return !received.empty(); }));
+    got = received[0];
+  }
+  EXPECT_EQ(got.requester.size(), 24U);
+  EXPECT_FALSE(bridge_->waitForRequester(got, Deadline::in(300ms)));  // only the bystander's reader
+  Collector<asymov_msgs::msg::PlanResultPubSubType> own(requester, kPlanResultTopic,
+                                                        internal::Latching::kVolatile);
+  EXPECT_TRUE(bridge_->waitForRequester(got, Deadline::in(kWait)));
+  PlanRequestMsg unknown = got;
+  unknown.requester.clear();  // no known requester: any reader
+  EXPECT_TRUE(bridge_->waitForRequester(unknown, Deadline::in(kWait)));
+}
+
 TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
   std::mutex mutex;
   std::condition_variable cv;
@@ -335,19 +394,11 @@ TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
       internal::rosWriterQos(internal::Latching::kVolatile));
   ASSERT_NE(writer, nullptr);
   ASSERT_TRUE(results.waitMatched());
-  for (auto until = std::chrono::steady_clock::now() + kWait;
-       bridge_->requestPublishers() == 0 && std::chrono::steady_clock::now() < until;) {
-    std::this_thread::sleep_for(5ms);
-  }
+  waitForRequestPublisher(*bridge_);
   ASSERT_EQ(bridge_->requestPublishers(), 1);
   // Both sides of both topics matched (each side discovers the other on its own schedule).
   ASSERT_TRUE(bridge_->waitForResultSubscribers(1, Deadline::in(kWait)));
-  for (auto until = std::chrono::steady_clock::now() + kWait; std::chrono::steady_clock::now() < until;) {
-    fdds::PublicationMatchedStatus status;
-    writer->get_publication_matched_status(status);
-    if (status.current_count > 0) break;
-    std::this_thread::sleep_for(5ms);
-  }
+  waitForMatch(writer);
   EXPECT_EQ(bridge_->resultSubscribers(), 1);
 
   asymov_msgs::msg::PlanRequest request;
@@ -364,6 +415,8 @@ TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
   {
     std::unique_lock lock(mutex);
     ASSERT_TRUE(cv.wait_for(lock, kWait, [&] { return !received.empty(); }));
+    EXPECT_EQ(received[0].requester.size(), 24U);  // the peer's GUID prefix
+    received[0].requester.clear();
     EXPECT_EQ(received[0],
               (PlanRequestMsg{"ros-node-1", "bounds: [0, 1, 0, 1]\n", "scene.yaml", std::string(100000, 'd'),
                               "domain.pddl", "(define (problem p))", "problem.pddl", 7, 2.5}));

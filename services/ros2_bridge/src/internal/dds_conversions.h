@@ -1,6 +1,8 @@
 // Conversions between the bridge's plain structs (messages.h) and the generated ROS 2 DDS types.
 #pragma once
 
+#include <asymov_msgs/action/Plan_Goal.h>
+#include <asymov_msgs/action/Plan_Result.h>
 #include <asymov_msgs/msg/PlanProgress.h>
 #include <asymov_msgs/msg/PlanRequest.h>
 #include <asymov_msgs/msg/PlanResult.h>
@@ -42,5 +44,8 @@ asymov_msgs::msg::PlanProgress toDds(const PlanProgressMsg& progress);
 PlanProgressMsg fromDds(const asymov_msgs::msg::PlanProgress& progress);
 asymov_msgs::msg::PlanRequest toDds(const PlanRequestMsg& request);
 PlanRequestMsg fromDds(const asymov_msgs::msg::PlanRequest& request);
+// The Plan action's goal as a request under `correlation_id`; a result as the action's result.
+PlanRequestMsg fromDds(const asymov_msgs::action::Plan_Goal& goal, const std::string& correlation_id);
+asymov_msgs::action::Plan_Result toActionResult(const PlanResultMsg& result, const Stamping& stamping);
 
 }  // namespace asymov::ros2::internal

@@ -19,6 +19,9 @@ struct PlanRequestMsg {
   std::string problem_pddl, problem_file_name;
   std::uint64_t seed = 0;   // 0 = the planner's default
   double time_limit = 0.0;  // seconds; <= 0 = the planner's default
+  // Not on the wire: the requesting participant (its GUID prefix, 24 hex digits), set by the bridge
+  // as a request arrives; empty when unknown.
+  std::string requester;
   bool operator==(const PlanRequestMsg&) const = default;
 };
 

@@ -9,10 +9,12 @@
 // RViz 2 get the last scene and the last plan).
 //
 // Serving a request, recommended order (tests/ros2_interop's harness follows it):
-//   onPlanRequest(queue it)  ->  planning thread: publishScene(scene), waitForResultSubscribers(1, 5 s),
+//   onPlanRequest(queue it)  ->  planning thread: publishScene(scene), waitForRequester(request, 5 s),
 //   publishAccepted(id), publishProgress(...) while planning, publishPlan(plan) if solved,
 //   publishResult(result).
 #pragma once
+
+#include <fastdds/rtps/common/Guid.h>
 
 #include <functional>
 #include <map>
@@ -96,6 +98,10 @@ class Ros2Bridge {
   // requester's result reader is discovered independently of its request writer: wait (bounded)
   // before answering a request so that a VOLATILE result is not written before it matched.
   bool waitForResultSubscribers(int count, const Deadline& deadline) const;
+  // Waits until a reader of the result topic in the participant that sent `request` is matched
+  // (false on timeout). Another node's reader matched long ago (or one of an exited node not yet
+  // unmatched) does not count. A request without a known requester waits for any one reader.
+  bool waitForRequester(const PlanRequestMsg& request, const Deadline& deadline) const;
 
   // Matched remote endpoints: readers of the result topic, writers of the request topic.
   int resultSubscribers() const;
@@ -106,6 +112,11 @@ class Ros2Bridge {
   const Ros2Topics& topics() const { return topics_; }
 
   const std::shared_ptr<transport::Participant>& participant() const { return participant_; }
+
+  // Lists more endpoints of this process's node on ros_discovery_info (a service's or action's
+  // readers and writers on the same participant), and announces the node again.
+  Status addNodeEndpoints(const std::vector<eprosima::fastrtps::rtps::GUID_t>& readers,
+                          const std::vector<eprosima::fastrtps::rtps::GUID_t>& writers);
 
  private:
   Ros2Bridge(std::shared_ptr<transport::Participant> participant, Ros2Options options);

@@ -9,8 +9,11 @@
 // thread of the service (never on a DDS thread). See docs/ros2.md.
 #pragma once
 
+#include <fastdds/rtps/common/Guid.h>
+
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "asymov/core/status.h"
 #include "asymov/ros2/topics.h"
@@ -37,6 +40,9 @@ class ValidatePlanService {
 
   // Requests answered so far.
   std::size_t answered() const;
+  // The GUIDs of its DDS reader and writer (for the node's entry in ros_discovery_info).
+  std::vector<eprosima::fastrtps::rtps::GUID_t> readers() const;
+  std::vector<eprosima::fastrtps::rtps::GUID_t> writers() const;
 
  private:
   explicit ValidatePlanService(std::shared_ptr<transport::Participant> participant);
