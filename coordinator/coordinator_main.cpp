@@ -39,12 +39,14 @@ int main(int argc, char** argv) {
   spec.description = "the aSyMov search as a service, roadmaps grown by roadmap workers";
   spec.id_prefix = "coordinator";
   spec.duplicate_id_wait = std::chrono::milliseconds(800);
-  // Paused longer than the participant lease less one announcement (2 s - 0.5 s in the shipped
+  // Stopped longer than the participant lease less one announcement (2 s - 0.5 s in the shipped
   // profiles), its peers may have dropped it, and Fast DDS was seen to leave such a participant
   // half-matched: requests from clients or replies from workers never arrive, over SHM and UDP
   // alike. The coordinator then starts afresh like the workers do: the request in progress is
   // cancelled (its client, which saw the coordinator lost, sends it again to the new participant).
-  spec.restart_after_pause = std::chrono::milliseconds(1500);
+  // A gap without SIGCONT (a frozen VM, a debugger) counts from 3 s, as for the workers.
+  spec.restart_after_stop = std::chrono::milliseconds(1500);
+  spec.restart_after_pause = std::chrono::milliseconds(3000);
   spec.add_flags = [&](CLI::App& app) {
     app.add_option(
            "--min-workers", options.min_workers,

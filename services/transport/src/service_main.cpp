@@ -54,6 +54,12 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
   sigaddset(&signals, SIGTERM);
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // SIGCONT too: a blocked SIGCONT still resumes a stopped process, and stays pending to tell the
+  // main loop that the gap it sees was a stop (SIGSTOP, kill -STOP), not a slow scheduler.
+  sigset_t continued_signal;
+  sigemptyset(&continued_signal);
+  sigaddset(&continued_signal, SIGCONT);
+  pthread_sigmask(SIG_BLOCK, &continued_signal, nullptr);
 
   CLI::App app{spec.program + ": " + spec.description};
   app.set_version_flag("--version", spec.program + " " + kVersion);
@@ -135,16 +141,22 @@ int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
     const auto now = Clock::now();
     const auto gap = std::chrono::duration_cast<std::chrono::milliseconds>(now - last_tick);
     last_tick = now;
-    if (sig > 0 || spec.restart_after_pause.count() <= 0 || gap < spec.restart_after_pause) continue;
+    const timespec no_wait{0, 0};
+    const bool stopped = sigtimedwait(&continued_signal, nullptr, &no_wait) == SIGCONT;
+    const bool long_pause = spec.restart_after_pause.count() > 0 && gap >= spec.restart_after_pause;
+    const bool long_stop = stopped && spec.restart_after_stop.count() > 0 && gap >= spec.restart_after_stop;
+    if (sig > 0 || !(long_pause || long_stop)) continue;
     // Stopped (SIGSTOP, a debugger, a frozen VM) longer than the participant lease: every peer has
     // dropped this process, and a shared-memory port a peer found unresponsive meanwhile may have
     // been replaced, leaving this participant deaf. Start afresh: a new participant, the service
     // started again (what it persisted is reloaded), so that peers discover it as new.
     std::fprintf(stderr,
-                 "%s %s: resumed after a pause of %lld ms (more than %lld ms): restarting its DDS "
+                 "%s %s: resumed after a %s of %lld ms (more than %lld ms): restarting its DDS "
                  "participant and service\n",
-                 spec.program.c_str(), id.c_str(), static_cast<long long>(gap.count()),
-                 static_cast<long long>(spec.restart_after_pause.count()));
+                 spec.program.c_str(), id.c_str(), stopped ? "stop" : "pause",
+                 static_cast<long long>(gap.count()),
+                 static_cast<long long>(long_pause ? spec.restart_after_pause.count()
+                                                   : spec.restart_after_stop.count()));
     watchdog.reset();
     service->handle.reset();
     participant->reset();  // the last owner: the old participant is deleted here

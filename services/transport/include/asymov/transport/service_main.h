@@ -45,6 +45,10 @@ struct ServiceMainSpec {
   // than the participant lease, so every peer has dropped it) stops its service, makes a new
   // participant and starts the service again, instead of going on with DDS state its peers forgot.
   std::chrono::milliseconds restart_after_pause{0};
+  // When > 0: the same after a stop ended by SIGCONT (SIGSTOP, kill -STOP, a job-control stop)
+  // longer than this; a stop is known for one, so the bound can be tighter than a pause's (a gap
+  // without SIGCONT may be a starved scheduler).
+  std::chrono::milliseconds restart_after_stop{0};
 };
 
 int serviceMain(int argc, char** argv, const ServiceMainSpec& spec);
