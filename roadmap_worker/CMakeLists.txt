@@ -31,7 +31,7 @@ if(TARGET asymov::transport AND TARGET asymov::idl)
   target_link_libraries(asymov_roadmap_worker_app PUBLIC asymov::roadmap_rpc asymov::roadmap asymov::geometry asymov::transport
                         asymov::idl asymov::core PRIVATE asymov::warnings)
   add_executable(asymov-roadmap-worker src/worker_main.cpp)
-  target_link_libraries(asymov-roadmap-worker PRIVATE asymov_roadmap_worker_app CLI11::CLI11 asymov::warnings)
+  target_link_libraries(asymov-roadmap-worker PRIVATE asymov_roadmap_worker_app asymov::ros2_graph CLI11::CLI11 asymov::warnings)
 
   if(ASYMOV_BUILD_TESTS)
     # Multi-process: starts the real asymov-roadmap-worker and compares it with the library.

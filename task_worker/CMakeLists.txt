@@ -16,7 +16,7 @@ target_include_directories(asymov_task_worker_app PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(asymov_task_worker_app PUBLIC asymov::symbolic_rpc asymov::symbolic asymov::transport
                       asymov::core PRIVATE asymov::warnings)
 add_executable(asymov-task-worker src/worker_main.cpp)
-target_link_libraries(asymov-task-worker PRIVATE asymov_task_worker_app CLI11::CLI11 asymov::warnings)
+target_link_libraries(asymov-task-worker PRIVATE asymov_task_worker_app asymov::ros2_graph CLI11::CLI11 asymov::warnings)
 
 if(ASYMOV_BUILD_TESTS)
     # Multi-process: starts the real asymov-task-worker and talks to it with TaskServiceClient.

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 
+#include "asymov/ros2/graph_node.h"
 #include "asymov/transport/service_main.h"
 #include "roadmap_worker_app.h"
 
@@ -19,7 +21,9 @@ int main(int argc, char** argv) {
   spec.id_prefix = "roadmap";
   // Longer than the 2 s participant lease of the profiles: its peers have dropped it by then.
   spec.restart_after_pause = std::chrono::milliseconds(3000);
-  spec.add_flags = [&options](CLI::App& app) {
+  ros2::GraphNodeFlags ros2_flags;
+  spec.add_flags = [&options, &ros2_flags](CLI::App& app) {
+    ros2::addGraphNodeFlags(app, ros2_flags);
     app.add_option("--threads", options.threads, "request handler threads")->check(CLI::Range(1, 64));
     app.add_option("--roadmap-dir", options.roadmap_dir,
                    "persist every roadmap state grown for a coordinator here (reloaded after a restart)");
@@ -27,8 +31,8 @@ int main(int argc, char** argv) {
                    "wait this long before each grow (simulates a slow host; fault tests)")
         ->check(CLI::Range(0, 600000));
   };
-  spec.start = [&options](const std::shared_ptr<transport::Participant>& participant,
-                          const std::string& id) -> StatusOr<transport::RunningService> {
+  spec.start = [&options, &ros2_flags](const std::shared_ptr<transport::Participant>& participant,
+                                       const std::string& id) -> StatusOr<transport::RunningService> {
     options.worker_id = id;
     if (!options.roadmap_dir.empty()) {
       std::error_code error;
@@ -41,11 +45,16 @@ int main(int argc, char** argv) {
     auto worker = roadmap_worker::RoadmapWorkerApp::create(participant, options);
     if (!worker.isOk()) return worker.status();
     std::shared_ptr<roadmap_worker::RoadmapWorkerApp> app(std::move(*worker));
+    auto node = ros2::startGraphNode(participant, ros2_flags, id);
+    if (!node.isOk()) return node.status();
     const std::size_t threads = options.threads;
-    return transport::RunningService{app, [app, threads] {
-                                       return std::to_string(threads) + " threads, " +
-                                              std::to_string(app->roadmapCount()) + " roadmaps";
-                                     }};
+    const std::string ros2 = *node ? ", ROS 2 node " + (*node)->nodeName() : std::string();
+    return transport::RunningService{
+        std::make_shared<std::pair<decltype(app), std::shared_ptr<ros2::GraphNode>>>(app, std::move(*node)),
+        [app, threads, ros2] {
+          return std::to_string(threads) + " threads, " + std::to_string(app->roadmapCount()) + " roadmaps" +
+                 ros2;
+        }};
   };
   return transport::serviceMain(argc, argv, spec);
 }

@@ -1,9 +1,21 @@
 # asymov::ros2 — the ROS 2 bridge: scene, plan, progress and results published with ROS 2 topic and
 # type names and QoS over plain Fast DDS, plan requests accepted from ROS 2 nodes (docs/ros2.md).
-add_library(asymov_ros2
+# asymov::ros2_graph — topic names, ROS 2 QoS and the node on ros_discovery_info (GraphNode): what
+# a worker needs to be a ROS 2 node, without the bridge.
+add_library(asymov_ros2_graph
   src/topics.cpp
-  src/messages.cpp
   src/ros2_qos.cpp
+  src/graph_node.cpp
+)
+add_library(asymov::ros2_graph ALIAS asymov_ros2_graph)
+target_include_directories(asymov_ros2_graph PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(asymov_ros2_graph PUBLIC asymov::core asymov::transport
+                                        PRIVATE asymov::ros2_idl CLI11::CLI11 asymov::warnings)
+asymov_install_library(asymov_ros2_graph ros2_graph)  # headers: with asymov_ros2
+
+add_library(asymov_ros2
+  src/messages.cpp
   src/dds_conversions.cpp
   src/markers.cpp
   src/ros2_bridge.cpp
@@ -14,7 +26,7 @@ add_library(asymov::ros2 ALIAS asymov_ros2)
 target_include_directories(asymov_ros2 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(asymov_ros2
-  PUBLIC asymov::core asymov::geometry asymov::plan asymov::transport
+  PUBLIC asymov::core asymov::geometry asymov::plan asymov::transport asymov::ros2_graph
   PRIVATE asymov::ros2_idl spdlog::spdlog asymov::warnings)
 asymov_install_library(asymov_ros2 ros2 ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

@@ -14,6 +14,7 @@
 #include <asymov_msgs/action/Plan_SendGoal_ResponsePubSubTypes.h>
 #include <fastdds/rtps/common/WriteParams.h>
 #include <gtest/gtest.h>
+#include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <unistd.h>
 
 #include <condition_variable>
@@ -428,6 +429,34 @@ TEST_F(PlanActionTest, CancelStopsARunningGoalAndAQueuedOne) {
   ASSERT_TRUE(unknown_result.has_value());
   EXPECT_EQ(unknown_result->status(), kUnknown);
   EXPECT_TRUE(coordinator.waitForLog("goal(s) canceling", kMatch)) << coordinator.log();
+}
+
+// The ROS 2 graph: the coordinator and workers started with --ros2 are nodes on ros_discovery_info
+// (what `ros2 node list` reads), one per process; the coordinator's node lists its service's and
+// action's endpoints with the bridge's.
+TEST_F(PlanActionTest, TheTeamAreNodesOfTheRos2Graph) {
+  const std::string pid = std::to_string(::getpid());
+  start(ASYMOV_ROADMAP_WORKER, {"--id", "w1-" + pid, "--ros2"}, "w1");
+  start(ASYMOV_TASK_WORKER, {"--id", "t1-" + pid, "--ros2"}, "t1");
+  auto& coordinator = start(ASYMOV_COORDINATOR, {"--min-workers", "1", "--ros2"}, "c");
+  RosNode node(domain_);
+  TopicLog<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType> graph(node, "ros_discovery_info", true);
+  auto has_node = [&](const std::string& name, std::size_t min_readers) {
+    return graph.waitFor(
+        [&](const rmw_dds_common::msg::ParticipantEntitiesInfo& info) {
+          for (const auto& n : info.node_entities_info_seq())
+            if (n.node_namespace() == "/asymov" && n.node_name() == name &&
+                n.reader_gid_seq().size() >= min_readers)
+              return true;
+          return false;
+        },
+        kMatch);
+  };
+  // plan_request, validate_plan, send_goal, get_result, cancel_goal.
+  EXPECT_TRUE(has_node("coordinator", 5)) << coordinator.log();
+  EXPECT_TRUE(has_node("w1_" + pid, 0));
+  EXPECT_TRUE(has_node("t1_" + pid, 0));
+  EXPECT_TRUE(children_[0]->waitForLog("ROS 2 node w1_" + pid, kMatch)) << children_[0]->log();
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <asymov_msgs/msg/PlanResultPubSubTypes.h>
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <nav_msgs/msg/PathPubSubTypes.h>
-#include <rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h>
 #include <spdlog/spdlog.h>
 #include <visualization_msgs/msg/MarkerArrayPubSubTypes.h>
 
@@ -25,6 +24,7 @@
 #include <string>
 #include <thread>
 
+#include "asymov/ros2/graph_node.h"
 #include "internal/dds_conversions.h"
 #include "internal/markers.h"
 #include "internal/ros2_qos.h"
@@ -117,7 +117,7 @@ struct BridgeEndpoints {
   fdds::DataWriter* progress = nullptr;
   fdds::DataWriter* result = nullptr;
   fdds::DataReader* request = nullptr;
-  fdds::DataWriter* graph = nullptr;  // ros_discovery_info
+  std::unique_ptr<GraphNode> graph;  // ros_discovery_info
   RequestListener request_listener;
   ResultMatchListener result_listener;
   mutable std::mutex mutex;                               // guards path_writers and serialises writes
@@ -128,13 +128,6 @@ struct BridgeEndpoints {
   std::vector<fdds::DataWriter*> writers() const {
     std::vector<fdds::DataWriter*> all{scene_markers, plan_markers, progress, result};
     for (const auto& [topic, writer] : path_writers) all.push_back(writer);
-    return all;
-  }
-  // The node's endpoints announced on ros_discovery_info (the graph writer belongs to no node).
-  std::vector<fdds::DataWriter*> nodeWriters() const { return writers(); }
-  std::vector<fdds::DataWriter*> allWriters() const {
-    auto all = writers();
-    all.push_back(graph);
     return all;
   }
 };
@@ -172,30 +165,15 @@ Status write(fdds::DataWriter* writer, void* sample) {
   return Status::ok();
 }
 
-rmw_dds_common::msg::Gid gidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  rmw_dds_common::msg::Gid gid;
-  std::array<std::uint8_t, 16> data{};
-  std::memcpy(data.data(), guid.guidPrefix.value, 12);
-  std::memcpy(data.data() + 12, guid.entityId.value, 4);
-  gid.data(data);
-  return gid;
-}
-
 }  // namespace
 
 Status Ros2Bridge::publishGraph() {
   auto& e = *endpoints_;
-  rmw_dds_common::msg::ParticipantEntitiesInfo info;
-  info.gid(gidOf(participant_->get()->guid()));
-  rmw_dds_common::msg::NodeEntitiesInfo node;
-  node.node_namespace("/" + options_.ros_namespace);
-  node.node_name(options_.node_name);
-  node.reader_gid_seq().push_back(gidOf(e.request->guid()));
-  for (const auto& guid : e.extra_readers) node.reader_gid_seq().push_back(gidOf(guid));
-  for (fdds::DataWriter* writer : e.nodeWriters()) node.writer_gid_seq().push_back(gidOf(writer->guid()));
-  for (const auto& guid : e.extra_writers) node.writer_gid_seq().push_back(gidOf(guid));
-  info.node_entities_info_seq().push_back(std::move(node));
-  return write(e.graph, &info);
+  std::vector<eprosima::fastrtps::rtps::GUID_t> readers{e.request->guid()}, writers;
+  readers.insert(readers.end(), e.extra_readers.begin(), e.extra_readers.end());
+  for (fdds::DataWriter* writer : e.writers()) writers.push_back(writer->guid());
+  writers.insert(writers.end(), e.extra_writers.begin(), e.extra_writers.end());
+  return e.graph->announce(readers, writers);
 }
 
 Status Ros2Bridge::addNodeEndpoints(const std::vector<eprosima::fastrtps::rtps::GUID_t>& readers,
@@ -258,10 +236,9 @@ StatusOr<std::unique_ptr<Ros2Bridge>> Ros2Bridge::create(std::shared_ptr<transpo
     return participant->endpointRefused(false, topics.plan_request, "ros2: ");
   }
   // The node graph: this participant is the ROS 2 node /<namespace>/<node_name>.
-  auto graph = makeWriter<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType>(
-      *participant, kDiscoveryInfoTopic, Latching::kTransientLocal);
+  auto graph = GraphNode::create(participant, bridge->options_.ros_namespace, bridge->options_.node_name);
   if (!graph.isOk()) return graph.status();
-  e.graph = *graph;
+  e.graph = std::move(*graph);
   {
     std::lock_guard lock(e.mutex);
     if (Status st = bridge->publishGraph(); !st.isOk()) return st;
@@ -276,7 +253,7 @@ Ros2Bridge::~Ros2Bridge() {
     e.subscriber->delete_datareader(e.request);
   }
   std::lock_guard lock(e.mutex);
-  for (fdds::DataWriter* writer : e.allWriters()) {
+  for (fdds::DataWriter* writer : e.writers()) {
     if (writer != nullptr) e.publisher->delete_datawriter(writer);
   }
 }

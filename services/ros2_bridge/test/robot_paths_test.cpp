@@ -90,9 +90,11 @@ TEST(DdsConversions, PathPosesAreStampedInTheMapFrameWithYawAboutZ) {
 }
 
 TEST(DdsConversions, RequestAndResultRoundTrip) {
-  PlanRequestMsg request{
-      "id-7",         "scene: 1", "scene.yaml", "(define (domain d))", "domain.pddl", "(define (problem p))",
-      "problem.pddl", 42,         12.5};
+  PlanRequestMsg request{"id-7",         "scene: 1",
+                         "scene.yaml",   "(define (domain d))",
+                         "domain.pddl",  "(define (problem p))",
+                         "problem.pddl", 42,
+                         12.5,           ""};
   EXPECT_EQ(internal::fromDds(internal::toDds(request)), request);
   PlanResultMsg result{
       "id-7", 30, "INVALID_ARGUMENT", "problem.pddl:3:4: bad", "", {{"f1", {{0.5, 1, 2, 0}}}}};

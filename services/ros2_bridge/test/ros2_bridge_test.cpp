@@ -419,7 +419,7 @@ TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
     received[0].requester.clear();
     EXPECT_EQ(received[0],
               (PlanRequestMsg{"ros-node-1", "bounds: [0, 1, 0, 1]\n", "scene.yaml", std::string(100000, 'd'),
-                              "domain.pddl", "(define (problem p))", "problem.pddl", 7, 2.5}));
+                              "domain.pddl", "(define (problem p))", "problem.pddl", 7, 2.5, ""}));
   }
 
   PlanResultMsg result = solvedResult("ros-node-1", smallPlan());
