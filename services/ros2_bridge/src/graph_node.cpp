@@ -54,7 +54,8 @@ StatusOr<std::unique_ptr<GraphNode>> GraphNode::create(std::shared_ptr<transport
   auto checked = checkRos2Options(options);
   if (!checked.isOk()) return checked.status();
   std::unique_ptr<GraphNode> self(new GraphNode(participant, checked->ros_namespace, checked->node_name));
-  auto topic = participant->topic<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType>(kDiscoveryInfoTopic);
+  auto topic =
+      participant->topic<rmw_dds_common::msg::ParticipantEntitiesInfoPubSubType>(kDiscoveryInfoTopic);
   if (!topic.isOk()) return topic.status();
   self->endpoints_->writer = participant->publisher()->create_datawriter(
       *topic, internal::rosWriterQos(internal::Latching::kTransientLocal));
@@ -67,7 +68,8 @@ GraphNode::~GraphNode() {
   if (endpoints_->writer != nullptr) participant_->publisher()->delete_datawriter(endpoints_->writer);
 }
 
-Status GraphNode::announce(const std::vector<rtps::GUID_t>& readers, const std::vector<rtps::GUID_t>& writers) {
+Status GraphNode::announce(const std::vector<rtps::GUID_t>& readers,
+                           const std::vector<rtps::GUID_t>& writers) {
   rmw_dds_common::msg::ParticipantEntitiesInfo info;
   info.gid(gidOf(participant_->get()->guid()));
   rmw_dds_common::msg::NodeEntitiesInfo node;
@@ -85,11 +87,13 @@ Status GraphNode::announce(const std::vector<rtps::GUID_t>& readers, const std::
 void addGraphNodeFlags(CLI::App& app, GraphNodeFlags& flags) {
   app.add_flag("--ros2", flags.enabled,
                "be a node of the ROS 2 graph (ros2 node list: /<namespace>/<id>, on ros_discovery_info)");
-  app.add_option("--ros-namespace", flags.ros_namespace, "--ros2: ROS 2 namespace of the node (default asymov)");
+  app.add_option("--ros-namespace", flags.ros_namespace,
+                 "--ros2: ROS 2 namespace of the node (default asymov)");
 }
 
-StatusOr<std::shared_ptr<GraphNode>> startGraphNode(const std::shared_ptr<transport::Participant>& participant,
-                                                    const GraphNodeFlags& flags, const std::string& id) {
+StatusOr<std::shared_ptr<GraphNode>> startGraphNode(
+    const std::shared_ptr<transport::Participant>& participant, const GraphNodeFlags& flags,
+    const std::string& id) {
   if (!flags.enabled) return std::shared_ptr<GraphNode>();
   auto node = GraphNode::create(participant, flags.ros_namespace, rosToken(id));
   if (!node.isOk()) return Status(node.status().code(), "--ros2: " + node.status().message());

@@ -39,7 +39,8 @@ class GraphNode {
   const std::string& nodeName() const { return node_name_; }
 
  private:
-  GraphNode(std::shared_ptr<transport::Participant> participant, std::string ros_namespace, std::string node_name);
+  GraphNode(std::shared_ptr<transport::Participant> participant, std::string ros_namespace,
+            std::string node_name);
   std::shared_ptr<transport::Participant> participant_;
   std::string ros_namespace_, node_name_;
   std::unique_ptr<internal::GraphEndpoints> endpoints_;
@@ -52,7 +53,8 @@ struct GraphNodeFlags {
 };
 void addGraphNodeFlags(CLI::App& app, GraphNodeFlags& flags);
 // The node of a worker `id` ("roadmap-1234" -> /<ns>/roadmap_1234), or nullptr without --ros2.
-StatusOr<std::shared_ptr<GraphNode>> startGraphNode(const std::shared_ptr<transport::Participant>& participant,
-                                                    const GraphNodeFlags& flags, const std::string& id);
+StatusOr<std::shared_ptr<GraphNode>> startGraphNode(
+    const std::shared_ptr<transport::Participant>& participant, const GraphNodeFlags& flags,
+    const std::string& id);
 
 }  // namespace asymov::ros2
