@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <condition_variable>
-#include <cstdio>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -22,6 +21,7 @@
 
 #include "asymov/core/exit_codes.h"
 #include "internal/dds_conversions.h"
+#include "internal/hex.h"
 #include "internal/ros_service.h"
 
 namespace asymov::ros2 {
@@ -29,16 +29,7 @@ namespace asymov::ros2 {
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
-std::string goalIdHex(const GoalId& id) {
-  std::string out;
-  out.reserve(32);
-  char two[3];
-  for (std::uint8_t b : id) {
-    std::snprintf(two, sizeof two, "%02x", b);
-    out += two;
-  }
-  return out;
-}
+std::string goalIdHex(const GoalId& id) { return internal::hexOf(id.data(), id.size()); }
 
 namespace internal {
 

@@ -26,6 +26,7 @@
 
 #include "asymov/ros2/graph_node.h"
 #include "internal/dds_conversions.h"
+#include "internal/hex.h"
 #include "internal/markers.h"
 #include "internal/ros2_qos.h"
 
@@ -38,13 +39,7 @@ namespace internal {
 
 // The GUID prefix of a participant, 24 hex digits.
 std::string prefixHex(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
-  static const char* digits = "0123456789abcdef";
-  std::string out;
-  for (auto b : prefix.value) {
-    out += digits[(b >> 4) & 0xf];
-    out += digits[b & 0xf];
-  }
-  return out;
+  return hexOf(prefix.value, sizeof prefix.value);
 }
 
 // Takes PlanRequest samples on the listener thread and hands them to the current handler.

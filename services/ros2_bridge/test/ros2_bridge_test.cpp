@@ -175,6 +175,29 @@ void waitForMatch(fdds::DataWriter* writer) {
   }
 }
 
+// The plan requests the bridge hands to its handler.
+class RequestInbox {
+ public:
+  explicit RequestInbox(Ros2Bridge& bridge) {
+    bridge.onPlanRequest([this](const PlanRequestMsg& request) {
+      std::lock_guard lock(mutex_);
+      received_.push_back(request);
+      cv_.notify_all();
+    });
+  }
+  // The first request received (waits up to kWait).
+  std::optional<PlanRequestMsg> first() {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, kWait, [&] { return !received_.empty(); })) return std::nullopt;
+    return received_[0];
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<PlanRequestMsg> received_;
+};
+
 class Ros2BridgeTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -341,14 +364,7 @@ TEST_F(Ros2BridgeTest, ResultTopicIsVolatile) {
 // node's, or that of a node that exited and is not unmatched yet, satisfies the count):
 // waitForRequester waits for a result reader of the participant that sent the request.
 TEST_F(Ros2BridgeTest, WaitForRequesterWaitsForTheRequestersOwnReader) {
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::vector<PlanRequestMsg> received;
-  bridge_->onPlanRequest([&](const PlanRequestMsg& request) {
-    std::lock_guard lock(mutex);
-    received.push_back(request);
-    cv.notify_all();
-  });
+  RequestInbox inbox(*bridge_);
   Collector<asymov_msgs::msg::PlanResultPubSubType> bystander(*peer_, kPlanResultTopic,
                                                               internal::Latching::kVolatile);
   ASSERT_TRUE(bridge_->waitForResultSubscribers(1, Deadline::in(kWait)));
@@ -362,12 +378,9 @@ TEST_F(Ros2BridgeTest, WaitForRequesterWaitsForTheRequestersOwnReader) {
   asymov_msgs::msg::PlanRequest request;
   request.correlation_id("from-requester");
   ASSERT_TRUE(writer->write(&request));
-  PlanRequestMsg got;
-  {
-    std::unique_lock lock(mutex);
-    ASSERT_TRUE(cv.wait_for(lock, kWait, [&] { return !received.empty(); }));
-    got = received[0];
-  }
+  auto first = inbox.first();
+  ASSERT_TRUE(first.has_value());
+  PlanRequestMsg got = *first;
   EXPECT_EQ(got.requester.size(), 24U);
   EXPECT_FALSE(bridge_->waitForRequester(got, Deadline::in(300ms)));  // only the bystander's reader
   Collector<asymov_msgs::msg::PlanResultPubSubType> own(requester, kPlanResultTopic,
@@ -379,14 +392,7 @@ TEST_F(Ros2BridgeTest, WaitForRequesterWaitsForTheRequestersOwnReader) {
 }
 
 TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::vector<PlanRequestMsg> received;
-  bridge_->onPlanRequest([&](const PlanRequestMsg& request) {
-    std::lock_guard lock(mutex);
-    received.push_back(request);
-    cv.notify_all();
-  });
+  RequestInbox inbox(*bridge_);
   Collector<asymov_msgs::msg::PlanResultPubSubType> results(*peer_, kPlanResultTopic,
                                                             internal::Latching::kVolatile);
   auto* writer = peer_->publisher()->create_datawriter(
@@ -413,11 +419,12 @@ TEST_F(Ros2BridgeTest, RequestsReachTheHandlerAndResultsReachRosReaders) {
   request.time_limit(2.5);
   ASSERT_TRUE(writer->write(&request));
   {
-    std::unique_lock lock(mutex);
-    ASSERT_TRUE(cv.wait_for(lock, kWait, [&] { return !received.empty(); }));
-    EXPECT_EQ(received[0].requester.size(), 24U);  // the peer's GUID prefix
-    received[0].requester.clear();
-    EXPECT_EQ(received[0],
+    auto first = inbox.first();
+    ASSERT_TRUE(first.has_value());
+    PlanRequestMsg received = *first;
+    EXPECT_EQ(received.requester.size(), 24U);  // the peer's GUID prefix
+    received.requester.clear();
+    EXPECT_EQ(received,
               (PlanRequestMsg{"ros-node-1", "bounds: [0, 1, 0, 1]\n", "scene.yaml", std::string(100000, 'd'),
                               "domain.pddl", "(define (problem p))", "problem.pddl", 7, 2.5, ""}));
   }
