@@ -6,6 +6,9 @@
   asymov_rpc_writer / asymov_rpc_reader: request/reply work streams (RpcClient, RpcServer). RELIABLE,
     VOLATILE, KEEP_ALL (KEEP_LAST drops samples in bursts, see docs/dependencies.md), AUTOMATIC
     liveliness with a 1 s lease so a client notices a dead server (-> UNAVAILABLE) within ~1-2 s.
+    Writers heartbeat every 10 ms (Fast DDS's default is 3 s): a reliable writer keeps each sample
+    until its readers acknowledge it, and a reply history of hundreds of samples made every write
+    slow (docs/transport.md, "Latency").
   asymov_presence_writer / asymov_presence_reader: worker announcements on "asymov/presence". RELIABLE,
     TRANSIENT_LOCAL + KEEP_LAST 1 per worker instance (late joiners see the current workers),
     AUTOMATIC liveliness lease 1 s (loss detection).
@@ -31,6 +34,9 @@
         </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="asymov_rpc_reader">
       <topic>

@@ -476,6 +476,47 @@ TEST_F(MultiProcessTest, UnacknowledgedCallIsUnavailableAndCancelled) {
   EXPECT_EQ(cancel_future.get(), std::vector<std::uint64_t>{id});
 }
 
+// Reliable writers keep every sample until its readers acknowledge it. With Fast DDS's default
+// heartbeat period (3 s) and piggybacked heartbeats rare over shared memory (they follow the send
+// buffer's size), a busy server's reply history grew to hundreds of samples, every write scanned it,
+// and a round trip over SHM cost 560 us. The RPC writers heartbeat every 10 ms.
+TEST_F(MultiProcessTest, RepliesAreAcknowledgedWithinTensOfMilliseconds) {
+  auto server = startServer(id("acks"), {"--threads", "1"});
+  auto p = participant();
+  RpcClientOptions options;
+  options.flush_delay = std::chrono::microseconds(0);
+  auto client = connect(p, id("acks"), options);
+  ASSERT_TRUE(client);
+  for (int i = 0; i < 300; ++i) {
+    RpcReply reply = client->call("echo", Bytes(32, 7), Deadline::in(kLong)).get();
+    ASSERT_TRUE(reply.status.isOk()) << reply.status.toString();
+  }
+  RpcReply acked = client->call("acknowledged", toBytes("300"), Deadline::in(kLong)).get();
+  ASSERT_TRUE(acked.status.isOk()) << acked.status.toString();
+  EXPECT_EQ(toString(acked.payload), "acknowledged");
+}
+
+// A handler registered Dispatch::kInline runs on the DDS thread: it answers while the one pool
+// thread is busy, and a pooled call waits behind the busy one.
+TEST_F(MultiProcessTest, InlineHandlerAnswersWhileThePoolIsBusy) {
+  auto server = startServer(id("inline"), {"--threads", "1"});
+  auto p = participant();
+  RpcClientOptions options;
+  options.flush_delay = std::chrono::microseconds(0);
+  auto client = connect(p, id("inline"), options);
+  ASSERT_TRUE(client);
+  auto sleeping = client->call("sleep", toBytes("1500"), Deadline::in(kLong));
+  std::this_thread::sleep_for(200ms);  // the sleep has started on the pool thread
+  auto pooled = client->call("echo", toBytes("pooled"), Deadline::in(kLong));
+  RpcReply fast = client->call("echo_inline", toBytes("inline"), Deadline::in(kLong)).get();
+  ASSERT_TRUE(fast.status.isOk()) << fast.status.toString();
+  EXPECT_EQ(toString(fast.payload), "inline");
+  EXPECT_EQ(pooled.wait_for(0ms), std::future_status::timeout) << "the pooled echo did not wait";
+  EXPECT_EQ(sleeping.wait_for(0ms), std::future_status::timeout);
+  EXPECT_TRUE(sleeping.get().status.isOk());
+  EXPECT_EQ(toString(pooled.get().payload), "pooled");
+}
+
 TEST_F(MultiProcessTest, CallWithoutServerIsUnavailableAtOnce) {
   auto p = participant();
   RpcClientOptions options;

@@ -63,6 +63,17 @@ inline int runPeerServer(const TransportOptions& options, const PeerServerConfig
     }
     return toBytes("slept");
   });
+  // The same answer on the DDS thread that received the request (no pool hand-off).
+  raw->registerHandler(
+      "echo_inline", [](const RequestContext&, const Bytes& payload) -> StatusOr<Bytes> { return payload; },
+      Dispatch::kInline);
+  // Waits up to `payload` milliseconds until every reply written before is acknowledged.
+  raw->registerHandler("acknowledged", [raw](const RequestContext&, const Bytes& payload) -> StatusOr<Bytes> {
+    Status s = raw->waitForRepliesAcknowledged(
+        Deadline::in(std::chrono::milliseconds(std::stol(toString(payload)))));
+    if (!s.isOk()) return s;
+    return toBytes("acknowledged");
+  });
   raw->registerHandler("throw", [](const RequestContext&, const Bytes&) -> StatusOr<Bytes> {
     throw std::runtime_error("boom");
   });

@@ -1,5 +1,7 @@
 // transport_bench: request round-trip latency (p50/p99) and throughput of RpcClient/RpcServer over
-// SHM and UDP, for 1 and 100 requests per batch. Spawns its own server process (itself, --serve).
+// SHM and UDP, for 1 and 100 requests per batch, with the server's handler on its thread pool and,
+// for single requests, on the DDS thread (Dispatch::kInline). Spawns its own server process
+// (itself, --serve).
 // --security adds the same measurements with DDS Security on (a keystore made by
 // deploy/security/make-ca.sh in a temporary folder: the server as a worker, the client as a
 // coordinator), one after the other in the same run.
@@ -36,7 +38,7 @@ double percentile(std::vector<double> v, double q) {
 }
 
 // Round trip of a batch of `batch` echo requests (all sent in one sample), `rounds` times.
-StatusOr<Figures> measure(RpcClient& client, int batch, int rounds) {
+StatusOr<Figures> measure(RpcClient& client, int batch, int rounds, const char* method = "echo") {
   std::vector<double> round_trips;
   Bytes payload(32, 7);
   auto start = Clock::now();
@@ -45,7 +47,7 @@ StatusOr<Figures> measure(RpcClient& client, int batch, int rounds) {
     std::vector<std::future<RpcReply>> futures;
     futures.reserve(static_cast<std::size_t>(batch));
     for (int i = 0; i < batch; ++i)
-      futures.push_back(client.call("echo", payload, Deadline::in(std::chrono::seconds(10))));
+      futures.push_back(client.call(method, payload, Deadline::in(std::chrono::seconds(10))));
     client.flush();
     for (auto& f : futures) {
       RpcReply reply = f.get();
@@ -102,8 +104,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::printf("%-9s %-8s %-6s %10s %10s %12s\n", "transport", "security", "batch", "p50_us", "p99_us",
-              "requests/s");
+  std::printf("%-9s %-8s %-8s %-6s %10s %10s %12s\n", "transport", "security", "dispatch", "batch", "p50_us",
+              "p99_us", "requests/s");
   int exit_code = 0;
   std::vector<std::pair<std::string, bool>> runs;
   for (const std::string& mode : modes) {
@@ -148,16 +150,23 @@ int main(int argc, char** argv) {
       return 1;
     }
     (void)measure(**single, 1, 200);  // warm-up
-    for (int batch : {1, 100}) {
-      auto figures =
-          batch == 1 ? measure(**single, 1, rounds) : measure(**client, batch, std::max(1, rounds / 20));
+    struct Run {
+      const char* dispatch;
+      const char* method;
+      int batch;
+    };
+    for (const Run& run :
+         {Run{"pool", "echo", 1}, Run{"inline", "echo_inline", 1}, Run{"pool", "echo", 100}}) {
+      auto figures = run.batch == 1 ? measure(**single, 1, rounds, run.method)
+                                    : measure(**client, run.batch, std::max(1, rounds / 20), run.method);
       if (!figures.isOk()) {
-        std::fprintf(stderr, "%s batch %d: %s\n", mode.c_str(), batch, figures.status().toString().c_str());
+        std::fprintf(stderr, "%s batch %d: %s\n", mode.c_str(), run.batch,
+                     figures.status().toString().c_str());
         exit_code = 1;
         continue;
       }
-      std::printf("%-9s %-8s %-6d %10.1f %10.1f %12.0f\n", mode.c_str(), with_security ? "on" : "off", batch,
-                  figures->p50_us, figures->p99_us, figures->requests_per_s);
+      std::printf("%-9s %-8s %-8s %-6d %10.1f %10.1f %12.0f\n", mode.c_str(), with_security ? "on" : "off",
+                  run.dispatch, run.batch, figures->p50_us, figures->p99_us, figures->requests_per_s);
       std::fflush(stdout);
     }
     ::unlink(log.c_str());

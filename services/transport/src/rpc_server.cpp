@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <map>
@@ -57,8 +58,12 @@ struct RpcServer::Impl {
   std::unique_ptr<PresenceAnnouncer> announcer;
   std::unique_ptr<internal::ThreadPool> pool;
 
+  struct Registered {
+    RpcHandler handler;
+    Dispatch dispatch = Dispatch::kPool;
+  };
   mutable std::shared_mutex handlers_mutex;
-  std::map<std::string, RpcHandler> handlers;
+  std::map<std::string, Registered> handlers;
 
   std::mutex tokens_mutex;
   std::map<CallKey, CancelToken> tokens;
@@ -239,7 +244,7 @@ struct RpcServer::Impl {
       RpcHandler handler;
       {
         std::shared_lock lock(handlers_mutex);
-        if (auto it = handlers.find(request.method()); it != handlers.end()) handler = it->second;
+        if (auto it = handlers.find(request.method()); it != handlers.end()) handler = it->second.handler;
       }
       if (!handler) {
         status = Status(StatusCode::kUnimplemented, "no handler for method '" + request.method() +
@@ -264,6 +269,12 @@ struct RpcServer::Impl {
       tokens.erase({client_id, request.correlation_id()});
     }
     enqueueReply(client_id, makeReply(request.correlation_id(), status, std::move(payload)));
+  }
+
+  Dispatch dispatchOf(const std::string& method) const {
+    std::shared_lock lock(handlers_mutex);
+    auto it = handlers.find(method);
+    return it == handlers.end() ? Dispatch::kPool : it->second.dispatch;
   }
 
   void onRequests(envelope::RequestBatch&& batch, const fdds::SampleInfo& info) {
@@ -309,6 +320,10 @@ struct RpcServer::Impl {
         envelope::Reply accepted = makeReply(id, Status::ok());
         accepted.accepted(true);
         enqueueReply(*client, std::move(accepted));
+      }
+      if (dispatchOf(request.method()) == Dispatch::kInline) {
+        run(*client, request, deadline);
+        continue;
       }
       auto shared = std::make_shared<envelope::Request>(std::move(request));
       bool queued = pool->submit([this, client, shared, deadline] { run(*client, *shared, deadline); });
@@ -425,9 +440,18 @@ RpcServer::~RpcServer() {
   impl_->reply_writer.reset();
 }
 
-void RpcServer::registerHandler(const std::string& method, RpcHandler handler) {
+void RpcServer::registerHandler(const std::string& method, RpcHandler handler, Dispatch dispatch) {
   std::unique_lock lock(impl_->handlers_mutex);
-  impl_->handlers[method] = std::move(handler);
+  impl_->handlers[method] = Impl::Registered{std::move(handler), dispatch};
+}
+
+Status RpcServer::waitForRepliesAcknowledged(const Deadline& deadline) const {
+  const eprosima::fastrtps::Duration_t wait(std::clamp(deadline.secondsLeft(), 0.0, 3600.0));
+  if (impl_->reply_writer->writer()->wait_for_acknowledgments(wait) ==
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return Status::ok();
+  return deadlineExceeded("rpc server '" + impl_->options.server_id +
+                          "': replies not acknowledged before the deadline");
 }
 
 RpcServerStats RpcServer::stats() const {
