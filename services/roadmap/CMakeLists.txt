@@ -16,6 +16,7 @@ add_library(asymov_roadmap
   src/constraint_removal.cpp
   src/roadmap_persistence.cpp
   src/path_processing.cpp
+  src/roadmap_backend.cpp
   src/svg.cpp
 )
 add_library(asymov::roadmap ALIAS asymov_roadmap)

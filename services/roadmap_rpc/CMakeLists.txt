@@ -12,7 +12,7 @@ add_library(asymov::roadmap_rpc ALIAS asymov_roadmap_rpc)
 target_include_directories(asymov_roadmap_rpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 asymov_install_library(asymov_roadmap_rpc roadmap_rpc ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(asymov_roadmap_rpc
-  PUBLIC asymov::hybrid asymov::roadmap asymov::geometry asymov::plan asymov::transport asymov::idl asymov::core
+  PUBLIC asymov::roadmap asymov::geometry asymov::plan asymov::transport asymov::idl asymov::core
          nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog asymov::warnings)
 

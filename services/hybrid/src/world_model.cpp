@@ -48,18 +48,6 @@ std::pair<std::string, std::vector<std::string>> parseAtom(std::string text) {
 
 }  // namespace
 
-std::unique_ptr<roadmap::Roadmap> EmbeddedRoadmapBackend::create(const RoadmapSpec& spec, int n_nodes,
-                                                                 const Deadline& deadline) {
-  auto map = std::make_unique<roadmap::Roadmap>(spec.world, spec.body, spec.type, spec.settings);
-  map->extend(n_nodes, deadline);
-  return map;
-}
-
-int EmbeddedRoadmapBackend::extend(const RoadmapSpec& /*spec*/, std::unique_ptr<roadmap::Roadmap>& map,
-                                   int n_nodes, const Deadline& deadline) {
-  return map->extend(n_nodes, deadline);
-}
-
 WorldModel::WorldModel(geometry::Scene scene, std::shared_ptr<const geometry::CollisionWorld> world,
                        std::shared_ptr<const symbolic::GroundTask> task,
                        std::shared_ptr<const DomainBinding> binding, WorldSettings settings,

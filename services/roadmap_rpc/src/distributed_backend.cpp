@@ -19,7 +19,7 @@ Deadline DistributedRoadmapBackend::limit(const Deadline& deadline) const {
   return d;
 }
 
-PoolRequest DistributedRoadmapBackend::growRequest(const hybrid::RoadmapSpec& spec, const BodyState& state,
+PoolRequest DistributedRoadmapBackend::growRequest(const roadmap::RoadmapSpec& spec, const BodyState& state,
                                                    const roadmap::Roadmap* map, int n_nodes,
                                                    Priority priority, const Deadline& deadline) const {
   GrowRequest request;
@@ -48,10 +48,9 @@ PoolRequest DistributedRoadmapBackend::growRequest(const hybrid::RoadmapSpec& sp
   return out;
 }
 
-StatusOr<std::unique_ptr<roadmap::Roadmap>> DistributedRoadmapBackend::accept(const hybrid::RoadmapSpec& spec,
-                                                                              BodyState& state,
-                                                                              const PoolResponse& response,
-                                                                              std::uint32_t* nodes_added) {
+StatusOr<std::unique_ptr<roadmap::Roadmap>> DistributedRoadmapBackend::accept(
+    const roadmap::RoadmapSpec& spec, BodyState& state, const PoolResponse& response,
+    std::uint32_t* nodes_added) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     resent_ += response.attempts > 1 ? static_cast<std::uint64_t>(response.attempts - 1) : 0;
@@ -79,7 +78,7 @@ StatusOr<std::unique_ptr<roadmap::Roadmap>> DistributedRoadmapBackend::accept(co
   return map;
 }
 
-void DistributedRoadmapBackend::prefetch(const std::vector<hybrid::RoadmapSpec>& specs, int n_nodes) {
+void DistributedRoadmapBackend::prefetch(const std::vector<roadmap::RoadmapSpec>& specs, int n_nodes) {
   for (const auto& spec : specs) {
     BodyState& state = bodies_[spec.name];
     if (state.prefetch || state.hash != 0) continue;
@@ -91,7 +90,7 @@ void DistributedRoadmapBackend::prefetch(const std::vector<hybrid::RoadmapSpec>&
   }
 }
 
-std::unique_ptr<roadmap::Roadmap> DistributedRoadmapBackend::create(const hybrid::RoadmapSpec& spec,
+std::unique_ptr<roadmap::Roadmap> DistributedRoadmapBackend::create(const roadmap::RoadmapSpec& spec,
                                                                     int n_nodes, const Deadline& deadline) {
   BodyState& state = bodies_[spec.name];
   const auto start = Clock::now();
@@ -120,11 +119,12 @@ std::unique_ptr<roadmap::Roadmap> DistributedRoadmapBackend::create(const hybrid
     ++local_fallbacks_;
   }
   state.local = true;
-  return hybrid::EmbeddedRoadmapBackend().create(spec, n_nodes, deadline);
+  return roadmap::EmbeddedRoadmapBackend().create(spec, n_nodes, deadline);
 }
 
-int DistributedRoadmapBackend::extend(const hybrid::RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map,
-                                      int n_nodes, const Deadline& deadline) {
+int DistributedRoadmapBackend::extend(const roadmap::RoadmapSpec& spec,
+                                      std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
+                                      const Deadline& deadline) {
   BodyState& state = bodies_[spec.name];
   if (!state.local && state.hash != 0) {
     const auto start = Clock::now();

@@ -18,6 +18,7 @@
 #include "asymov/hybrid/domain_binding.h"
 #include "asymov/hybrid/geometric_state.h"
 #include "asymov/roadmap/roadmap.h"
+#include "asymov/roadmap/roadmap_backend.h"
 #include "asymov/symbolic/task.h"
 
 namespace asymov::hybrid {
@@ -30,41 +31,9 @@ struct WorldSettings {
   bool share_roadmaps = true;  // composed robots of identical geometry share one TA roadmap
 };
 
-// What a roadmap is: the body it belongs to and everything its growth depends on.
-struct RoadmapSpec {
-  std::string name;       // the symbolic body ("f1", "f1-bb")
-  std::string body_name;  // CollisionWorld::bodyName ("f1", "f1-bb", "f1-bb~")
-  geometry::BodyId body = geometry::kNoBody;
-  roadmap::RoadmapType type = roadmap::RoadmapType::kTransit;
-  roadmap::RoadmapSettings settings;
-  std::shared_ptr<const geometry::CollisionWorld> world;
-};
-
-// Where roadmaps grow. Both calls must give exactly the roadmap that local growth would give (the
-// same nodes and edges in the same order); they never fail (a distributed backend falls back to
-// local growth when no worker can serve, and reports it in statistics()).
-class RoadmapBackend {
- public:
-  virtual ~RoadmapBackend() = default;
-  // The initial roadmaps of these bodies will be needed: a backend may start growing them now.
-  virtual void prefetch(const std::vector<RoadmapSpec>& /*specs*/, int /*n_nodes*/) {}
-  // A new roadmap grown by n_nodes.
-  virtual std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes,
-                                                   const Deadline& deadline) = 0;
-  // Grows `map` (which may hold nodes the search added with addNode since the backend delivered it)
-  // by n_nodes; may replace `map` by an equal roadmap. Returns the number of nodes added.
-  virtual int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
-                     const Deadline& deadline) = 0;
-};
-
-// Grows every roadmap in this process (the default).
-class EmbeddedRoadmapBackend : public RoadmapBackend {
- public:
-  std::unique_ptr<roadmap::Roadmap> create(const RoadmapSpec& spec, int n_nodes,
-                                           const Deadline& deadline) override;
-  int extend(const RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
-             const Deadline& deadline) override;
-};
+using roadmap::EmbeddedRoadmapBackend;
+using roadmap::RoadmapBackend;
+using roadmap::RoadmapSpec;
 
 class WorldModel {
  public:

@@ -17,23 +17,23 @@
 #include <string>
 
 #include "asymov/core/deadline.h"
-#include "asymov/hybrid/world_model.h"
 #include "asymov/plan/plan_file.h"
+#include "asymov/roadmap/roadmap_backend.h"
 #include "asymov/roadmap_rpc/worker_pool.h"
 
 namespace asymov::roadmap_rpc {
 
-class DistributedRoadmapBackend : public hybrid::RoadmapBackend {
+class DistributedRoadmapBackend : public roadmap::RoadmapBackend {
  public:
   // `pool` must have its scene set (WorkerPool::setScene) to the scene of the WorldModel; `cancel`
   // aborts waiting (the plan request was cancelled).
   DistributedRoadmapBackend(std::shared_ptr<WorkerPool> pool, CancelToken cancel = {},
                             std::chrono::milliseconds request_timeout = std::chrono::seconds(120));
 
-  void prefetch(const std::vector<hybrid::RoadmapSpec>& specs, int n_nodes) override;
-  std::unique_ptr<roadmap::Roadmap> create(const hybrid::RoadmapSpec& spec, int n_nodes,
+  void prefetch(const std::vector<roadmap::RoadmapSpec>& specs, int n_nodes) override;
+  std::unique_ptr<roadmap::Roadmap> create(const roadmap::RoadmapSpec& spec, int n_nodes,
                                            const Deadline& deadline) override;
-  int extend(const hybrid::RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
+  int extend(const roadmap::RoadmapSpec& spec, std::unique_ptr<roadmap::Roadmap>& map, int n_nodes,
              const Deadline& deadline) override;
 
   // Every motion of the plan checked by a worker's validate_path (static environment), in parallel.
@@ -53,11 +53,11 @@ class DistributedRoadmapBackend : public hybrid::RoadmapBackend {
     bool local = false;              // grown locally from now on (no worker could serve)
     std::shared_ptr<WorkerPool::Ticket> prefetch;
   };
-  PoolRequest growRequest(const hybrid::RoadmapSpec& spec, const BodyState& state,
+  PoolRequest growRequest(const roadmap::RoadmapSpec& spec, const BodyState& state,
                           const roadmap::Roadmap* map, int n_nodes, Priority priority,
                           const Deadline& deadline) const;
   // Decodes a grow reply into a roadmap and records its state; error statuses when it cannot.
-  StatusOr<std::unique_ptr<roadmap::Roadmap>> accept(const hybrid::RoadmapSpec& spec, BodyState& state,
+  StatusOr<std::unique_ptr<roadmap::Roadmap>> accept(const roadmap::RoadmapSpec& spec, BodyState& state,
                                                      const PoolResponse& response,
                                                      std::uint32_t* nodes_added);
   Deadline limit(const Deadline& deadline) const;
