@@ -202,12 +202,10 @@ bool ActionValidator::checkConditionalObstacles(const symbolic::State& child,
   return true;
 }
 
-std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning& m,
-                                                            const PositionMeaning& target,
-                                                            roadmap::Roadmap& map, const GeometricState& gs,
-                                                            const std::vector<geometry::PlacedBody>& others,
-                                                            const std::vector<geometry::BodyId>& allow,
-                                                            const Corridor* keep_clear, bool* packed_only) {
+std::vector<roadmap::NodeId> ActionValidator::accessibility(
+    const ActionMeaning& m, const PositionMeaning& target, roadmap::Roadmap& map, const GeometricState& gs,
+    const std::vector<geometry::PlacedBody>& others, const std::vector<geometry::BodyId>& allow,
+    const Corridor* keep_clear, Placement placement, bool* packed_only) {
   std::vector<roadmap::NodeId> out;
   const auto& scene = model_.scene();
   const auto& world = model_.world();
@@ -288,11 +286,12 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
       const Pose2 grasp = sb->grasp->object_in_robot;
       const geometry::BodyId object_body = world.objectBody(target.object);
       // Soft preference, dropped when no element meets it: clear of the corridors goal motions need.
-      bool soft = !relaxed_placement_ && soft_corridors_ != nullptr && !soft_corridors_->empty();
+      bool soft =
+          placement == Placement::kPreferred && soft_corridors_ != nullptr && !soft_corridors_->empty();
       // Soft too: an object put down anywhere stays out of the regions other objects must be
       // delivered into (B3: a red box parked in the blue zone's corner left no room for the third blue).
       std::vector<const geometry::Region*> zones;
-      if (region == nullptr && !relaxed_placement_) {
+      if (region == nullptr && placement == Placement::kPreferred) {
         for (const auto& z : delivery_zones_) {
           if (z.object != target.object && std::find(zones.begin(), zones.end(), z.region) == zones.end())
             zones.push_back(z.region);
@@ -362,7 +361,7 @@ std::vector<roadmap::NodeId> ActionValidator::accessibility(const ActionMeaning&
         }
         collect();
       }
-      if (region != nullptr && !relaxed_placement_ && !packed.empty()) {
+      if (region != nullptr && placement == Placement::kPreferred && !packed.empty()) {
         // Soft preference: the packed places, when one is free (else any place in the region).
         std::vector<roadmap::NodeId> snug;
         for (auto id : out) {
@@ -480,6 +479,44 @@ std::vector<GeometricState> ActionValidator::applyMotion(
     const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
     const std::vector<Pose2>& excluded, int max_results, const Deadline& deadline, ValidationFailure* failure,
     const Corridor* keep_clear, const Pose2* forced_target, bool allow_target_overlap) {
+  // The attempts of one motion, in order: the put-down places the soft preferences want (clear of
+  // the corridors goal motions need, packed into the region); when none was reached and the
+  // preferences were in play, the same after densifying the roadmap around the robot once (the
+  // sparse roadmap may only lack nodes where it stands: in the gap it opened in a wall of crates);
+  // then any place. An attempt that inserted a free corridor into the roadmap is repeated as it was.
+  // After a densified attempt that failed, any place is tried (twice when the densified attempt's
+  // own fallback to any place failed too: the order this had as nested calls; dropping the repeat
+  // changed 4 of 36 benchmark plans, so it stays until measured on its own).
+  Placement placement = Placement::kPreferred;
+  bool densified = false;
+  int anywhere_owed = 0;  // attempts at any place still owed after a densified one
+  while (true) {
+    AttemptNext next = AttemptNext::kDone;
+    auto out = attemptMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
+                             allow_target_overlap, placement, &next);
+    if (next == AttemptNext::kAgain) continue;
+    if (next == AttemptNext::kPreferredUnreached) {
+      if (!densified && soft_corridors_ != nullptr && !soft_corridors_->empty() &&
+          densifyAround(model_.roadmapOf(m.body, deadline), gs.poses.at(m.body))) {
+        densified = true;
+        ++anywhere_owed;
+        continue;  // the preferred places again, with the new nodes
+      }
+      placement = Placement::kAnywhere;
+      continue;
+    }
+    if (!out.empty() || anywhere_owed == 0) return out;
+    --anywhere_owed;
+    placement = Placement::kAnywhere;
+  }
+}
+
+std::vector<GeometricState> ActionValidator::attemptMotion(
+    const symbolic::State& sym, const ActionMeaning& m, const GeometricState& gs,
+    const std::vector<Pose2>& excluded, int max_results, const Deadline& deadline, ValidationFailure* failure,
+    const Corridor* keep_clear, const Pose2* forced_target, bool allow_target_overlap, Placement placement,
+    AttemptNext* next) {
+  *next = AttemptNext::kDone;
   std::vector<GeometricState> out;
   const auto& binding = model_.binding();
   const SymbolicBody* sb = binding.body(m.body);
@@ -528,7 +565,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(
     if (auto node = map.addNode(*forced_target); node && map.nodeFreeOf(*node, others, allow))
       candidates.push_back(*node);
   } else {
-    candidates = accessibility(m, *target, map, gs, others, allow, keep_clear, &packed_only);
+    candidates = accessibility(m, *target, map, gs, others, allow, keep_clear, placement, &packed_only);
   }
   std::erase_if(candidates, [&](roadmap::NodeId id) {
     return std::any_of(excluded.begin(), excluded.end(),
@@ -572,22 +609,9 @@ std::vector<GeometricState> ActionValidator::applyMotion(
   }
   if (!out.empty()) return out;
   const bool corridors = soft_corridors_ != nullptr && !soft_corridors_->empty();
-  if (target->kind == PositionKind::kRelease && !relaxed_placement_ && had_candidates &&
+  if (target->kind == PositionKind::kRelease && placement == Placement::kPreferred && had_candidates &&
       (corridors || packed_only)) {
-    // The preferred places (clear of the corridors, packed) were not reached. The sparse roadmap may
-    // only lack nodes around the robot (it stands in the gap it opened in a wall of crates): densify
-    // there once and try again; then any place.
-    if (corridors && !densified_release_ && densifyAround(map, current->second)) {
-      densified_release_ = true;
-      out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
-                        allow_target_overlap);
-      densified_release_ = false;
-      if (!out.empty()) return out;
-    }
-    relaxed_placement_ = true;
-    out = applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
-                      allow_target_overlap);
-    relaxed_placement_ = false;
+    *next = AttemptNext::kPreferredUnreached;  // the preferred places were not reached
     return out;
   }
   // Diagnose for the search: learning helps when the roadmap lacks nodes or connectivity;
@@ -600,7 +624,7 @@ std::vector<GeometricState> ActionValidator::applyMotion(
     // is blocked (the static list would include places where the object itself collides).
     all = valid_candidates;
   } else {
-    all = accessibility(m, *target, map, gs, {}, allow, nullptr);
+    all = accessibility(m, *target, map, gs, {}, allow, nullptr, placement);
   }
   if (!had_candidates && (all.empty() || forced_target != nullptr)) {
     failure->reason = ValidationFailure::Reason::kNoCandidates;
@@ -655,8 +679,8 @@ std::vector<GeometricState> ActionValidator::applyMotion(
       const auto corridor = map.addRemovalCorridor(*start, all, {}, others, penalty, deadline, allow);
       if (corridor.inserted > 0 && corridor.blockers == 0) {
         // The way was free, the roadmap lacked it: validate again with the new nodes.
-        return applyMotion(sym, m, gs, excluded, max_results, deadline, failure, keep_clear, forced_target,
-                           allow_target_overlap);
+        *next = AttemptNext::kAgain;
+        return out;
       }
       if (corridor.inserted > 0) {
         if (auto again = map.fewestBlockersPath(*start, all, {}, others, penalty, deadline, allow);

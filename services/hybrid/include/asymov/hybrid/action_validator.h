@@ -116,6 +116,13 @@ class ActionValidator {
                         const geometry::Pose2& pose);
 
  private:
+  // Which put-down places a motion may end at: those the soft preferences want (clear of the
+  // corridors to keep clear, outside other objects' delivery zones, packed into a region), or any.
+  enum class Placement { kPreferred, kAnywhere };
+  // What applyMotion does after one attempt: return its result; repeat it (a free corridor was
+  // inserted into the roadmap); or, the preferred places being out of reach, densify / place anywhere.
+  enum class AttemptNext { kDone, kAgain, kPreferredUnreached };
+  // The motion's attempts, in order (see applyMotion in the .cpp).
   std::vector<GeometricState> applyMotion(const symbolic::State& sym, const ActionMeaning& m,
                                           const GeometricState& gs,
                                           const std::vector<geometry::Pose2>& excluded, int max_results,
@@ -123,13 +130,21 @@ class ActionValidator {
                                           const Corridor* keep_clear,
                                           const geometry::Pose2* forced_target = nullptr,
                                           bool allow_target_overlap = true);
+  std::vector<GeometricState> attemptMotion(const symbolic::State& sym, const ActionMeaning& m,
+                                            const GeometricState& gs,
+                                            const std::vector<geometry::Pose2>& excluded, int max_results,
+                                            const Deadline& deadline, ValidationFailure* failure,
+                                            const Corridor* keep_clear, const geometry::Pose2* forced_target,
+                                            bool allow_target_overlap, Placement placement,
+                                            AttemptNext* next);
   // Accessibility list of the motion target: roadmap nodes (inserted if needed). `packed_only`, if
   // given, is set when a region put-down's list was narrowed to its packed places (a soft preference).
   std::vector<roadmap::NodeId> accessibility(const ActionMeaning& m, const PositionMeaning& target,
                                              roadmap::Roadmap& map, const GeometricState& gs,
                                              const std::vector<geometry::PlacedBody>& others,
                                              const std::vector<geometry::BodyId>& allow,
-                                             const Corridor* keep_clear, bool* packed_only = nullptr);
+                                             const Corridor* keep_clear, Placement placement,
+                                             bool* packed_only = nullptr);
   bool checkConditionalObstacles(const symbolic::State& child, const GeometricState& gs) const;
 
   WorldModel& model_;
@@ -156,8 +171,6 @@ class ActionValidator {
   };
   static std::vector<DeliveryZone> deliveryZones(const WorldModel& model);
   std::vector<DeliveryZone> delivery_zones_;
-  bool relaxed_placement_ = false;  // put-downs without the soft preferences (retry of a motion)
-  bool densified_release_ = false;  // the retry of a put-down after densifyAround
   // Adds roadmap nodes around q (a put-down whose preferred places were out of reach); false if
   // the neighbourhood was dense already.
   bool densifyAround(roadmap::Roadmap& map, const geometry::Pose2& q);
