@@ -3,9 +3,11 @@
 // presence. Prints "READY <id>" once it serves; on SIGTERM/SIGINT the running request gets an
 // UNAVAILABLE result and the process exits 0. Exit codes: 30 bad flags, 40 DDS cannot be set up.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "asymov/transport/service_main.h"
 #include "coordinator_service.h"
@@ -63,6 +65,11 @@ int main(int argc, char** argv) {
     app.add_flag("--embedded-roadmaps", options.embedded_roadmaps,
                  "grow the roadmaps in this process (no workers)");
     app.add_option("--work-dir", options.work_dir, "folder for the per-request temporary files");
+    options.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    app.add_option("--threads", options.threads,
+                   "threads of the in-process heuristic (default: the machine's cores; the plan is the same "
+                   "for any number)")
+        ->check(CLI::Range(1, 256));
     app.add_option(
         "--task-worker", options.task_worker,
         "compute the search heuristic on a task worker: 'any' or a worker id (default: in process)");

@@ -87,6 +87,12 @@ StatusOr<std::unique_ptr<CoordinatorService>> CoordinatorService::create(
     if (!pool.isOk()) return pool.status();
     self->pool_ = *pool;
   }
+  if (!options.task_worker.empty()) {
+    // Made once: the task workers are discovered while the coordinator waits for requests.
+    auto presence = transport::PresenceMonitor::create(participant);
+    if (!presence.isOk()) return presence.status();
+    self->task_presence_ = std::move(*presence);
+  }
   auto progress = transport::Publisher<plan_service::PlanProgressPubSubType>::create(
       participant, kPlanProgressTopic, transport::kRpcWriterProfile);
   if (!progress.isOk()) return progress.status();
@@ -219,6 +225,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.search.blocker_subgoals = request.blocker_subgoals();
   planning.search.helpful_actions = request.helpful_actions();
   planning.world.share_roadmaps = request.shared_roadmaps();
+  planning.search.threads = options_.threads;
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;
   nlohmann::json team;  // how many roadmap workers this request had, when not what was asked for
@@ -265,10 +272,11 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
     spec.problem_name = request.problem().name();
     spec.problem_text = request.problem().text();
     auto participant = participant_;
+    auto presence = task_presence_;
     auto wait = options_.worker_wait;
-    planning.heuristic = [participant, spec, wait, cancel, this](
+    planning.heuristic = [participant, presence, spec, wait, cancel, this](
                              const symbolic::GroundTask& task) -> std::shared_ptr<hybrid::HeuristicService> {
-      auto remote = RemoteHeuristic::create(participant, task, spec, Deadline::in(wait, cancel));
+      auto remote = RemoteHeuristic::create(participant, *presence, task, spec, Deadline::in(wait, cancel));
       if (!remote.isOk()) {
         spdlog::warn("coordinator {}: no task worker for the heuristic ({}); computing it in process",
                      options_.id, remote.status().toString());

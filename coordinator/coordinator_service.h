@@ -20,6 +20,7 @@
 #include "asymov/idl/plan_servicePubSubTypes.h"
 #include "asymov/roadmap_rpc/worker_pool.h"
 #include "asymov/transport/participant.h"
+#include "asymov/transport/presence.h"
 #include "asymov/transport/publisher.h"
 #include "asymov/transport/rpc_server.h"
 
@@ -43,6 +44,7 @@ struct CoordinatorOptions {
   // "any" = any live task worker, else that worker's id. Without one within worker_wait the
   // request goes on in process (logged, and said in the plan statistics).
   std::string task_worker;
+  int threads = 1;  // threads of the in-process heuristic (the plan is the same for any number)
 };
 
 class CoordinatorService {
@@ -75,6 +77,7 @@ class CoordinatorService {
   CoordinatorOptions options_;
   std::shared_ptr<transport::Participant> participant_;
   std::shared_ptr<roadmap_rpc::WorkerPool> pool_;
+  std::shared_ptr<transport::PresenceMonitor> task_presence_;  // task workers (with --task-worker)
   std::unique_ptr<transport::Publisher<plan_service::PlanProgressPubSubType>> progress_;
   std::unique_ptr<transport::RpcServer> server_;
   std::atomic<bool> shutting_down_{false};

@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
   plan->add_flag("--no-helpful-actions", po.no_helpful_actions,
                  "ablation: every successor is evaluated when generated (no deferral of those not through "
                  "FF's helpful actions)");
+  plan->add_option("--threads", po.threads,
+                   "threads of the in-process heuristic (default: the machine's cores; the plan is the same "
+                   "for any number)")
+      ->check(CLI::Range(1, 256));
   plan->add_flag(
       "--no-shared-roadmaps", po.no_shared_roadmaps,
       "ablation: every composed robot grows its own TA roadmap (none shared between identical ones)");

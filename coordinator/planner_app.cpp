@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/geometry/scene_loader.h"
@@ -27,6 +28,8 @@ int inputError(const Diagnostics& diagnostics, const Status& status) {
 
 }  // namespace
 
+int defaultThreads() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
+
 int runPlan(const PlanCommandOptions& o) {
   if (o.distributed) return runPlanDistributed(o);
   hybrid::PlanningRequest request;
@@ -45,6 +48,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.search.blocker_subgoals = !o.no_blocker_subgoals;
   request.search.helpful_actions = !o.no_helpful_actions;
   request.world.share_roadmaps = !o.no_shared_roadmaps;
+  request.search.threads = o.threads > 0 ? o.threads : defaultThreads();
   auto progress = [&](const hybrid::SearchStats& s, std::size_t frontier) {
     if (o.quiet) return;
     std::fprintf(

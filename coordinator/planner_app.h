@@ -22,6 +22,7 @@ struct PlanCommandOptions {
        no_distance_tiebreak = false, no_blocker_subgoals = false, no_helpful_actions = false,
        no_shared_roadmaps = false;
   int initial_nodes = 150;
+  int threads = 0;  // in-process heuristic threads; 0 = the machine's cores
   // --distributed: the request goes to a running asymov-coordinator over DDS.
   bool distributed = false;
   double wait_coordinator = 10;  // seconds to find a coordinator
@@ -35,6 +36,8 @@ struct InitCommandOptions {
   std::vector<std::string> areas;  // ROBOT:REGION
 };
 
+// Threads of the in-process heuristic when none is asked for: the machine's cores.
+int defaultThreads();
 // Each returns a process exit code (asymov/core/exit_codes.h).
 int runPlan(const PlanCommandOptions& options);
 // Writes the plan (JSON, SVG) and prints what `asymov plan` prints; returns the exit code.

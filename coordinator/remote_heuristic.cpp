@@ -15,12 +15,10 @@ namespace {
 
 constexpr const char* kTaskRole = "task";
 
-StatusOr<std::string> findTaskWorker(const std::shared_ptr<transport::Participant>& participant,
-                                     const std::string& wanted, const Deadline& deadline) {
-  auto monitor = transport::PresenceMonitor::create(participant);
-  if (!monitor.isOk()) return monitor.status();
+StatusOr<std::string> findTaskWorker(const transport::PresenceMonitor& monitor, const std::string& wanted,
+                                     const Deadline& deadline) {
   while (true) {
-    auto live = (*monitor)->liveWorkers();
+    auto live = monitor.liveWorkers();
     std::sort(live.begin(), live.end(),
               [](const auto& a, const auto& b) { return a.worker_id < b.worker_id; });
     for (const auto& w : live) {
@@ -38,9 +36,9 @@ StatusOr<std::string> findTaskWorker(const std::shared_ptr<transport::Participan
 }  // namespace
 
 StatusOr<std::unique_ptr<RemoteHeuristic>> RemoteHeuristic::create(
-    std::shared_ptr<transport::Participant> participant, const symbolic::GroundTask& local,
-    const RemoteHeuristicSpec& spec, const Deadline& deadline) {
-  auto worker = findTaskWorker(participant, spec.worker_id, deadline);
+    std::shared_ptr<transport::Participant> participant, const transport::PresenceMonitor& presence,
+    const symbolic::GroundTask& local, const RemoteHeuristicSpec& spec, const Deadline& deadline) {
+  auto worker = findTaskWorker(presence, spec.worker_id, deadline);
   if (!worker.isOk()) return worker.status();
   auto client = symbolic_rpc::TaskServiceClient::create(participant, *worker);
   if (!client.isOk()) return client.status();
@@ -87,6 +85,7 @@ double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const doubl
             .get();
     if (reply.isOk() && reply->size() == 1) {
       ++remote_evaluations_;
+      ++remote_calls_;
       fact_costs = std::move((*reply)[0].fact_costs);
       if (helpful != nullptr) *helpful = std::move((*reply)[0].result.helpful_actions);
       return (*reply)[0].result.h;
@@ -99,8 +98,42 @@ double RemoteHeuristic::evaluate(const symbolic::State& s, std::span<const doubl
   return local_->evaluate(s, costs, facts, fact_costs, helpful);
 }
 
+void RemoteHeuristic::evaluateBatch(std::span<const symbolic::State> states, std::span<const double> costs,
+                                    std::span<const symbolic::FactId> facts, std::vector<double>& h,
+                                    std::vector<std::vector<double>>& fact_costs) {
+  if (states.empty()) {
+    h.clear();
+    fact_costs.clear();
+    return;
+  }
+  if (!fell_back_) {
+    auto reply =
+        client_
+            ->evaluateWithFactCosts(spec_.problem_id, symbolic_rpc::HeuristicKind::kFF, states, costs, facts,
+                                    Deadline::in(std::chrono::duration<double>(spec_.call_timeout_seconds)))
+            .get();
+    if (reply.isOk() && reply->size() == states.size()) {
+      ++remote_calls_;
+      remote_evaluations_ += states.size();
+      h.resize(states.size());
+      fact_costs.resize(states.size());
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        h[i] = (*reply)[i].result.h;
+        fact_costs[i] = std::move((*reply)[i].fact_costs);
+      }
+      return;
+    }
+    fell_back_ = true;
+    fallback_reason_ = reply.isOk() ? "malformed reply" : reply.status().toString();
+    spdlog::warn("task worker {} failed ({}); the search goes on with the in-process heuristic", worker_id_,
+                 fallback_reason_);
+  }
+  local_->evaluateBatch(states, costs, facts, h, fact_costs);
+}
+
 std::string RemoteHeuristic::describe() const {
-  std::string d = "task worker " + worker_id_ + " (" + std::to_string(remote_evaluations_) + " evaluations";
+  std::string d = "task worker " + worker_id_ + " (" + std::to_string(remote_evaluations_) +
+                  " evaluations in " + std::to_string(remote_calls_) + " calls";
   if (fell_back_) d += "; fell back to in process: " + fallback_reason_;
   return d + ")";
 }

@@ -1,9 +1,9 @@
 // RemoteHeuristic: the hybrid search's FF values computed by a task worker (asymov-task-worker) over
 // DDS — the symbolic half of the search in its own process. The coordinator loads the request's PDDL
 // on the worker, checks that it grounds to the same task (facts, actions, initial state), then sends
-// one evaluate per state with the dynamic heuristic's costs. When the worker fails (dead, hung past
-// its deadline, or an error) the service falls back to the in-process heuristic for the rest of the
-// search — once, logged and counted; the numbers are the same, so the plan is too.
+// one evaluate per expansion (its successors in one batch) with the dynamic heuristic's costs. When the
+// worker fails (dead, hung past its deadline, or an error) the service falls back to the in-process heuristic
+// for the rest of the search — once, logged and counted; the numbers are the same, so the plan is too.
 #pragma once
 
 #include <memory>
@@ -14,6 +14,7 @@
 #include "asymov/hybrid/heuristic_service.h"
 #include "asymov/symbolic_rpc/task_client.h"
 #include "asymov/transport/participant.h"
+#include "asymov/transport/presence.h"
 
 namespace asymov::coordinator {
 
@@ -28,18 +29,25 @@ class RemoteHeuristic final : public hybrid::HeuristicService {
  public:
   // UNAVAILABLE when no task worker answers before `deadline`; FAILED_PRECONDITION when the worker
   // grounds the PDDL differently.
+  // `presence` lists the task workers (the coordinator's, made at start-up: a presence reader
+  // created per request had to be matched anew, which under DDS Security took longer than the wait).
   static StatusOr<std::unique_ptr<RemoteHeuristic>> create(
-      std::shared_ptr<transport::Participant> participant, const symbolic::GroundTask& local,
-      const RemoteHeuristicSpec& spec, const Deadline& deadline);
+      std::shared_ptr<transport::Participant> participant, const transport::PresenceMonitor& presence,
+      const symbolic::GroundTask& local, const RemoteHeuristicSpec& spec, const Deadline& deadline);
   ~RemoteHeuristic() override;
 
   double evaluate(const symbolic::State& s, std::span<const double> costs,
                   std::span<const symbolic::FactId> facts, std::vector<double>& fact_costs,
                   std::vector<symbolic::ActionId>* helpful = nullptr) override;
+  // The whole batch in one evaluate round trip.
+  void evaluateBatch(std::span<const symbolic::State> states, std::span<const double> costs,
+                     std::span<const symbolic::FactId> facts, std::vector<double>& h,
+                     std::vector<std::vector<double>>& fact_costs) override;
   std::string describe() const override;
 
   const std::string& workerId() const { return worker_id_; }
   std::uint64_t remoteEvaluations() const { return remote_evaluations_; }
+  std::uint64_t remoteCalls() const { return remote_calls_; }
   bool fellBack() const { return fell_back_; }
 
  private:
@@ -51,6 +59,7 @@ class RemoteHeuristic final : public hybrid::HeuristicService {
   std::string worker_id_;
   std::string fallback_reason_;
   std::uint64_t remote_evaluations_ = 0;
+  std::uint64_t remote_calls_ = 0;  // evaluate round trips (a batch is one)
   bool fell_back_ = false;
 };
 

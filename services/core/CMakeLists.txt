@@ -13,7 +13,7 @@ target_link_libraries(asymov_core PRIVATE asymov::warnings)
 asymov_install_library(asymov_core core ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
 
 if(ASYMOV_BUILD_TESTS)
-  add_executable(core_test test/status_test.cpp test/data_paths_test.cpp)
+  add_executable(core_test test/status_test.cpp test/data_paths_test.cpp test/worker_threads_test.cpp)
   target_link_libraries(core_test PRIVATE asymov::core asymov::warnings GTest::gtest_main)
   gtest_discover_tests(core_test)
 endif()

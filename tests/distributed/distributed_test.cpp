@@ -4,6 +4,8 @@
 // Faults: a worker SIGKILLed or SIGSTOPped mid-plan, a worker stuck in a request, a worker joining
 // late, the coordinator killed mid-request, no worker / no coordinator at all. Every wait is for an
 // event (a log line, an exit, a status) with a generous bound; no assertion on wall time.
+#include <regex>
+
 #include "distributed_fixture.h"
 
 namespace asymov::distributed_test {
@@ -58,8 +60,13 @@ TEST_F(DistributedTest, HeuristicFromTaskWorkerGivesTheSamePlan) {
   const std::string heuristic = doc["statistics"].value("heuristic", "");
   EXPECT_EQ(heuristic.rfind("task worker " + id("task"), 0), 0u) << heuristic;
   EXPECT_EQ(heuristic.find("fell back"), std::string::npos) << heuristic;
-  // The worker answered the evaluations (its count is in the description).
+  // The worker answered the evaluations (its count is in the description), an expansion's
+  // successors in one round trip.
   EXPECT_EQ(heuristic.find("(0 evaluations"), std::string::npos) << heuristic;
+  std::smatch counts;
+  ASSERT_TRUE(std::regex_search(heuristic, counts, std::regex(R"(\((\d+) evaluations in (\d+) calls)")))
+      << heuristic;
+  EXPECT_LT(std::stoul(counts[2].str()) * 2, std::stoul(counts[1].str())) << heuristic;
 
   // Without the task worker: a second request falls back to in process and says so.
   task.signal(SIGKILL);

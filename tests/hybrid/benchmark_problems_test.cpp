@@ -215,6 +215,30 @@ TEST(BenchmarkProblems, B6FourRobotsMoveAtTheSameTimeInAValidatedSchedule) {
   EXPECT_TRUE(plan::validatePlan(*r.plan).valid);
 }
 
+TEST(BenchmarkProblems, B6PlanIsTheSameForOneAndThreeHeuristicThreads) {
+  // The FF values of an expansion's successors are computed on several threads; each depends only
+  // on its state, so the search, its statistics and the plan are those of one thread.
+  const Warehouse w(4, 12, 4);
+  ASSERT_TRUE(w.ok);
+  auto plan = [&](int threads) {
+    PlanningRequest request;
+    request.scene_file = (w.dir / "scene.yaml").string();
+    request.domain_file = (w.dir / "domain.pddl").string();
+    request.problem_file = (w.dir / "problem.pddl").string();
+    request.world.seed = w.seed;
+    request.search.threads = threads;
+    return runPlanningPipeline(request);
+  };
+  const PlanningResult one = plan(1), three = plan(3);
+  ASSERT_TRUE(one.plan.has_value()) << one.status.toString();
+  ASSERT_TRUE(three.plan.has_value()) << three.status.toString();
+  EXPECT_EQ(three.plan->statistics["threads"], 3);
+  EXPECT_EQ(one.stats.evaluations, three.stats.evaluations);
+  EXPECT_EQ(one.stats.expansions, three.stats.expansions);
+  EXPECT_GT(one.stats.evaluations, 3 * one.stats.expansions);  // batches of several states
+  EXPECT_EQ(one.plan->actions, three.plan->actions);           // the same steps, motions and times
+}
+
 TEST(BenchmarkProblems, B6ApproachNoGraspFollowsIsJustifiedByAReplacementAtTheEnd) {
   // Seed 7 of the (4, 12, 4) warehouse (seed 5 before composites shared their roadmaps): a robot's
   // last motion slides its forks under a box already

@@ -62,7 +62,9 @@ class Search {
         progress_(progress),
         meanings_(classifyActions(model.task(), model.binding())),
         validator_(model, meanings_),
-        heuristic_(settings.heuristic ? settings.heuristic : makeLocalHeuristic(model.task())),
+        heuristic_(settings.heuristic ? settings.heuristic
+                                      : makeLocalHeuristic(model.task(), static_cast<std::size_t>(
+                                                                             std::max(1, settings.threads)))),
         penalties_(model.task().numActions(), 0.0),
         costs_(model.task().numActions(), 0.0),
         hint_(model.task().numActions(), 0.0),
@@ -106,7 +108,19 @@ class Search {
   SearchOutcome run();
 
  private:
+  // The subgoal facts asked with a state's evaluation: door facts [0, door_facts), then one group
+  // [begin, end) per blocking object (the cheapest of a group counts).
+  struct SubgoalQuery {
+    std::vector<symbolic::FactId> facts;
+    std::size_t door_facts = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> groups;
+  };
+  SubgoalQuery subgoalsOf(const symbolic::State& s) const;
+  template <typename CostOf>
+  static double withSubgoals(double h, const SubgoalQuery& q, const CostOf& cost_of);
   double evaluate(const symbolic::State& s, std::vector<ActionId>* helpful = nullptr);
+  // evaluate() of every state, in one call to the heuristic service.
+  void evaluateBatch(std::span<const symbolic::State> states, std::vector<double>& out);
   // The heuristic changed (roadmaps grew, new subgoals): re-evaluates the frontier (lazily when large).
   void refreshFrontier();
   static constexpr std::size_t kEagerRefreshLimit = 4000;  // candidates
@@ -145,10 +159,8 @@ class Search {
   std::vector<ActionMeaning> meanings_;
   ActionValidator validator_;
   std::shared_ptr<HeuristicService> heuristic_;  // FF values: in process or a task worker
-  std::vector<symbolic::FactId> query_facts_;    // scratch: subgoal facts asked with each evaluation
-  std::vector<double> fact_costs_;               // scratch: their relaxed costs
-  std::vector<std::pair<std::size_t, std::size_t>> subgoal_groups_;  // scratch: [begin, end) per blocker
-  std::vector<bool> usable_;                                         // actions with a geometric meaning
+  std::vector<double> fact_costs_;               // scratch: relaxed costs of the subgoal facts
+  std::vector<bool> usable_;                     // actions with a geometric meaning
   std::vector<double> penalties_;  // dynamic heuristic: extra cost of geometrically failed actions
   std::vector<double> costs_;      // scratch: cost override
   std::vector<Node> nodes_;
@@ -179,42 +191,79 @@ class Search {
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
 };
 
-double Search::evaluate(const symbolic::State& s, std::vector<ActionId>* helpful) {
-  ++stats_.evaluations;
+Search::SubgoalQuery Search::subgoalsOf(const symbolic::State& s) const {
   // The facts whose relaxed cost the dynamic heuristic adds as subgoals (asked in the same call, so
   // a task worker answers them from the same exploration):
   // - a fact whose truth removes an obstacle that blocked a motion (the door);
   // - for a movable object that blocked a motion from where it still stands, its other `on` facts
   //   (moving it, reached through a grasp; beyond the paper: FF alone cannot see that a wall of
   //   crates must be opened).
-  query_facts_.clear();
+  SubgoalQuery q;
   for (auto f : blocking_facts_) {
-    if (!s.test(f)) query_facts_.push_back(f);
+    if (!s.test(f)) q.facts.push_back(f);
   }
-  const std::size_t door_facts = query_facts_.size();
-  subgoal_groups_.clear();
+  q.door_facts = q.facts.size();
   if (settings_.blocker_subgoals) {
     for (const auto& [object, blocked_at] : blocking_objects_) {
       if (std::none_of(blocked_at.begin(), blocked_at.end(), [&](symbolic::FactId f) { return s.test(f); }))
         continue;
-      const std::size_t begin = query_facts_.size();
+      const std::size_t begin = q.facts.size();
       for (auto g : on_facts_.at(object)) {
-        if (!blocked_at.count(g)) query_facts_.push_back(g);
+        if (!blocked_at.count(g)) q.facts.push_back(g);
       }
-      subgoal_groups_.emplace_back(begin, query_facts_.size());
+      q.groups.emplace_back(begin, q.facts.size());
     }
   }
-  double h = heuristic_->evaluate(s, costs_, query_facts_, fact_costs_, helpful);
+  return q;
+}
+
+template <typename CostOf>
+double Search::withSubgoals(double h, const SubgoalQuery& q, const CostOf& cost_of) {
   if (h == symbolic::kInfinity) return h;
-  for (std::size_t k = 0; k < door_facts; ++k) {
-    if (fact_costs_[k] != symbolic::kInfinity) h += fact_costs_[k];
+  for (std::size_t k = 0; k < q.door_facts; ++k) {
+    if (cost_of(k) != symbolic::kInfinity) h += cost_of(k);
   }
-  for (const auto& [begin, end] : subgoal_groups_) {
+  for (const auto& [begin, end] : q.groups) {
     double cheapest = symbolic::kInfinity;
-    for (std::size_t k = begin; k < end; ++k) cheapest = std::min(cheapest, fact_costs_[k]);
+    for (std::size_t k = begin; k < end; ++k) cheapest = std::min(cheapest, cost_of(k));
     if (cheapest != symbolic::kInfinity) h += cheapest;
   }
   return h;
+}
+
+double Search::evaluate(const symbolic::State& s, std::vector<ActionId>* helpful) {
+  ++stats_.evaluations;
+  const SubgoalQuery q = subgoalsOf(s);
+  const double h = heuristic_->evaluate(s, costs_, q.facts, fact_costs_, helpful);
+  return withSubgoals(h, q, [&](std::size_t k) { return fact_costs_[k]; });
+}
+
+void Search::evaluateBatch(std::span<const symbolic::State> states, std::vector<double>& out) {
+  out.clear();
+  if (states.empty()) return;
+  stats_.evaluations += states.size();
+  // One call for the batch: every state is asked the union of the subgoal facts, and each takes
+  // the costs of its own (the same numbers as evaluate(), which asks only those).
+  std::vector<SubgoalQuery> queries;
+  queries.reserve(states.size());
+  std::vector<symbolic::FactId> all;
+  for (const auto& s : states) {
+    queries.push_back(subgoalsOf(s));
+    all.insert(all.end(), queries.back().facts.begin(), queries.back().facts.end());
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<double> h;
+  std::vector<std::vector<double>> fact_costs;
+  heuristic_->evaluateBatch(states, costs_, all, h, fact_costs);
+  out.resize(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto& q = queries[i];
+    out[i] = withSubgoals(h[i], q, [&](std::size_t k) {
+      const auto at = std::lower_bound(all.begin(), all.end(), q.facts[k]) - all.begin();
+      return fact_costs[i][static_cast<std::size_t>(at)];
+    });
+  }
 }
 
 void Search::refreshFrontier() {
@@ -223,10 +272,18 @@ void Search::refreshFrontier() {
   // of the search's time). A small one eagerly: every priority is current (B1 solves more often so).
   ++h_epoch_;
   if (frontier_.size() > kEagerRefreshLimit) return;
+  std::vector<symbolic::State> states;
+  std::vector<Candidate*> refreshed;
   for (auto& c : frontier_) {
     if (c.epoch == kDeferred) continue;  // still waits for its first evaluation
-    c.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
-    c.epoch = h_epoch_;
+    states.push_back(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
+    refreshed.push_back(&c);
+  }
+  std::vector<double> h;
+  evaluateBatch(states, h);
+  for (std::size_t i = 0; i < refreshed.size(); ++i) {
+    refreshed[i]->h = h[i];
+    refreshed[i]->epoch = h_epoch_;
   }
   std::erase_if(frontier_, [](const Candidate& c) { return c.h == symbolic::kInfinity; });
 }
@@ -308,6 +365,15 @@ void Search::generate(int node_id) {
     std::sort(helpful.begin(), helpful.end());
   }
   const auto& geo = nodes_[static_cast<std::size_t>(node_id)].geo;
+  const int depth = nodes_[static_cast<std::size_t>(node_id)].depth + 1;
+  // Successors in generation order; those evaluated now are evaluated in one batch (one round trip
+  // to a task worker), then pushed in the same order with the same generation numbers.
+  struct Pending {
+    ActionId action;
+    bool deferred;
+  };
+  std::vector<Pending> pending;
+  std::vector<symbolic::State> to_evaluate;
   for (ActionId a : applicable) {
     if (!usable_[static_cast<std::size_t>(a)]) continue;
     if (forksUnderObject(geo, a)) {
@@ -316,19 +382,26 @@ void Search::generate(int node_id) {
     }
     symbolic::State succ = task_.successor(sym, a);
     if (closed_.count(succ)) continue;
-    if (defer && parent_h != symbolic::kInfinity && !std::binary_search(helpful.begin(), helpful.end(), a) &&
-        !movesBlocker(a) && !approachesBlocker(a)) {
+    const bool deferred = defer && parent_h != symbolic::kInfinity &&
+                          !std::binary_search(helpful.begin(), helpful.end(), a) && !movesBlocker(a) &&
+                          !approachesBlocker(a);
+    pending.push_back({a, deferred});
+    if (!deferred) to_evaluate.push_back(std::move(succ));
+  }
+  std::vector<double> h;
+  evaluateBatch(to_evaluate, h);
+  std::size_t next = 0;
+  for (const Pending& p : pending) {
+    const double distance = settings_.distance_tiebreak ? motionDistance(node_id, p.action) : 0.0;
+    if (p.deferred) {
       ++stats_.deferred;
-      frontier_.push_back({parent_h + 1, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++,
-                           node_id, a, settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0,
-                           kDeferred});
+      frontier_.push_back({parent_h + 1, depth, order_++, node_id, p.action, distance, kDeferred});
       continue;
     }
-    const double h = evaluate(succ);
-    if (h == symbolic::kInfinity) continue;
+    const double value = h[next++];
+    if (value == symbolic::kInfinity) continue;
     ++stats_.generated;
-    frontier_.push_back({h, nodes_[static_cast<std::size_t>(node_id)].depth + 1, order_++, node_id, a,
-                         settings_.distance_tiebreak ? motionDistance(node_id, a) : 0.0, h_epoch_});
+    frontier_.push_back({value, depth, order_++, node_id, p.action, distance, h_epoch_});
   }
 }
 

@@ -140,6 +140,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   // Every plan handed out has passed the independent checker first.
   if (schedule_kind == "sequential") report = plan::validatePlan(plan);
   plan.statistics["heuristic"] = search.heuristic ? search.heuristic->describe() : std::string("in process");
+  plan.statistics["threads"] = search.heuristic ? 1 : std::max(1, search.threads);
   plan.statistics["sequential_duration"] = sequential;
   plan.statistics["makespan"] = plan.makespan();
   plan.statistics["schedule"] = schedule_kind;

@@ -82,26 +82,35 @@ class RequestListener : public fdds::DataReaderListener {
 };
 
 // Counts the matched readers of the result topic per participant (Fast DDS 2.9 does not implement
-// DataWriter::get_matched_subscriptions).
+// DataWriter::get_matched_subscriptions), with when the first of them matched.
 class ResultMatchListener : public fdds::DataWriterListener {
  public:
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
     const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
     std::lock_guard lock(mutex_);
-    if (status.current_count_change > 0) ++readers_[prefixHex(guid.guidPrefix)];
+    if (status.current_count_change > 0) {
+      auto [it, fresh] = readers_.try_emplace(prefixHex(guid.guidPrefix), Matched{0, Clock::now()});
+      ++it->second.count;
+    }
     if (status.current_count_change < 0) {
       auto it = readers_.find(prefixHex(guid.guidPrefix));
-      if (it != readers_.end() && --it->second <= 0) readers_.erase(it);
+      if (it != readers_.end() && --it->second.count <= 0) readers_.erase(it);
     }
   }
-  bool has(const std::string& participant) const {
+  // A reader of `participant` matched at least `age` ago.
+  bool has(const std::string& participant, Clock::duration age) const {
     std::lock_guard lock(mutex_);
-    return readers_.count(participant) > 0;
+    auto it = readers_.find(participant);
+    return it != readers_.end() && Clock::now() - it->second.since >= age;
   }
 
  private:
+  struct Matched {
+    int count;
+    Clock::time_point since;
+  };
   mutable std::mutex mutex_;
-  std::map<std::string, int> readers_;
+  std::map<std::string, Matched> readers_;
 };
 
 struct BridgeEndpoints {
@@ -357,7 +366,12 @@ bool Ros2Bridge::waitForResultSubscribers(int count, const Deadline& deadline) c
 
 bool Ros2Bridge::waitForRequester(const PlanRequestMsg& request, const Deadline& deadline) const {
   if (request.requester.empty()) return waitForResultSubscribers(1, deadline);
-  while (!endpoints_->result_listener.has(request.requester)) {
+  // Matched, and long enough ago for the reliable session to have started: a reader's session
+  // starts with the writer's first heartbeat (Fast DDS sends it 12 ms after the match), and a
+  // Cyclone DDS reader drops what arrives before it (ros2/rmw_cyclonedds#367; in the interop test,
+  // 1 of 20 fresh nodes lost the ACCEPTED answer written right after the match).
+  constexpr auto kSessionStart = std::chrono::milliseconds(250);
+  while (!endpoints_->result_listener.has(request.requester, kSessionStart)) {
     if (deadline.expired()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

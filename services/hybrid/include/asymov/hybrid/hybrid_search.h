@@ -43,6 +43,10 @@ struct SearchSettings {
   int plateau_expansions = 300;  // expansions without a better h after which learning beats searching on
   double failure_penalty = 2.0;  // dynamic heuristic: extra cost per geometric failure
   bool trace = false;            // print every validation on stderr
+  // Threads of the in-process heuristic: the FF values of an expansion's successors (and of a
+  // frontier refresh) are computed in parallel; the values, hence the plan, are the same for any
+  // number. Not used with a task worker.
+  int threads = 1;
   // Where the FF values come from (null: in this process; a task worker: coordinator/remote_heuristic.h).
   std::shared_ptr<HeuristicService> heuristic;
 };

@@ -98,9 +98,11 @@ class Ros2Bridge {
   // requester's result reader is discovered independently of its request writer: wait (bounded)
   // before answering a request so that a VOLATILE result is not written before it matched.
   bool waitForResultSubscribers(int count, const Deadline& deadline) const;
-  // Waits until a reader of the result topic in the participant that sent `request` is matched
-  // (false on timeout). Another node's reader matched long ago (or one of an exited node not yet
-  // unmatched) does not count. A request without a known requester waits for any one reader.
+  // Waits until a reader of the result topic in the participant that sent `request` has been
+  // matched for 250 ms — its reliable session has started with our first heartbeat; a Cyclone DDS
+  // reader drops data that arrives before it — (false on timeout). Another node's reader matched long ago (or
+  // one of an exited node not yet unmatched) does not count. A request without a known requester waits for
+  // any one reader.
   bool waitForRequester(const PlanRequestMsg& request, const Deadline& deadline) const;
 
   // Matched remote endpoints: readers of the result topic, writers of the request topic.
