@@ -2,6 +2,7 @@
 // files' contents as a PlanRequest, prints the progress samples of its request, and handles the
 // result exactly like the embedded mode (same plan.json / SVG / output / exit codes). Exit 40 with a
 // clear message when no coordinator answers in time or the coordinator is lost mid-request.
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "asymov/core/exit_codes.h"
 #include "asymov/geometry/scene_files.h"
@@ -65,6 +67,51 @@ std::string absolute(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
+// SIGINT/SIGTERM while the client is a DDS participant: the request is cancelled (the coordinator is
+// told) and the client leaves DDS cleanly. Killed by the default action instead, it left its
+// shared-memory port to the coordinator marked inoperative, and every later client that took the
+// same port number found no coordinator (exit 40).
+class InterruptWatch {
+ public:
+  InterruptWatch() {
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, &previous_);  // inherited by the DDS threads created next
+    thread_ = std::thread([this] {
+      const timespec tick{0, 50'000'000};
+      while (!stop_) {
+        if (int sig = sigtimedwait(&set_, nullptr, &tick); sig > 0) {
+          signal_ = sig;
+          token_.cancel();
+          std::fprintf(stderr, "; signal %d: cancelling the request\n", sig);
+        }
+      }
+    });
+  }
+  ~InterruptWatch() {
+    stop_ = true;
+    thread_.join();
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+  const CancelToken& token() const { return token_; }
+  bool interrupted() const { return signal_ != 0; }
+
+ private:
+  sigset_t set_, previous_;
+  CancelToken token_;
+  std::atomic<int> signal_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+int interruptedExit() {
+  std::cerr << "interrupted: the request was cancelled\n";
+  return kExitInterrupted;
+}
+
 }  // namespace
 
 int runPlanDistributed(const PlanCommandOptions& o) {
@@ -118,6 +165,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.helpful_actions(!o.no_helpful_actions);
   request.shared_roadmaps(!o.no_shared_roadmaps);
 
+  const InterruptWatch interrupt;
   auto participant =
       transport::ParticipantFactory::create(*transport_options, "asymov-plan-" + request.request_id());
   if (!participant.isOk()) return joinError("cannot join DDS: ", participant.status());
@@ -135,6 +183,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
       }
       if (!coordinator.empty()) break;
     }
+    if (interrupt.interrupted()) return interruptedExit();
     if (find_deadline.expired()) {
       return unavailableError("no asymov coordinator" +
                               (o.coordinator_id.empty() ? "" : " '" + o.coordinator_id + "'") +
@@ -174,7 +223,8 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   if (!o.quiet) std::fprintf(stderr, "; sent to coordinator %s\n", coordinator.c_str());
 
   // Generous: the search's limit plus extraction, validation and the wait for workers.
-  const Deadline reply_deadline = Deadline::in(std::chrono::duration<double>(2 * o.time_limit + 120));
+  const Deadline reply_deadline =
+      Deadline::in(std::chrono::duration<double>(2 * o.time_limit + 120), interrupt.token());
   auto reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
   // A coordinator lost mid-request (paused past its lease, or restarted by its supervisor under the
   // same id) has dropped the request: when it answers again within --wait-coordinator, the request
@@ -191,6 +241,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
     reply = (*client)->call(kPlanMethod, transport::encodeMessage(request), reply_deadline).get();
   }
   progress->reset();
+  if (interrupt.interrupted()) return interruptedExit();
   if (!reply.status.isOk()) {
     if (reply.status.code() == StatusCode::kUnavailable) {
       return unavailableError(

@@ -1,6 +1,7 @@
 // `asymov`: plan a task-and-motion problem (embedded services, or --distributed through a running
 // asymov-coordinator) or validate a plan file.
 #include <CLI/CLI.hpp>
+#include <csignal>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/exit_codes.h"
@@ -9,6 +10,9 @@
 #include "planner_app.h"
 
 int main(int argc, char** argv) {
+  // A closed stdout/stderr (`asymov plan ... | head`) must not kill a DDS participant mid-request:
+  // its shared-memory port would stay marked inoperative at its peers. Writes fail instead.
+  std::signal(SIGPIPE, SIG_IGN);
   using asymov::coordinator::PlanCommandOptions;
   CLI::App app{"asymov — aSyMov task-and-motion planner for teams of robots"};
   app.set_version_flag("--version", std::string("asymov ") + asymov::kVersion);

@@ -290,6 +290,27 @@ TEST_F(DistributedTest, CoordinatorSigtermAnswersTheRunningRequest) {
 }
 
 // 6a. No coordinator: `asymov plan --distributed` gives up with exit 40 and says why.
+// A client interrupted mid-request (Ctrl-C) cancels its request and leaves DDS cleanly (exit 130);
+// the next client plans. Killed by the default SIGINT action instead, it left its shared-memory
+// port to the coordinator marked inoperative, and the next client to take the same port number
+// found no coordinator (exit 40). A client whose stderr is a closed pipe goes on likewise.
+TEST_F(DistributedTest, InterruptedClientCancelsItsRequestAndTheNextClientPlans) {
+  startWorker("w1");
+  auto& coordinator = startCoordinator("c", {"--min-workers", "1"});
+  auto& interrupted = startPlan("interrupted", "b1", true);
+  ASSERT_TRUE(interrupted.waitForLog("; sent to coordinator", kStart)) << interrupted.log();
+  interrupted.signal(SIGINT);
+  ASSERT_EQ(finish(interrupted), 130) << interrupted.log();
+  EXPECT_NE(interrupted.log().find("interrupted: the request was cancelled"), std::string::npos)
+      << interrupted.log();
+  EXPECT_TRUE(coordinator.waitForLog("search cancelled", kStart)) << coordinator.log();
+  for (const char* name : {"next", "after"}) {
+    auto& next = startPlan(name, "b1", true, {"--wait-coordinator", "10"});
+    ASSERT_EQ(finish(next), 0) << next.log();
+    EXPECT_EQ(validate(name), 0);
+  }
+}
+
 TEST_F(DistributedTest, NoCoordinatorFailsClearly) {
   auto& plan = startPlan("none", "b5", true, {"--wait-coordinator", "2"});
   EXPECT_EQ(finish(plan), 40);

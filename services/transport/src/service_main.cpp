@@ -48,6 +48,8 @@ StatusOr<std::optional<WorkerInfo>> findDuplicate(const std::shared_ptr<Particip
 }  // namespace
 
 int serviceMain(int argc, char** argv, const ServiceMainSpec& spec) {
+  // A closed stdout/stderr (a log pipe whose reader died) must not kill the service: writes fail.
+  signal(SIGPIPE, SIG_IGN);
   // Block the termination signals before any thread starts, so that only sigwait sees them.
   sigset_t signals;
   sigemptyset(&signals);

@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitInputError = 30,        // bad input: syntax or semantic error in a file or the command line
   kExitUnavailable = 40,       // a needed service (DDS peer) is not there
   kExitInternalError = 50,     // a bug
+  kExitInterrupted = 130,      // SIGINT/SIGTERM: the request was cancelled and the process left DDS cleanly
 };
 
 }  // namespace asymov
