@@ -1,7 +1,8 @@
 # End-to-end tests of the hybrid planner: B1 (holonomic and car-like) and B5 solved and independently
 # validated, back-propagation ablation, bad-input errors, shared roadmaps, and the `asymov` CLI.
-add_executable(hybrid_test hybrid_search_test.cpp domain_binding_test.cpp world_model_test.cpp)
+add_executable(hybrid_test hybrid_search_test.cpp domain_binding_test.cpp world_model_test.cpp frontier_test.cpp)
 target_link_libraries(hybrid_test PRIVATE asymov::hybrid asymov::plan asymov::warnings GTest::gtest_main)
+target_include_directories(hybrid_test PRIVATE ${PROJECT_SOURCE_DIR}/services/hybrid/src)  # frontier.h
 target_compile_definitions(hybrid_test PRIVATE ASYMOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                ASYMOV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(hybrid_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

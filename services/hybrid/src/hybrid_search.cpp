@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "asymov/hybrid/plan_shortening.h"
+#include "frontier.h"
 
 namespace asymov::hybrid {
 
@@ -27,18 +28,9 @@ struct Node {
   std::vector<GeometricState> geo;
 };
 
-struct Candidate {
-  double h;             // heuristic of the successor when generated
-  int depth;            // of the successor
-  std::uint64_t order;  // generation order
-  int node;             // parent hybrid state
-  ActionId action;
-  double distance = 0;      // roadmap-distance estimate of a motion (tie-break, beyond the paper)
-  std::uint32_t epoch = 0;  // heuristic epoch h was computed in (stale ones are re-evaluated when picked)
-};
-
-// The epoch of a candidate not evaluated yet (h estimated from its parent's): never current.
-constexpr std::uint32_t kDeferred = 0xffffffffU;
+using internal::Candidate;
+using internal::Frontier;
+using internal::kDeferred;
 
 std::string blockerList(const ValidationFailure& f) {
   std::string out;
@@ -164,7 +156,7 @@ class Search {
   std::vector<double> penalties_;  // dynamic heuristic: extra cost of geometrically failed actions
   std::vector<double> costs_;      // scratch: cost override
   std::vector<Node> nodes_;
-  std::vector<Candidate> frontier_;
+  Frontier frontier_;
   std::unordered_map<symbolic::State, int, symbolic::StateHash> closed_;
   std::set<std::uint64_t> nogoods_;
   std::vector<Failure> failures_;
@@ -180,7 +172,6 @@ class Search {
   std::map<std::string, std::set<symbolic::FactId>> blocking_objects_;  // object -> where it blocked
   std::vector<Corridor> corridors_;  // what blocked goal motions needed (objects are put down clear of them)
   std::set<std::pair<geometry::BodyId, std::vector<std::string>>> corridor_keys_;  // (mover, blockers) seen
-  std::uint64_t order_ = 0;
   std::uint32_t h_epoch_ = 0;  // bumped when the heuristic changes (roadmaps grew, new subgoals)
   // Per action: the priority hints (blocker bonus, irrelevant-object delay) and the epoch of the sets
   // they were computed from (blockers_, relevant_, blocking_facts_).
@@ -274,7 +265,7 @@ void Search::refreshFrontier() {
   if (frontier_.size() > kEagerRefreshLimit) return;
   std::vector<symbolic::State> states;
   std::vector<Candidate*> refreshed;
-  for (auto& c : frontier_) {
+  for (auto& c : frontier_.candidates()) {
     if (c.epoch == kDeferred) continue;  // still waits for its first evaluation
     states.push_back(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action));
     refreshed.push_back(&c);
@@ -285,7 +276,7 @@ void Search::refreshFrontier() {
     refreshed[i]->h = h[i];
     refreshed[i]->epoch = h_epoch_;
   }
-  std::erase_if(frontier_, [](const Candidate& c) { return c.h == symbolic::kInfinity; });
+  frontier_.eraseIf([](const Candidate& c) { return c.h == symbolic::kInfinity; });
 }
 
 void Search::syncCosts() {
@@ -395,13 +386,13 @@ void Search::generate(int node_id) {
     const double distance = settings_.distance_tiebreak ? motionDistance(node_id, p.action) : 0.0;
     if (p.deferred) {
       ++stats_.deferred;
-      frontier_.push_back({parent_h + 1, depth, order_++, node_id, p.action, distance, kDeferred});
+      frontier_.add(parent_h + 1, depth, node_id, p.action, distance, kDeferred);
       continue;
     }
     const double value = h[next++];
     if (value == symbolic::kInfinity) continue;
     ++stats_.generated;
-    frontier_.push_back({value, depth, order_++, node_id, p.action, distance, h_epoch_});
+    frontier_.add(value, depth, node_id, p.action, distance, h_epoch_);
   }
 }
 
@@ -655,7 +646,7 @@ void Search::learn() {
   std::vector<Failure> keep;
   for (auto& f : failures_) {
     if (f.roadmap_body == body) {
-      frontier_.push_back(f.candidate);
+      frontier_.readd(f.candidate);
     } else {
       keep.push_back(f);
     }
@@ -694,7 +685,7 @@ bool Search::restartAfterExhaustion() {
   syncCosts();
   for (const auto& c : failed_) {
     if (!closed_.count(task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action)))
-      frontier_.push_back(c);
+      frontier_.readd(c);
   }
   failed_.clear();
   failures_.clear();
@@ -763,51 +754,33 @@ SearchOutcome Search::run() {
     }
     reportProgress(false);
     // The best candidate of the whole frontier (priorities are dynamic: recomputed each time).
-    std::size_t best = frontier_.size();
     double best_p = symbolic::kInfinity;
-    for (std::size_t i = 0; i < frontier_.size(); ++i) {
-      const double p = priority(frontier_[i]);
-      // Ties: deeper first (hill climbing), then the shorter motion, then the newest.
-      auto better = [&](const Candidate& x, const Candidate& y) {
-        if (x.depth != y.depth) return x.depth > y.depth;
-        if (x.distance != y.distance) return x.distance < y.distance;
-        return x.order > y.order;
-      };
-      if (best == frontier_.size() || p < best_p || (p == best_p && better(frontier_[i], frontier_[best]))) {
-        best = i;
-        best_p = p;
-      }
-    }
-    if (best != frontier_.size() && frontier_[best].epoch != h_epoch_) {
+    const std::size_t best = frontier_.best([this](const Candidate& c) { return priority(c); }, &best_p);
+    if (best != Frontier::npos && frontier_[best].epoch != h_epoch_) {
       // Picked with a stale value: re-evaluate it and pick again.
       Candidate& stale = frontier_[best];
       stale.h = evaluate(task_.successor(nodes_[static_cast<std::size_t>(stale.node)].sym, stale.action));
       stale.epoch = h_epoch_;
-      if (stale.h == symbolic::kInfinity) {
-        frontier_[best] = frontier_.back();
-        frontier_.pop_back();
-      }
+      if (stale.h == symbolic::kInfinity) frontier_.take(best);
       continue;
     }
     // A plateau (no better h for many expansions) while motions fail for want of roadmap: searching
     // on is worth less than its estimate says, invest in the roadmap.
     const bool plateau =
         stats_.expansions - progress_at_ >= static_cast<std::uint64_t>(settings_.plateau_expansions);
-    if (learningWorthIt(plateau || best == frontier_.size() ? symbolic::kInfinity : best_p)) {
+    if (learningWorthIt(plateau || best == Frontier::npos ? symbolic::kInfinity : best_p)) {
       learn();
       progress_at_ = stats_.expansions;
       continue;
     }
-    if (best == frontier_.size() && restartAfterExhaustion()) continue;
-    if (best == frontier_.size()) {
+    if (best == Frontier::npos && restartAfterExhaustion()) continue;
+    if (best == Frontier::npos) {
       outcome.status = any_geometric_failure
                            ? failedPrecondition("geometric validation failed in every explored state")
                            : notFound("symbolically unsolvable: the search space is exhausted");
       break;
     }
-    Candidate c = frontier_[best];
-    frontier_[best] = frontier_.back();
-    frontier_.pop_back();
+    const Candidate c = frontier_.take(best);
     symbolic::State succ = task_.successor(nodes_[static_cast<std::size_t>(c.node)].sym, c.action);
     if (closed_.count(succ)) continue;
     ValidationFailure failure;
