@@ -4,7 +4,7 @@
 // Faults: a worker SIGKILLed or SIGSTOPped mid-plan, a worker stuck in a request, a worker joining
 // late, the coordinator killed mid-request, no worker / no coordinator at all. Every wait is for an
 // event (a log line, an exit, a status) with a generous bound; no assertion on wall time.
-#include <regex>
+#include <cstdio>
 
 #include "distributed_fixture.h"
 
@@ -63,10 +63,12 @@ TEST_F(DistributedTest, HeuristicFromTaskWorkerGivesTheSamePlan) {
   // The worker answered the evaluations (its count is in the description), an expansion's
   // successors in one round trip.
   EXPECT_EQ(heuristic.find("(0 evaluations"), std::string::npos) << heuristic;
-  std::smatch counts;
-  ASSERT_TRUE(std::regex_search(heuristic, counts, std::regex(R"(\((\d+) evaluations in (\d+) calls)")))
+  unsigned long evaluations = 0, calls = 0;
+  const auto open = heuristic.find('(');
+  ASSERT_NE(open, std::string::npos) << heuristic;
+  ASSERT_EQ(std::sscanf(heuristic.c_str() + open, "(%lu evaluations in %lu calls", &evaluations, &calls), 2)
       << heuristic;
-  EXPECT_LT(std::stoul(counts[2].str()) * 2, std::stoul(counts[1].str())) << heuristic;
+  EXPECT_LT(calls * 2, evaluations) << heuristic;
 
   // Without the task worker: a second request falls back to in process and says so.
   task.signal(SIGKILL);
