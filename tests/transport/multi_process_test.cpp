@@ -80,6 +80,14 @@ class MultiProcessTest : public ::testing::Test {
     return std::move(*client);
   }
 
+  // A client that sends every call at once (flush_delay 0).
+  std::unique_ptr<RpcClient> connectUnbatched(const std::shared_ptr<Participant>& p,
+                                              const std::string& server_id) {
+    RpcClientOptions options;
+    options.flush_delay = std::chrono::microseconds(0);
+    return connect(p, server_id, options);
+  }
+
   void expectEchoes(RpcClient& client, int count) {
     std::vector<std::future<RpcReply>> futures;
     for (int i = 0; i < count; ++i) {
@@ -483,9 +491,7 @@ TEST_F(MultiProcessTest, UnacknowledgedCallIsUnavailableAndCancelled) {
 TEST_F(MultiProcessTest, RepliesAreAcknowledgedWithinTensOfMilliseconds) {
   auto server = startServer(id("acks"), {"--threads", "1"});
   auto p = participant();
-  RpcClientOptions options;
-  options.flush_delay = std::chrono::microseconds(0);
-  auto client = connect(p, id("acks"), options);
+  auto client = connectUnbatched(p, id("acks"));
   ASSERT_TRUE(client);
   for (int i = 0; i < 300; ++i) {
     RpcReply reply = client->call("echo", Bytes(32, 7), Deadline::in(kLong)).get();
@@ -501,9 +507,7 @@ TEST_F(MultiProcessTest, RepliesAreAcknowledgedWithinTensOfMilliseconds) {
 TEST_F(MultiProcessTest, InlineHandlerAnswersWhileThePoolIsBusy) {
   auto server = startServer(id("inline"), {"--threads", "1"});
   auto p = participant();
-  RpcClientOptions options;
-  options.flush_delay = std::chrono::microseconds(0);
-  auto client = connect(p, id("inline"), options);
+  auto client = connectUnbatched(p, id("inline"));
   ASSERT_TRUE(client);
   auto sleeping = client->call("sleep", toBytes("1500"), Deadline::in(kLong));
   std::this_thread::sleep_for(200ms);  // the sleep has started on the pool thread
