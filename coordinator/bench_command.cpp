@@ -202,6 +202,13 @@ BenchRun runFiles(const ProblemFiles& files, const std::string& name, const std:
   run.roadmap_nodes = number(stats, "roadmap_nodes");
   run.back_propagations = number(stats, "back_propagations");
   run.learning_actions = number(stats, "learning_actions");
+  run.duration = number(stats, "sequential_duration");
+  const auto improvement = stats.contains("improvement") ? stats["improvement"] : nlohmann::json::object();
+  run.actions_before_improvement =
+      improvement.contains("actions_before") ? number(improvement, "actions_before") : run.actions;
+  run.duration_before_improvement = improvement.contains("sequential_duration_before")
+                                        ? number(improvement, "sequential_duration_before")
+                                        : run.duration;
   if (run.exit_code == kExitSolved && fs::exists(stem + ".json")) {
     std::ifstream in(stem + ".json");
     auto plan = nlohmann::json::parse(in, nullptr, false);
@@ -312,7 +319,12 @@ int runSuite(const BenchOptions& o) {
     if (!o.quiet) {
       std::cout << "  " << id << ": " << (r.solved ? "solved" : "not solved") << " (exit " << r.exit_code
                 << (r.killed ? ", killed" : "") << ") " << r.planning_seconds << " s, " << r.actions
-                << " actions; " << r.note << (what.empty() ? "" : "\n      " + what) << std::endl;
+                << " actions"
+                << (r.actions_before_improvement > r.actions
+                        ? " (" + std::to_string(static_cast<int>(r.actions_before_improvement)) +
+                              " before improvement)"
+                        : std::string())
+                << "; " << r.note << (what.empty() ? "" : "\n      " + what) << std::endl;
     }
     runs.emplace_back(spec.family, r);
   }
@@ -331,7 +343,7 @@ std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, Be
   for (const auto& family : kFamilies) {
     SuiteRow row;
     row.family = family;
-    std::vector<double> time, actions;
+    std::vector<double> time, actions, before;
     for (const auto& [f, r] : runs) {
       if (f != family) continue;
       ++row.instances;
@@ -339,11 +351,14 @@ std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, Be
       ++row.solved;
       time.push_back(r.planning_seconds);
       actions.push_back(r.actions);
+      before.push_back(r.actions_before_improvement);
+      if (r.actions_before_improvement > r.actions) ++row.improved;
     }
     if (row.instances == 0) continue;
     row.median_time = median(time);
     row.max_time = time.empty() ? 0 : *std::max_element(time.begin(), time.end());
     row.median_actions = median(actions);
+    row.median_actions_before = median(before);
     rows.push_back(row);
   }
   return rows;
@@ -352,16 +367,19 @@ std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, Be
 std::string formatSuiteTable(const std::vector<SuiteRow>& rows) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-12s %9s %7s %9s %9s %11s\n", "family", "instances", "solved",
-                "med_t[s]", "max_t[s]", "med_actions");
+  std::snprintf(line, sizeof line, "%-12s %9s %7s %9s %9s %11s %10s %8s\n", "family", "instances", "solved",
+                "med_t[s]", "max_t[s]", "med_actions", "med_before", "improved");
   out << line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%-12s %9d %7d %9.2f %9.2f %11.1f\n", r.family.c_str(), r.instances,
-                  r.solved, r.median_time, r.max_time, r.median_actions);
+    std::snprintf(line, sizeof line, "%-12s %9d %7d %9.2f %9.2f %11.1f %10.1f %8d\n", r.family.c_str(),
+                  r.instances, r.solved, r.median_time, r.max_time, r.median_actions, r.median_actions_before,
+                  r.improved);
     out << line;
   }
   out << "(times: planning_seconds of `asymov plan` over the solved instances; every plan re-checked by the "
-         "validator)\n";
+         "validator; med_before: actions of the first plans, before the improvement phase; improved: plans "
+         "it "
+         "shortened)\n";
   return out.str();
 }
 
@@ -581,7 +599,8 @@ int runBench(const BenchOptions& options) {
     }
     csv << "problem,seed,exit_code,killed,solved,planning_seconds,wall_seconds,actions,path_length,makespan,"
            "roadmap_nodes,"
-           "back_propagations,learning_actions,peak_rss_kb\n";
+           "back_propagations,learning_actions,peak_rss_kb,actions_before_improvement,sequential_duration,"
+           "sequential_duration_before_improvement\n";
   }
   if (!o.quiet)
     std::cout << "bench: " << names.size() << " problems x " << o.seeds << " seeds, time limit "
@@ -605,7 +624,8 @@ int runBench(const BenchOptions& options) {
           csv << r.problem << "," << r.seed << "," << r.exit_code << "," << r.killed << "," << r.solved << ","
               << r.planning_seconds << "," << r.wall_seconds << "," << r.actions << "," << r.path_length
               << "," << r.makespan << "," << r.roadmap_nodes << "," << r.back_propagations << ","
-              << r.learning_actions << "," << r.peak_rss_kb << "\n";
+              << r.learning_actions << "," << r.peak_rss_kb << "," << r.actions_before_improvement << ","
+              << r.duration << "," << r.duration_before_improvement << "\n";
         }
         runs.push_back(r);
       }

@@ -55,6 +55,8 @@ struct BenchRun {
   double path_length = 0;  // sum over all motions of the robots' xy path lengths
   double makespan = 0;
   double actions = 0, roadmap_nodes = 0, back_propagations = 0, learning_actions = 0;
+  // The first plan's figures, before the anytime improvement phase (statistics "improvement").
+  double actions_before_improvement = 0, duration = 0, duration_before_improvement = 0;
   long peak_rss_kb = 0;  // ru_maxrss of the child (wait4)
   std::string note;      // e.g. "exact primitives: valid"
 };
@@ -88,6 +90,8 @@ struct SuiteRow {
   std::string family;
   int instances = 0, solved = 0;
   double median_time = 0, max_time = 0, median_actions = 0;  // over solved instances
+  double median_actions_before = 0;                          // the first plans, before the improvement phase
+  int improved = 0;  // solved instances whose improvement phase removed actions
 };
 std::vector<SuiteRow> summarizeSuite(const std::vector<std::pair<std::string, BenchRun>>& runs);
 std::string formatSuiteTable(const std::vector<SuiteRow>& rows);

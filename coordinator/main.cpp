@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
   plan->add_option("--seed", po.seed, "random seed");
   plan->add_option("--time-limit", po.time_limit, "seconds (> 0; inf = no limit)")
       ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
+  plan->add_option(
+          "--improve", po.improve,
+          "seconds of anytime improvement after the first plan (weighted-A* restarts that only keep "
+          "shorter plans, each within the first search's number of expansions; 0 = off; default: at most a "
+          "quarter of the time left)")
+      ->check(CLI::NonNegativeNumber);
   plan->add_option("--initial-nodes", po.initial_nodes, "nodes grown per roadmap when it is created");
   plan->add_flag("--trace", po.trace, "print every geometric validation on stderr");
   plan->add_flag("--quiet", po.quiet, "no progress lines, no plan on stdout");

@@ -37,6 +37,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.domain_file = o.domain;
   request.problem_file = o.problem;
   request.time_limit = o.time_limit;
+  request.improve = o.improve;
   request.world.seed = o.seed;
   request.world.initial_nodes = o.initial_nodes;
   request.search.back_propagation = !o.no_backprop;

@@ -133,5 +133,45 @@ TEST(PlanQuality, B1TeamScheduleOverlapsInterferingMotions) {
   EXPECT_TRUE(concurrent);
 }
 
+// The anytime improvement phase (PlanningRequest::improve): weighted-A* restarts on the grown
+// roadmaps, bounded below the best plan. On B2-B4 seeds 1-3 it never makes a plan longer, its plans
+// pass the validator, and it shortens some: B2 seed 2 37 -> 21 actions, B3 seed 1 29 -> 24, B4 40 -> 28
+// when it was written. Off (improve = 0), the first plan is the plan.
+TEST(PlanQuality, ImprovementPhaseShortensPlansAndNeverLengthensThem) {
+  int shortened = 0;
+  for (const char* folder : {"b2", "b3", "b4"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      PlanningRequest request;
+      request.scene_file = source(std::string("problems/") + folder + "/scene.yaml");
+      request.domain_file = source(std::string("problems/") + folder + "/domain.pddl");
+      request.problem_file = source(std::string("problems/") + folder + "/problem.pddl");
+      request.world.seed = seed;
+      request.time_limit = 60;
+      const PlanningResult improved = runPlanningPipeline(request);
+      request.improve = 0;
+      const PlanningResult first = runPlanningPipeline(request);
+      ASSERT_TRUE(improved.plan.has_value())
+          << folder << " seed " << seed << ": " << improved.status.toString();
+      ASSERT_TRUE(first.plan.has_value()) << folder << " seed " << seed << ": " << first.status.toString();
+      EXPECT_TRUE(plan::validatePlan(*improved.plan).valid);
+      const auto& stats = improved.plan->statistics["improvement"];
+      EXPECT_EQ(first.plan->statistics["improvement"]["rounds"], 0);
+      // The same first plan, then only shorter ones (or as short and quicker).
+      EXPECT_EQ(stats["actions_before"].get<std::size_t>(), first.plan->actions.size())
+          << folder << " " << seed;
+      EXPECT_LE(improved.plan->actions.size(), first.plan->actions.size()) << folder << " seed " << seed;
+      if (improved.plan->actions.size() == first.plan->actions.size()) {
+        EXPECT_LE(improved.sequential_duration, first.sequential_duration + 1e-6)
+            << folder << " seed " << seed;
+      }
+      if (stats["improvements"].get<int>() > 0) {
+        EXPECT_GT(stats["rounds"].get<int>(), 0);
+        if (improved.plan->actions.size() < first.plan->actions.size()) ++shortened;
+      }
+    }
+  }
+  EXPECT_GE(shortened, 2);
+}
+
 }  // namespace
 }  // namespace asymov::hybrid

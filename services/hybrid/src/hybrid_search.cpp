@@ -328,7 +328,7 @@ double Search::priority(const Candidate& c) const {
     hint_[a] = hint;
     hint_epoch_[a] = hint_sets_epoch_;
   }
-  return c.h + penalties_[a] + hint_[a];
+  return settings_.depth_weight * c.depth + settings_.h_weight * c.h + penalties_[a] + hint_[a];
 }
 
 bool Search::approachesIrrelevantObject(ActionId action) const {
@@ -343,6 +343,8 @@ bool Search::approachesIrrelevantObject(ActionId action) const {
 
 void Search::generate(int node_id) {
   ++stats_.expansions;
+  if (settings_.max_depth > 0 && nodes_[static_cast<std::size_t>(node_id)].depth >= settings_.max_depth)
+    return;
   std::vector<ActionId> applicable;
   const symbolic::State& sym = nodes_[static_cast<std::size_t>(node_id)].sym;
   task_.applicable(sym, applicable);
@@ -618,7 +620,8 @@ bool Search::learningWorthIt(double best_priority) const {
   for (const auto& f : failures_) {
     auto it = learned_.find(f.roadmap_body);
     const int n = it == learned_.end() ? 0 : it->second;
-    best = std::min(best, f.candidate.h + settings_.learning_cost * (1 + n));
+    best = std::min(best, settings_.depth_weight * f.candidate.depth + settings_.h_weight * f.candidate.h +
+                              settings_.learning_cost * (1 + n));
   }
   return best < best_priority;
 }
@@ -630,7 +633,8 @@ void Search::learn() {
   double best = symbolic::kInfinity;
   for (const auto& f : failures_) {
     const int n = learned_[f.roadmap_body];
-    const double cost = f.candidate.h + settings_.learning_cost * (1 + n);
+    const double cost = settings_.depth_weight * f.candidate.depth + settings_.h_weight * f.candidate.h +
+                        settings_.learning_cost * (1 + n);
     if (cost < best) {
       best = cost;
       body = f.roadmap_body;
@@ -750,6 +754,10 @@ SearchOutcome Search::run() {
     if (deadline_.expired()) {
       outcome.status =
           deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+      break;
+    }
+    if (settings_.max_expansions > 0 && stats_.expansions >= settings_.max_expansions) {
+      outcome.status = deadlineExceeded("expansion budget reached");
       break;
     }
     reportProgress(false);

@@ -94,23 +94,72 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     result.exit_code = exitCodeOf(outcome.status);
     return result;
   }
-  const std::size_t found = outcome.steps.size();
   PlanInputs inputs{absolute(request.scene_file), absolute(request.domain_file),
                     absolute(request.problem_file), request.world.seed};
-  // Post-processing (shortening) is kept only when the independent validator accepts its plan; else
-  // the plan as the search found it.
-  const SearchOutcome as_found = outcome;
-  const Deadline post_processing = Deadline::in(std::chrono::seconds(10));
-  const int freed = freeRobotsAtEnd(model, outcome, post_processing);
-  int removed = shortenPlan(model, outcome, post_processing);
-  plan::PlanFile plan = buildPlan(model, outcome, inputs);
-  bool shortening_rejected = false;
-  if ((removed != 0 || freed != 0) && !plan::validatePlan(plan).valid) {
-    shortening_rejected = true;
-    removed = 0;
-    outcome = as_found;
-    plan = buildPlan(model, outcome, inputs);
+  // Post-processing (freeing robots, shortening) is kept only when the independent validator
+  // accepts its plan; else the plan as the search found it.
+  struct Finished {
+    SearchOutcome outcome;
+    plan::PlanFile plan;
+    std::size_t found = 0;
+    int removed = 0, freed = 0;
+    bool shortening_rejected = false;
+  };
+  auto finish = [&](SearchOutcome found_outcome) {
+    Finished f;
+    f.found = found_outcome.steps.size();
+    f.outcome = found_outcome;
+    const Deadline post_processing = Deadline::in(std::chrono::seconds(10));
+    f.freed = freeRobotsAtEnd(model, f.outcome, post_processing);
+    f.removed = shortenPlan(model, f.outcome, post_processing);
+    f.plan = buildPlan(model, f.outcome, inputs);
+    if ((f.removed != 0 || f.freed != 0) && !plan::validatePlan(f.plan).valid) {
+      f.shortening_rejected = true;
+      f.removed = 0;
+      f.outcome = std::move(found_outcome);
+      f.plan = buildPlan(model, f.outcome, inputs);
+    }
+    return f;
+  };
+  Finished best = finish(std::move(outcome));
+  const std::size_t first_actions = best.plan.actions.size();
+  const double first_duration = best.plan.makespan();
+  // Anytime improvement: restarts that may only find shorter plans.
+  int improve_rounds = 0, improvements = 0;
+  double improve_seconds = 0;
+  const double left = deadline.secondsLeft();
+  const double improve = request.improve >= 0 ? std::min(request.improve, left) : 0.25 * left;
+  if (improve > 0 && best.plan.actions.size() > 1) {
+    const auto improve_start = std::chrono::steady_clock::now();
+    const Deadline improving = deadline.within(std::chrono::duration<double>(improve));
+    for (double w : {3.0, 2.0, 1.0}) {
+      if (improving.expired() || best.plan.actions.size() <= 1) break;
+      SearchSettings restart = search;
+      restart.depth_weight = 1;
+      restart.h_weight = w;
+      restart.learning = false;  // the roadmaps the first search grew, as they are
+      restart.max_depth = static_cast<int>(best.plan.actions.size()) - 1;
+      restart.max_expansions = std::max<std::uint64_t>(50, result.stats.expansions);
+      ++improve_rounds;
+      auto again = hybridSearch(model, restart, improving, {});
+      if (!again.status.isOk()) continue;  // no shorter plan within the budget
+      again.stats = result.stats;          // the plan's search statistics stay the first search's
+      Finished candidate = finish(std::move(again));
+      const bool better = candidate.plan.actions.size() < best.plan.actions.size() ||
+                          (candidate.plan.actions.size() == best.plan.actions.size() &&
+                           candidate.plan.makespan() < best.plan.makespan() - 1e-6);
+      if (!better || !plan::validatePlan(candidate.plan).valid) continue;
+      best = std::move(candidate);
+      ++improvements;
+    }
+    improve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - improve_start).count();
   }
+  outcome = std::move(best.outcome);
+  plan::PlanFile plan = std::move(best.plan);
+  const std::size_t found = best.found;
+  const int removed = best.removed;
+  const int freed = best.freed;
+  const bool shortening_rejected = best.shortening_rejected;
   // Team coordination: robots whose actions do not interfere move at the same time. The concurrent
   // schedule is kept only if the independent validator accepts it (bodies moving together).
   // First with interfering motions offset in time, then (if the validator refuses that) with them
@@ -153,6 +202,14 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   plan.statistics["shortening_rejected"] = shortening_rejected;
   plan.statistics["robots_freed_at_end"] = shortening_rejected ? 0 : freed;
   plan.statistics["validation_samples"] = report.samples_checked;
+  // planning_seconds: the search, the improvement phase included; first_plan_seconds: to the first plan.
+  plan.statistics["first_plan_seconds"] = result.stats.seconds;
+  plan.statistics["planning_seconds"] = result.stats.seconds + improve_seconds;
+  plan.statistics["improvement"] = {{"rounds", improve_rounds},
+                                    {"improvements", improvements},
+                                    {"seconds", improve_seconds},
+                                    {"actions_before", first_actions},
+                                    {"sequential_duration_before", first_duration}};
   result.sequential_duration = sequential;
   if (!report.valid) {
     result.exit_code = kExitInternalError;

@@ -42,7 +42,14 @@ struct SearchSettings {
   double learning_cost = 2.0;    // estimated cost (in heuristic units) of one learning action
   int plateau_expansions = 300;  // expansions without a better h after which learning beats searching on
   double failure_penalty = 2.0;  // dynamic heuristic: extra cost per geometric failure
-  bool trace = false;            // print every validation on stderr
+  // Priority of a candidate: depth_weight x depth + h (+ penalties and hints). 0 = greedy on h, the
+  // paper's search close to hill climbing; the improvement phase (PlanningRequest::improve) runs
+  // weighted-A* restarts (depth_weight 1 and h weighted down) with max_depth below the best plan.
+  double depth_weight = 0;
+  double h_weight = 1;
+  int max_depth = 0;                 // successors deeper than this are not generated (0: no bound)
+  std::uint64_t max_expansions = 0;  // stop (DEADLINE_EXCEEDED) after this many expansions (0: none)
+  bool trace = false;                // print every validation on stderr
   // Threads of the in-process heuristic: the FF values of an expansion's successors (and of a
   // frontier refresh) are computed in parallel; the values, hence the plan, are the same for any
   // number. Not used with a task worker.

@@ -25,6 +25,13 @@ struct PlanningRequest {
   SearchSettings search;
   double time_limit = 60;  // seconds, for grounding and the search (inf = no limit)
   CancelToken cancel;      // cancels the search (the requester went away)
+  // The anytime improvement phase after the first plan, at most this many seconds (within the time
+  // limit): weighted-A* restarts (priority depth + w h, w = 3, 2, 1) on the roadmaps the first search
+  // grew (no learning), each bounded below the best plan's length and by the first search's number
+  // of expansions (50 at least); the best validated plan is kept (fewer actions, then a shorter
+  // duration). 0 = off; < 0 = a quarter of the time left. The expansion budget, not the clock, is
+  // what normally ends it, so the plan does not depend on the machine's speed.
+  double improve = -1;
   // Where the roadmaps grow: null = in this process; the coordinator service passes the roadmap
   // workers (roadmap_rpc::DistributedRoadmapBackend). Its initial roadmaps are prefetched.
   std::shared_ptr<RoadmapBackend> roadmaps;

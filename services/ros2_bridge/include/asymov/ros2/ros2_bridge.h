@@ -80,6 +80,8 @@ class Ros2Bridge {
   // A small PlanResult (status "ACCEPTED", exit_code kAcceptedExitCode) for a request taken: the
   // requester knows it is being planned, and its result reader gets this writer's heartbeat before
   // the large answer (a fresh Cyclone DDS reader may drop a fragmented first sample; docs/ros2.md).
+  // Written twice, the second after the first is acknowledged (at most 500 ms later): a reader
+  // without a reliable session yet drops the first.
   Status publishAccepted(const std::string& correlation_id);
   Status publishProgress(const PlanProgressMsg& progress);  // kPlanProgressTopic
   Status publishResult(const PlanResultMsg& result);        // kPlanResultTopic
