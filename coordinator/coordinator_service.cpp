@@ -225,6 +225,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.search.blocker_subgoals = request.blocker_subgoals();
   planning.search.helpful_actions = request.helpful_actions();
   planning.world.share_roadmaps = request.shared_roadmaps();
+  planning.improve = request.improve();
   planning.search.threads = options_.threads;
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;

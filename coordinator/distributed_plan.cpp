@@ -164,6 +164,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.blocker_subgoals(!o.no_blocker_subgoals);
   request.helpful_actions(!o.no_helpful_actions);
   request.shared_roadmaps(!o.no_shared_roadmaps);
+  request.improve(o.improve);
 
   const InterruptWatch interrupt;
   auto participant =

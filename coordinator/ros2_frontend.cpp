@@ -35,6 +35,7 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   r.blocker_subgoals(true);
   r.helpful_actions(true);
   r.shared_roadmaps(true);
+  r.improve(-1);
   return r;
 }
 

@@ -38,6 +38,15 @@ TEST_F(DistributedTest, TwoWorkersPlanB1LikeEmbedded) {
     EXPECT_GT(s->grow_requests, 0u) << w;
     EXPECT_FALSE(s->roadmaps.empty()) << w;
   }
+  // The improvement phase ran on the coordinator (default), and `--improve 0` travels with the
+  // request: no restart, the same first plan.
+  EXPECT_GT(doc["statistics"]["improvement"]["rounds"].get<int>(), 0) << doc["statistics"].dump();
+  auto& off = startPlan("off", "b1", true, {"--improve", "0"});
+  ASSERT_EQ(finish(off), 0) << off.log();
+  const auto doc_off = readPlan("off");
+  EXPECT_EQ(doc_off["statistics"]["improvement"]["rounds"], 0) << doc_off["statistics"].dump();
+  EXPECT_EQ(doc_off["statistics"]["improvement"]["actions_before"],
+            doc["statistics"]["improvement"]["actions_before"]);
 }
 
 // 1b. The symbolic half in its own process: the coordinator takes the FF values from a task worker
