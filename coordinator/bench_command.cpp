@@ -377,9 +377,8 @@ std::string formatSuiteTable(const std::vector<SuiteRow>& rows) {
     out << line;
   }
   out << "(times: planning_seconds of `asymov plan` over the solved instances; every plan re-checked by the "
-         "validator; med_before: actions of the first plans, before the improvement phase; improved: plans "
-         "it "
-         "shortened)\n";
+         "validator; med_before: actions of the first plans, before the improvement phase; improved: "
+         "plans it shortened)\n";
   return out.str();
 }
 

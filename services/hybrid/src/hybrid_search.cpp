@@ -124,6 +124,8 @@ class Search {
   std::vector<GeometricState> tryAction(int node_id, ActionId action, ValidationFailure* failure);
   bool backPropagate(int node_id, ActionId action, const ValidationFailure& failure,
                      std::vector<GeometricState>& out);
+  // depth_weight x depth + h_weight x h: the part of a candidate's priority that the settings weigh.
+  double weighted(const Candidate& c) const;
   bool learningWorthIt(double best_priority) const;
   void learn();
   std::uint64_t nogoodKey(int node_id, ActionId action, const GeometricState& gs) const;
@@ -328,7 +330,11 @@ double Search::priority(const Candidate& c) const {
     hint_[a] = hint;
     hint_epoch_[a] = hint_sets_epoch_;
   }
-  return settings_.depth_weight * c.depth + settings_.h_weight * c.h + penalties_[a] + hint_[a];
+  return weighted(c) + penalties_[a] + hint_[a];
+}
+
+double Search::weighted(const Candidate& c) const {
+  return settings_.depth_weight * c.depth + settings_.h_weight * c.h;
 }
 
 bool Search::approachesIrrelevantObject(ActionId action) const {
@@ -620,8 +626,7 @@ bool Search::learningWorthIt(double best_priority) const {
   for (const auto& f : failures_) {
     auto it = learned_.find(f.roadmap_body);
     const int n = it == learned_.end() ? 0 : it->second;
-    best = std::min(best, settings_.depth_weight * f.candidate.depth + settings_.h_weight * f.candidate.h +
-                              settings_.learning_cost * (1 + n));
+    best = std::min(best, weighted(f.candidate) + settings_.learning_cost * (1 + n));
   }
   return best < best_priority;
 }
@@ -633,8 +638,7 @@ void Search::learn() {
   double best = symbolic::kInfinity;
   for (const auto& f : failures_) {
     const int n = learned_[f.roadmap_body];
-    const double cost = settings_.depth_weight * f.candidate.depth + settings_.h_weight * f.candidate.h +
-                        settings_.learning_cost * (1 + n);
+    const double cost = weighted(f.candidate) + settings_.learning_cost * (1 + n);
     if (cost < best) {
       best = cost;
       body = f.roadmap_body;

@@ -104,6 +104,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     std::size_t found = 0;
     int removed = 0, freed = 0;
     bool shortening_rejected = false;
+    bool validated = false;  // the validator already accepted `plan`
   };
   auto finish = [&](SearchOutcome found_outcome) {
     Finished f;
@@ -113,7 +114,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
     f.freed = freeRobotsAtEnd(model, f.outcome, post_processing);
     f.removed = shortenPlan(model, f.outcome, post_processing);
     f.plan = buildPlan(model, f.outcome, inputs);
-    if ((f.removed != 0 || f.freed != 0) && !plan::validatePlan(f.plan).valid) {
+    if (f.removed != 0 || f.freed != 0) f.validated = plan::validatePlan(f.plan).valid;
+    if ((f.removed != 0 || f.freed != 0) && !f.validated) {
       f.shortening_rejected = true;
       f.removed = 0;
       f.outcome = std::move(found_outcome);
@@ -148,7 +150,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
       const bool better = candidate.plan.actions.size() < best.plan.actions.size() ||
                           (candidate.plan.actions.size() == best.plan.actions.size() &&
                            candidate.plan.makespan() < best.plan.makespan() - 1e-6);
-      if (!better || !plan::validatePlan(candidate.plan).valid) continue;
+      if (!better || (!candidate.validated && !plan::validatePlan(candidate.plan).valid)) continue;
       best = std::move(candidate);
       ++improvements;
     }

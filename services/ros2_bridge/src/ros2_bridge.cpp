@@ -326,12 +326,7 @@ Status Ros2Bridge::publishAccepted(const std::string& correlation_id) {
   // after the writer's first heartbeat has no reliable session yet, drops the first sample, and
   // starts its session after it at the next heartbeat (100 ms). Seen in the interop test: 4 of 20
   // fresh nodes in a row lost the one ACCEPTED, under load.
-  fdds::DataWriter* writer = nullptr;
-  {
-    std::lock_guard lock(endpoints_->mutex);
-    writer = endpoints_->result;
-  }
-  (void)writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500'000'000));
+  (void)endpoints_->result->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500'000'000));
   return publishResult(accepted);
 }
 
