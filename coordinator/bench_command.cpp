@@ -720,7 +720,7 @@ std::unique_ptr<BenchCommands> addBenchCommands(CLI::App& app) {
   c->bench_->add_flag(
       "--ablations", b.ablations,
       "also run each problem with --no-backprop, --no-learning, --no-lazy, --no-distance-tiebreak, "
-      "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps");
+      "--no-blocker-subgoals, --no-helpful-actions, --no-shared-roadmaps, --no-portfolio");
   c->bench_->add_flag("--quiet", b.quiet, "only the table");
   c->bench_->add_option("--suite", b.suite,
                         "'random': generated instances of every family (bench-gen --family), one plan each");

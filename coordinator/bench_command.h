@@ -71,8 +71,9 @@ struct BenchRow {
 
 // The ablations of `asymov bench --ablations` (flags of `asymov plan`), after the full planner.
 inline const std::vector<std::string> kAblations = {
-    "--no-backprop",         "--no-learning",        "--no-lazy",           "--no-distance-tiebreak",
-    "--no-blocker-subgoals", "--no-helpful-actions", "--no-shared-roadmaps"};
+    "--no-backprop",          "--no-learning",         "--no-lazy",
+    "--no-distance-tiebreak", "--no-blocker-subgoals", "--no-helpful-actions",
+    "--no-shared-roadmaps",   "--no-portfolio"};
 
 // Median over solved runs (figures) / over all (counts). Pure: used by the tests.
 BenchRow summarize(const std::string& problem, const std::vector<BenchRun>& runs);

@@ -226,6 +226,7 @@ plan_service::PlanResult CoordinatorService::planOne(const plan_service::PlanReq
   planning.search.helpful_actions = request.helpful_actions();
   planning.world.share_roadmaps = request.shared_roadmaps();
   planning.improve = request.improve();
+  planning.portfolio.enabled = request.portfolio();
   planning.search.threads = options_.threads;
   planning.cancel = cancel;
   std::shared_ptr<roadmap_rpc::DistributedRoadmapBackend> backend;

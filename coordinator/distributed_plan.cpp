@@ -165,6 +165,7 @@ int runPlanDistributed(const PlanCommandOptions& o) {
   request.helpful_actions(!o.no_helpful_actions);
   request.shared_roadmaps(!o.no_shared_roadmaps);
   request.improve(o.improve);
+  request.portfolio(!o.no_portfolio);
 
   const InterruptWatch interrupt;
   auto participant =

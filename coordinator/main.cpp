@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   plan->add_flag(
       "--no-blocker-subgoals", po.no_blocker_subgoals,
       "ablation: objects in the way of goal motions are not subgoals, and put-downs ignore their corridors");
+  plan->add_flag("--no-portfolio", po.no_portfolio,
+                 "ablation: the team search only (no turns for each robot alone when it is slow)");
   plan->add_flag("--no-helpful-actions", po.no_helpful_actions,
                  "ablation: every successor is evaluated when generated (no deferral of those not through "
                  "FF's helpful actions)");

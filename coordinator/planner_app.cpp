@@ -38,6 +38,7 @@ int runPlan(const PlanCommandOptions& o) {
   request.problem_file = o.problem;
   request.time_limit = o.time_limit;
   request.improve = o.improve;
+  request.portfolio.enabled = !o.no_portfolio;
   request.world.seed = o.seed;
   request.world.initial_nodes = o.initial_nodes;
   request.search.back_propagation = !o.no_backprop;

@@ -17,6 +17,7 @@ struct PlanCommandOptions {
   std::uint64_t seed = 1;
   double time_limit = 60;
   double improve = -1;  // seconds of anytime improvement (< 0: automatic; hybrid::PlanningRequest::improve)
+  bool no_portfolio = false;  // ablation: the team search only (hybrid::PortfolioSettings::enabled off)
   bool quiet = false, json_stats = false;
   bool trace = false;
   bool no_backprop = false, no_learning = false, no_lazy = false, no_blocker_hint = false,

@@ -36,6 +36,7 @@ plan_service::PlanRequest fromRos2(const ros2::PlanRequestMsg& msg) {
   r.helpful_actions(true);
   r.shared_roadmaps(true);
   r.improve(-1);
+  r.portfolio(true);
   return r;
 }
 

@@ -7,6 +7,7 @@ add_library(asymov_hybrid
   src/world_model.cpp
   src/action_validator.cpp
   src/hybrid_search.cpp
+  src/robot_portfolio.cpp
   src/plan_builder.cpp
   src/plan_shortening.cpp
   src/plan_relinking.cpp

@@ -8,6 +8,7 @@ add_library(asymov_transport
   src/rpc_server.cpp
   src/presence.cpp
   src/shm_cleanup.cpp
+  src/shm_participant_id.cpp
   src/guarded_type.cpp
   src/service_main.cpp
   src/systemd_notify.cpp
@@ -25,6 +26,7 @@ asymov_install_library(asymov_transport transport ${CMAKE_CURRENT_SOURCE_DIR}/in
 
 if(ASYMOV_BUILD_TESTS)
   add_executable(transport_options_test test/transport_options_test.cpp test/shm_cleanup_test.cpp
+                                        test/shm_participant_id_test.cpp
                                         test/participant_test.cpp test/malformed_sample_test.cpp
                                         test/security_explain_test.cpp)
   target_compile_definitions(transport_options_test PRIVATE MAKE_CA="${PROJECT_SOURCE_DIR}/deploy/security/make-ca.sh")

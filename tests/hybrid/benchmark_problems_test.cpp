@@ -161,6 +161,19 @@ TEST(BenchmarkProblems, B6TwoRobotsEightBoxesDefersSuccessorsThatAreNotHelpful) 
   EXPECT_LT(with.outcome.stats.evaluations, without.outcome.stats.evaluations);
 }
 
+// A generated instance written to a folder of the temporary directory (empty path, with a test
+// failure, when it cannot be).
+std::filesystem::path generateInto(const coordinator::FamilySpec& spec, const std::string& name) {
+  const auto instance = coordinator::generateFamily(spec);
+  EXPECT_TRUE(instance.isOk()) << instance.status().toString();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  if (!instance.isOk() || !coordinator::writeInstance(*instance, dir.string()).isOk()) {
+    ADD_FAILURE() << "cannot write " << dir;
+    return {};
+  }
+  return dir;
+}
+
 TEST(BenchmarkProblems, RelayHandOverBehindADoorOnlyTheFirstRobotPasses) {
   // A generated relay (seed 1000028): the payload in room 1 with F1, a 1.1 m door only F1 passes,
   // F2 in room 2 and the goal under a beam only F2 passes under. F2's approach finds no path in its
@@ -176,10 +189,8 @@ TEST(BenchmarkProblems, RelayHandOverBehindADoorOnlyTheFirstRobotPasses) {
   spec.robots = 2;
   spec.steering = "holonomic";
   spec.orientation = 0;
-  const auto instance = coordinator::generateFamily(spec);
-  ASSERT_TRUE(instance.isOk()) << instance.status().toString();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "asymov-relay-hand-over";
-  ASSERT_TRUE(coordinator::writeInstance(*instance, dir.string()).isOk());
+  const std::filesystem::path dir = generateInto(spec, "asymov-relay-hand-over");
+  ASSERT_FALSE(dir.empty());
   const auto s = solve((dir / "scene.yaml").string(), (dir / "domain.pddl").string(),
                        (dir / "problem.pddl").string(), {}, 1, 60);
   expectSolved(s, 8, 30);
@@ -193,6 +204,52 @@ TEST(BenchmarkProblems, RelayHandOverBehindADoorOnlyTheFirstRobotPasses) {
   }
   EXPECT_GE(put_by_r1, 0);
   EXPECT_GT(taken_by_r2, put_by_r1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BenchmarkProblems, TwoRobotCrateWallIsSolvedByOneRobotAloneWhenTheTeamSearchStalls) {
+  // Instance 032 of the random suite: a 3 x 2 crate wall, 2 payloads, 2 robots (holonomic). The team
+  // search was still running at 60 s (its choices for both robots interleaved); with one robot the
+  // same problem is solved in 0.4 s. After 300 expansions (or 4,000 validations) of the team search, each
+  // robot alone takes turns with it (robot_portfolio.h); one of them finds the plan, the other robot never
+  // moves.
+  coordinator::FamilySpec spec;
+  spec.family = "crate-wall";
+  spec.seed = 1000035;
+  spec.columns = 3;
+  spec.rows = 2;
+  spec.payloads = 2;
+  spec.robots = 2;
+  spec.steering = "holonomic";
+  spec.orientation = 0;
+  const std::filesystem::path dir = generateInto(spec, "asymov-crate-wall-portfolio");
+  ASSERT_FALSE(dir.empty());
+  PlanningRequest request;
+  request.scene_file = (dir / "scene.yaml").string();
+  request.domain_file = (dir / "domain.pddl").string();
+  request.problem_file = (dir / "problem.pddl").string();
+  request.world.seed = 1;
+  request.time_limit = 120;
+  request.improve = 0;
+  const PlanningResult r = runPlanningPipeline(request);
+  ASSERT_TRUE(r.plan.has_value()) << r.status.toString();
+  EXPECT_TRUE(plan::validatePlan(*r.plan).valid);
+  const std::string how = r.plan->statistics.value("portfolio", "");
+  EXPECT_NE(how.find(" alone (after the team search ran "), std::string::npos) << how;
+  EXPECT_GT(r.stats.expansions, 300u);  // the team's work is counted too
+  std::set<std::string> movers;
+  for (const auto& a : r.plan->actions) {
+    if (!a.robot.empty()) movers.insert(a.robot);
+    for (const auto& m : a.motions) movers.insert(m.robot);
+  }
+  EXPECT_EQ(movers.size(), 1u) << how;
+  // Without the portfolio the team search alone is still running when this much search is spent.
+  PlanningRequest team_only = request;
+  team_only.portfolio.enabled = false;
+  team_only.search.max_expansions = r.stats.expansions;
+  const PlanningResult t = runPlanningPipeline(team_only);
+  EXPECT_FALSE(t.plan.has_value());
+  EXPECT_EQ(t.status.code(), StatusCode::kDeadlineExceeded) << t.status.toString();
   std::filesystem::remove_all(dir);
 }
 

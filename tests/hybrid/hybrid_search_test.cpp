@@ -1,6 +1,7 @@
 // The hybrid search end to end on the benchmark problems, each plan re-checked by the independent
 // validator (symbolic validity, sampled trajectories, grasps, goals).
 #include <algorithm>
+#include <optional>
 
 #include "asymov/hybrid/action_validator.h"
 #include "test_support.h"
@@ -68,6 +69,35 @@ TEST(HybridSearch, SameSeedGivesSamePlan) {
   ASSERT_TRUE(a.outcome.status.isOk());
   ASSERT_TRUE(b.outcome.status.isOk());
   EXPECT_EQ(a.plan.actions, b.plan.actions);
+}
+
+TEST(HybridSearch, ASearchRunInSlicesFindsTheSamePlanAsInOneRun) {
+  // Slices are counted in expansions: pausing and resuming changes nothing (the robot portfolio
+  // interleaves searches this way). B2 seed 1 learns and back-propagates on the way.
+  const std::string scene = source("problems/b2/scene.yaml"), domain = source("problems/b2/domain.pddl"),
+                    problem = source("problems/b2/problem.pddl");
+  auto whole = solve(scene, domain, problem, {}, 1);
+  ASSERT_TRUE(whole.outcome.status.isOk()) << whole.outcome.status.toString();
+  auto loaded = loadModel(scene, domain, problem, 1);
+  ASSERT_NE(loaded, nullptr);
+  HybridSearch sliced(*loaded->model, {}, Deadline::in(std::chrono::seconds(120)));
+  std::optional<SearchOutcome> outcome;
+  int pauses = 0;
+  while (!(outcome = sliced.run(7))) {
+    ++pauses;
+    EXPECT_FALSE(sliced.done());
+  }
+  EXPECT_TRUE(sliced.done());
+  ASSERT_TRUE(outcome->status.isOk()) << outcome->status.toString();
+  EXPECT_GT(pauses, 2);
+  EXPECT_EQ(outcome->stats.expansions, whole.outcome.stats.expansions);
+  EXPECT_EQ(outcome->stats.learning_actions, whole.outcome.stats.learning_actions);
+  const auto plan = buildPlan(*loaded->model, *outcome, {scene, domain, problem, 1});
+  EXPECT_EQ(plan.actions, whole.plan.actions);
+  // Once ended, it says the same again.
+  auto again = sliced.run(7);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->steps.size(), outcome->steps.size());
 }
 
 TEST(HybridSearch, TimeLimitIsReported) {

@@ -18,6 +18,7 @@
 #include "asymov/transport/rpc_client.h"
 #include "asymov/transport/rpc_types.h"
 #include "asymov/transport/shm_cleanup.h"
+#include "asymov/transport/shm_participant_id.h"
 #include "asymov/transport/subscriber.h"
 #include "child_process.h"
 #include "peer_server.h"
@@ -281,6 +282,64 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
   for (const auto& name : before_kill) gone += std::filesystem::exists("/dev/shm/" + name) ? 0 : 1;
   EXPECT_GE(report.zombie_segments + report.zombie_ports + gone, 1u);
   EXPECT_GE(report.in_use, 1u);  // ours, still open, was left alone
+}
+
+// The port lock files ("_el") of this test's domain in /dev/shm.
+std::set<std::string> portLocks(std::uint32_t domain) {
+  std::set<std::string> out;
+  const int first = ShmParticipantId::metatrafficPort(static_cast<int>(domain), 0);
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    const std::string prefix = "fastrtps_port";
+    if (name.rfind(prefix, 0) != 0 || name.size() < 3 || name.substr(name.size() - 3) != "_el") continue;
+    const int port = std::atoi(name.c_str() + prefix.size());
+    if (port >= first && port < first + 2 * (ShmParticipantId::kMaxId + 1)) out.insert(name);
+  }
+  return out;
+}
+
+TEST_F(MultiProcessTest, AProcessStartedAfterASigkillDoesNotTakeTheKilledOnesPortsAndIsHeard) {
+  // A peer that wrote to a process over shared memory keeps that process's port open; if the next
+  // process takes the killed one's participant id (Fast DDS's lowest free id), it resets the port
+  // and the peer goes on writing into the dead one's segment: the new process is never heard from
+  // (the soak's clients answered "no asymov coordinator" after a worker was killed mid-request).
+  const std::string victim_id = id("victim");
+  const auto before = portLocks(options_.domain_id);
+  auto victim = startServer(victim_id);
+  auto p = participant();
+  auto client = connectUnbatched(p, victim_id);
+  ASSERT_TRUE(client);
+  expectEchoes(*client, 3);
+  auto future = client->call("sleep", toBytes("60000"), Deadline::in(kLong));
+  auto started = Deadline::in(kDiscovery);
+  while (!started.expired() &&
+         toString(client->call("stats", {}, Deadline::in(kLong)).get().payload).find("requests=5") ==
+             std::string::npos) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_FALSE(started.expired());
+  std::set<std::string> victims;  // the killed process's port locks
+  for (const auto& name : portLocks(options_.domain_id)) {
+    if (!before.count(name)) victims.insert(name);
+  }
+  victim->signal(SIGKILL);
+  ASSERT_TRUE(victim->waitExit(10s));
+  EXPECT_EQ(future.get().status.code(), StatusCode::kUnavailable);
+  // Its port locks stay behind (unlocked): the next process must not take those ports.
+  const auto after_kill = portLocks(options_.domain_id);
+  for (const auto& name : victims) EXPECT_TRUE(after_kill.count(name)) << name;
+  const std::string next_id = id("next");
+  auto next = startServer(next_id);
+  std::set<std::string> taken;
+  for (const auto& name : portLocks(options_.domain_id)) {
+    if (!after_kill.count(name)) taken.insert(name);
+  }
+  EXPECT_FALSE(taken.empty()) << "the new process reset the killed one's ports";
+  for (const auto& name : taken) EXPECT_FALSE(victims.count(name)) << name;
+  // And the peer that wrote to the killed process hears the new one.
+  auto again = connectUnbatched(p, next_id);
+  ASSERT_TRUE(again);
+  expectEchoes(*again, 3);
 }
 
 TEST_F(MultiProcessTest, ProtocolVersionMismatchIsRefused) {

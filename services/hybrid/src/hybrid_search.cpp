@@ -78,6 +78,23 @@ class Search {
         usable_[i] = false;
       }
     }
+    if (!settings.only_robots.empty()) {
+      // Only these robots act: the motions of every other body that moves by itself (alone or
+      // composed), and the grasps and put-downs of the other robots, are not used.
+      auto acting = [&](const std::string& name) {
+        const SymbolicBody* b = model.binding().body(name);
+        const std::string& robot = b == nullptr ? name : b->robot;
+        return std::find(settings.only_robots.begin(), settings.only_robots.end(), robot) !=
+               settings.only_robots.end();
+      };
+      for (std::size_t i = 0; i < meanings_.size(); ++i) {
+        const ActionMeaning& m = meanings_[i];
+        if ((m.kind == ActionMeaning::Kind::kMotion && !acting(m.body)) ||
+            ((m.kind == ActionMeaning::Kind::kCompose || m.kind == ActionMeaning::Kind::kDecompose) &&
+             !acting(m.robot)))
+          usable_[i] = false;
+      }
+    }
     for (std::size_t i = 0; i < usable_.size(); ++i) {
       if (!usable_[i]) penalties_[i] = symbolic::kInfinity;
     }
@@ -97,9 +114,15 @@ class Search {
     }
   }
 
-  SearchOutcome run();
+  // Runs until the search ends, or `expansions` more expansions or `validations` more validations
+  // were made (0: no bound); nullopt when paused (run again to go on).
+  std::optional<SearchOutcome> run(std::uint64_t expansions, std::uint64_t validations = 0);
+  const SearchStats& stats() const { return stats_; }
 
  private:
+  // Sets up the root; true when the search already ended (outcome_ says how).
+  bool start();
+  SearchOutcome finish(int goal_node, int goal_geo);
   // The subgoal facts asked with a state's evaluation: door facts [0, door_facts), then one group
   // [begin, end) per blocking object (the cheapest of a group counts).
   struct SubgoalQuery {
@@ -182,6 +205,13 @@ class Search {
   std::uint32_t hint_sets_epoch_ = 1;
   SearchStats stats_;
   Clock::time_point start_ = Clock::now(), last_progress_ = Clock::now();
+  // Resumable run: what the loop keeps between slices.
+  bool started_ = false;
+  std::optional<SearchOutcome> outcome_;  // set once the search ended
+  GeometricState initial_geo_;            // the root's geometric state
+  bool any_geometric_failure_ = false;
+  std::optional<std::vector<SolutionStep>> repaired_;  // a goal plan without dangling approaches
+  GeometricState repaired_initial_;
 };
 
 Search::SubgoalQuery Search::subgoalsOf(const symbolic::State& s) const {
@@ -725,44 +755,56 @@ std::vector<SolutionStep> Search::extractSteps(int goal_node, int goal_geo, Geom
   return steps;
 }
 
-SearchOutcome Search::run() {
-  SearchOutcome outcome;
+bool Search::start() {
+  started_ = true;
   auto initial = model_.initialGeometricState();
   if (!initial.isOk()) {
-    outcome.status = initial.status();
-    return outcome;
+    outcome_.emplace();
+    outcome_->status = initial.status();
+    return true;
   }
-  outcome.initial = *initial;
+  initial_geo_ = *initial;
   Node root;
   root.sym = task_.initialState();
   root.geo.push_back(*initial);
   root.h = evaluate(root.sym);
   stats_.best_h = root.h;
   if (root.h == symbolic::kInfinity) {
-    outcome.status = notFound("the goal is symbolically unreachable (relaxed plan does not exist)");
-    return outcome;
+    outcome_.emplace();
+    outcome_->initial = initial_geo_;
+    outcome_->status = notFound("the goal is symbolically unreachable (relaxed plan does not exist)");
+    outcome_->stats = stats_;
+    return true;
   }
   closed_.emplace(root.sym, 0);
   nodes_.push_back(std::move(root));
-  int goal_node = -1, goal_geo = -1;
   if (task_.isGoal(nodes_[0].sym)) {
-    goal_node = 0;
-    goal_geo = 0;
-  } else {
-    generate(0);
+    outcome_ = finish(0, 0);
+    return true;
   }
-  bool any_geometric_failure = false;
-  std::optional<std::vector<SolutionStep>> repaired;  // a goal plan without dangling approaches
-  GeometricState repaired_initial;
-  while (goal_node < 0) {
+  generate(0);
+  return false;
+}
+
+std::optional<SearchOutcome> Search::run(std::uint64_t expansions, std::uint64_t validations) {
+  if (outcome_) return outcome_;
+  if (!started_ && start()) return outcome_;
+  const std::uint64_t pause_at = expansions == 0 ? 0 : stats_.expansions + expansions;
+  const std::uint64_t pause_at_validation = validations == 0 ? 0 : stats_.validations + validations;
+  Status status;
+  while (true) {
     if (deadline_.expired()) {
-      outcome.status =
-          deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+      status = deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
       break;
     }
     if (settings_.max_expansions > 0 && stats_.expansions >= settings_.max_expansions) {
-      outcome.status = deadlineExceeded("expansion budget reached");
+      status = deadlineExceeded("expansion budget reached");
       break;
+    }
+    if ((pause_at > 0 && stats_.expansions >= pause_at) ||
+        (pause_at_validation > 0 && stats_.validations >= pause_at_validation)) {
+      stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+      return std::nullopt;
     }
     reportProgress(false);
     // The best candidate of the whole frontier (priorities are dynamic: recomputed each time).
@@ -787,9 +829,9 @@ SearchOutcome Search::run() {
     }
     if (best == Frontier::npos && restartAfterExhaustion()) continue;
     if (best == Frontier::npos) {
-      outcome.status = any_geometric_failure
-                           ? failedPrecondition("geometric validation failed in every explored state")
-                           : notFound("symbolically unsolvable: the search space is exhausted");
+      status = any_geometric_failure_
+                   ? failedPrecondition("geometric validation failed in every explored state")
+                   : notFound("symbolically unsolvable: the search space is exhausted");
       break;
     }
     const Candidate c = frontier_.take(best);
@@ -814,7 +856,7 @@ SearchOutcome Search::run() {
                    blockerList(failure).c_str());
     }
     if (geo.empty()) {
-      any_geometric_failure = true;
+      any_geometric_failure_ = true;
       noteFailure(c, failure);
       failed_.push_back(c);
       continue;
@@ -842,10 +884,10 @@ SearchOutcome Search::run() {
         if (fixed->size() != steps.size() || !unjustifiedApproaches(steps, meanings_).empty())
           ++stats_.repaired_approaches;
         stats_.regrasped_approaches += static_cast<std::uint64_t>(regrasped);
-        repaired = std::move(*fixed);
-        repaired_initial = std::move(initial_geo);
-        goal_node = id;
-        break;
+        repaired_ = std::move(*fixed);
+        repaired_initial_ = std::move(initial_geo);
+        outcome_ = finish(id, 0);
+        return outcome_;
       }
       ++stats_.dangling_goals;
       if (settings_.trace) {
@@ -858,19 +900,32 @@ SearchOutcome Search::run() {
     }
     generate(id);
   }
+  outcome_.emplace();
+  outcome_->status = status;
+  outcome_->initial = initial_geo_;
   stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   stats_.roadmap_nodes = model_.totalNodes();
   stats_.roadmaps = model_.roadmapCount();
   stats_.corridor_searches = validator_.stats().corridor_searches;
   reportProgress(true);
-  if (goal_node >= 0) {
-    outcome.status = Status::ok();
-    if (repaired) {
-      outcome.initial = std::move(repaired_initial);
-      outcome.steps = std::move(*repaired);
-    } else {
-      outcome.steps = extractSteps(goal_node, goal_geo, outcome.initial);
-    }
+  outcome_->stats = stats_;
+  return outcome_;
+}
+
+SearchOutcome Search::finish(int goal_node, int goal_geo) {
+  SearchOutcome outcome;
+  stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  stats_.roadmap_nodes = model_.totalNodes();
+  stats_.roadmaps = model_.roadmapCount();
+  stats_.corridor_searches = validator_.stats().corridor_searches;
+  reportProgress(true);
+  outcome.status = Status::ok();
+  if (repaired_) {
+    outcome.initial = std::move(repaired_initial_);
+    outcome.steps = std::move(*repaired_);
+    repaired_.reset();
+  } else {
+    outcome.steps = extractSteps(goal_node, goal_geo, outcome.initial);
   }
   outcome.stats = stats_;
   return outcome;
@@ -881,7 +936,28 @@ SearchOutcome Search::run() {
 SearchOutcome hybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
                            const ProgressFn& progress) {
   Search search(model, settings, deadline, progress);
-  return search.run();
+  return *search.run(0, 0);
 }
+
+struct HybridSearch::Impl {
+  Impl(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+       const ProgressFn& progress)
+      : search(model, settings, deadline, progress) {}
+  Search search;  // not movable: its validator refers to its action meanings
+};
+
+HybridSearch::HybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+                           const ProgressFn& progress)
+    : impl_(std::make_unique<Impl>(model, settings, deadline, progress)) {}
+
+HybridSearch::~HybridSearch() = default;
+
+std::optional<SearchOutcome> HybridSearch::run(std::uint64_t expansions, std::uint64_t validations) {
+  auto outcome = impl_->search.run(expansions, validations);
+  if (outcome) done_ = true;
+  return outcome;
+}
+
+const SearchStats& HybridSearch::stats() const { return impl_->search.stats(); }
 
 }  // namespace asymov::hybrid

@@ -10,6 +10,7 @@
 #include "asymov/hybrid/goal_reachability.h"
 #include "asymov/hybrid/plan_builder.h"
 #include "asymov/hybrid/plan_shortening.h"
+#include "asymov/hybrid/robot_portfolio.h"
 #include "asymov/hybrid/team_schedule.h"
 #include "asymov/plan/plan.h"
 #include "asymov/symbolic/task.h"
@@ -87,7 +88,8 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   if (request.heuristic) {
     if (auto service = request.heuristic(**task)) search.heuristic = std::move(service);
   }
-  auto outcome = hybridSearch(model, search, deadline, progress);
+  PortfolioOutcome searched = searchWithRobotPortfolio(model, search, request.portfolio, deadline, progress);
+  SearchOutcome outcome = std::move(searched.outcome);
   result.stats = outcome.stats;
   if (!outcome.status.isOk()) {
     result.status = outcome.status;
@@ -204,6 +206,7 @@ PlanningResult runPlanningPipeline(const PlanningRequest& request, const Progres
   plan.statistics["shortening_rejected"] = shortening_rejected;
   plan.statistics["robots_freed_at_end"] = shortening_rejected ? 0 : freed;
   plan.statistics["validation_samples"] = report.samples_checked;
+  plan.statistics["portfolio"] = searched.how;
   // planning_seconds: the search, the improvement phase included; first_plan_seconds: to the first plan.
   plan.statistics["first_plan_seconds"] = result.stats.seconds;
   plan.statistics["planning_seconds"] = result.stats.seconds + improve_seconds;

@@ -238,9 +238,21 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
     // in them (its id is in the encrypted presence topic for those allowed to read it).
     qos.name("asymov");
   }
+  // Over shared memory, an id that no killed process left its ports under (shm_participant_id.h).
+  std::optional<ShmParticipantId> shm_id;
+  if (options.mode == TransportMode::kShmUdp || options.mode == TransportMode::kShmOnly ||
+      options.mode == TransportMode::kDiscoveryClient) {
+    shm_id = ShmParticipantId::reserve(static_cast<int>(options.domain_id));
+    if (shm_id) qos.wire_protocol().participant_id = shm_id->id();
+  }
   auto listener = std::make_unique<Participant::DiscoveryListener>();
   fdds::DomainParticipant* raw =
       factory->create_participant(options.domain_id, qos, listener.get(), fdds::StatusMask::none());
+  if (raw == nullptr && shm_id) {  // the id refused (a port taken meanwhile): let Fast DDS choose
+    shm_id.reset();
+    qos.wire_protocol().participant_id = -1;
+    raw = factory->create_participant(options.domain_id, qos, listener.get(), fdds::StatusMask::none());
+  }
   if (raw == nullptr) {
     if (secure) {
       // The plugins refused the enclave (a bad signature, an expired certificate, a key that is not
@@ -255,6 +267,7 @@ StatusOr<std::shared_ptr<Participant>> ParticipantFactory::create(const Transpor
   }
   std::shared_ptr<Participant> participant(new Participant(raw, options, name));
   participant->listener_ = std::move(listener);
+  participant->shm_id_ = std::move(shm_id);
   participant->publisher_ = raw->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   participant->subscriber_ = raw->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (participant->publisher_ == nullptr || participant->subscriber_ == nullptr) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,11 @@ struct SearchSettings {
   double h_weight = 1;
   int max_depth = 0;                 // successors deeper than this are not generated (0: no bound)
   std::uint64_t max_expansions = 0;  // stop (DEADLINE_EXCEEDED) after this many expansions (0: none)
-  bool trace = false;                // print every validation on stderr
+  // When not empty, only these robots act: the motions, grasps and put-downs of every other robot
+  // (alone or composed) are not used, and those robots stay where they are (the pipeline's
+  // robot portfolio, hybrid/robot_portfolio.h).
+  std::vector<std::string> only_robots;
+  bool trace = false;  // print every validation on stderr
   // Threads of the in-process heuristic: the FF values of an expansion's successors (and of a
   // frontier refresh) are computed in parallel; the values, hence the plan, are the same for any
   // number. Not used with a task worker.
@@ -96,5 +101,29 @@ using ProgressFn = std::function<void(const SearchStats&, std::size_t frontier)>
 
 SearchOutcome hybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
                            const ProgressFn& progress = {});
+
+// The same search, run in slices: several can take turns on one WorldModel (the roadmaps that one
+// grows serve the others). Slices are counted in expansions or validations (the geometric work: a
+// search whose candidates keep failing validates without expanding), not seconds, so a schedule of
+// turns gives the same plan on any machine.
+class HybridSearch {
+ public:
+  HybridSearch(WorldModel& model, const SearchSettings& settings, const Deadline& deadline,
+               const ProgressFn& progress = {});
+  ~HybridSearch();
+  HybridSearch(const HybridSearch&) = delete;
+  HybridSearch& operator=(const HybridSearch&) = delete;
+
+  // Runs until the search ends (its outcome, also on later calls), or `expansions` more expansions
+  // or `validations` more validations were made (nullopt: paused; 0 = no bound).
+  std::optional<SearchOutcome> run(std::uint64_t expansions, std::uint64_t validations = 0);
+  bool done() const { return done_; }
+  const SearchStats& stats() const;  // so far
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool done_ = false;
+};
 
 }  // namespace asymov::hybrid

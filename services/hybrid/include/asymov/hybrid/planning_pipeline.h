@@ -14,6 +14,7 @@
 #include "asymov/core/status.h"
 #include "asymov/hybrid/heuristic_service.h"
 #include "asymov/hybrid/hybrid_search.h"
+#include "asymov/hybrid/robot_portfolio.h"
 #include "asymov/hybrid/world_model.h"
 #include "asymov/plan/plan_file.h"
 
@@ -32,6 +33,8 @@ struct PlanningRequest {
   // duration). 0 = off; < 0 = a quarter of the time left. The expansion budget, not the clock, is
   // what normally ends it, so the plan does not depend on the machine's speed.
   double improve = -1;
+  // The team search and, when it is slow, each robot alone taking turns (hybrid/robot_portfolio.h).
+  PortfolioSettings portfolio;
   // Where the roadmaps grow: null = in this process; the coordinator service passes the roadmap
   // workers (roadmap_rpc::DistributedRoadmapBackend). Its initial roadmaps are prefetched.
   std::shared_ptr<RoadmapBackend> roadmaps;

@@ -12,11 +12,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "asymov/core/deadline.h"
 #include "asymov/core/status.h"
 #include "asymov/transport/guarded_type.h"
+#include "asymov/transport/shm_participant_id.h"
 #include "asymov/transport/transport_options.h"
 
 namespace asymov::transport {
@@ -77,6 +79,7 @@ class Participant {
   std::mutex mutex_;
   std::map<std::string, fdds::Topic*> topics_;
   std::map<std::string, fdds::ContentFilteredTopic*> filtered_topics_;
+  std::optional<ShmParticipantId> shm_id_;  // released after participant_ is deleted
 };
 
 class ParticipantFactory {
