@@ -102,6 +102,20 @@ class MultiProcessTest : public ::testing::Test {
     }
   }
 
+  // Asks `client`'s server for its stats until it has counted `requests` requests (this call among
+  // them); false after kDiscovery.
+  static bool waitUntilServerCounts(RpcClient& client, int requests) {
+    const std::string counted = "requests=" + std::to_string(requests);
+    const auto deadline = Deadline::in(kDiscovery);
+    while (!deadline.expired()) {
+      if (toString(client.call("stats", {}, Deadline::in(kLong)).get().payload).find(counted) !=
+          std::string::npos)
+        return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+
   std::string id(const std::string& base) const { return base + "-" + std::to_string(::getpid()); }
 
   // A Fast DDS discovery server on a pid-derived port (+ port_offset); a server and this test are
@@ -256,13 +270,7 @@ TEST_F(MultiProcessTest, SigkilledServerGivesUnavailableBeforeDeadline) {
   ASSERT_TRUE(client);
   auto future = client->call("sleep", toBytes("60000"), Deadline::in(kLong));
   // Kill it mid-request: once the server counts the sleep (and this stats call).
-  auto started = Deadline::in(kDiscovery);
-  while (!started.expired() &&
-         toString(client->call("stats", {}, Deadline::in(kLong)).get().payload).find("requests=2") ==
-             std::string::npos) {
-    std::this_thread::sleep_for(10ms);
-  }
-  ASSERT_FALSE(started.expired());
+  ASSERT_TRUE(waitUntilServerCounts(*client, 2));
   std::set<std::string> before_kill;  // shared-memory files, the victim's among them
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm"))
     before_kill.insert(entry.path().filename().string());
@@ -311,14 +319,8 @@ TEST_F(MultiProcessTest, AProcessStartedAfterASigkillDoesNotTakeTheKilledOnesPor
   ASSERT_TRUE(client);
   expectEchoes(*client, 3);
   auto future = client->call("sleep", toBytes("60000"), Deadline::in(kLong));
-  auto started = Deadline::in(kDiscovery);
-  while (!started.expired() &&
-         toString(client->call("stats", {}, Deadline::in(kLong)).get().payload).find("requests=5") ==
-             std::string::npos) {
-    std::this_thread::sleep_for(10ms);
-  }
-  ASSERT_FALSE(started.expired());
-  std::set<std::string> victims;  // the killed process's port locks
+  ASSERT_TRUE(waitUntilServerCounts(*client, 5));  // 3 echoes, the sleep, this stats call
+  std::set<std::string> victims;                   // the killed process's port locks
   for (const auto& name : portLocks(options_.domain_id)) {
     if (!before.count(name)) victims.insert(name);
   }

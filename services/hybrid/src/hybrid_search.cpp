@@ -118,6 +118,7 @@ class Search {
   // were made (0: no bound); nullopt when paused (run again to go on).
   std::optional<SearchOutcome> run(std::uint64_t expansions, std::uint64_t validations = 0);
   const SearchStats& stats() const { return stats_; }
+  bool ended() const { return outcome_.has_value(); }
 
  private:
   // Sets up the root; true when the search already ended (outcome_ says how).
@@ -794,7 +795,7 @@ std::optional<SearchOutcome> Search::run(std::uint64_t expansions, std::uint64_t
   Status status;
   while (true) {
     if (deadline_.expired()) {
-      status = deadline_.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+      status = deadlineStatus(deadline_);
       break;
     }
     if (settings_.max_expansions > 0 && stats_.expansions >= settings_.max_expansions) {
@@ -953,9 +954,13 @@ HybridSearch::HybridSearch(WorldModel& model, const SearchSettings& settings, co
 HybridSearch::~HybridSearch() = default;
 
 std::optional<SearchOutcome> HybridSearch::run(std::uint64_t expansions, std::uint64_t validations) {
-  auto outcome = impl_->search.run(expansions, validations);
-  if (outcome) done_ = true;
-  return outcome;
+  return impl_->search.run(expansions, validations);
+}
+
+bool HybridSearch::done() const { return impl_->search.ended(); }
+
+Status deadlineStatus(const Deadline& deadline) {
+  return deadline.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
 }
 
 const SearchStats& HybridSearch::stats() const { return impl_->search.stats(); }

@@ -1,4 +1,4 @@
-// Robot portfolio: the team search and each robot alone, taking turns counted in expansions.
+// Robot portfolio: the team search and each robot alone, taking turns counted in validations.
 #include "asymov/hybrid/robot_portfolio.h"
 
 #include <algorithm>
@@ -139,8 +139,7 @@ PortfolioOutcome searchWithRobotPortfolio(WorldModel& model, const SearchSetting
   }
   if (!team.outcome) {
     team.outcome.emplace();
-    team.outcome->status =
-        deadline.cancelled() ? cancelled("search cancelled") : deadlineExceeded("time limit reached");
+    team.outcome->status = deadlineStatus(deadline);
     team.outcome->stats = team.search->stats();
   }
   finish(team);

@@ -117,13 +117,15 @@ class HybridSearch {
   // Runs until the search ends (its outcome, also on later calls), or `expansions` more expansions
   // or `validations` more validations were made (nullopt: paused; 0 = no bound).
   std::optional<SearchOutcome> run(std::uint64_t expansions, std::uint64_t validations = 0);
-  bool done() const { return done_; }
+  bool done() const;
   const SearchStats& stats() const;  // so far
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  bool done_ = false;
 };
+
+// CANCELLED or DEADLINE_EXCEEDED ("time limit reached"): how a search ended by `deadline` says so.
+Status deadlineStatus(const Deadline& deadline);
 
 }  // namespace asymov::hybrid
