@@ -97,6 +97,19 @@ if(ASYMOV_BUILD_TESTS)
   add_test(NAME asymov_task_unsolvable_exit_code
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=10
                    "-DARGS=plan|${_ipc}/gripper/domain.pddl|${_fixtures}/gripper_unsolvable.pddl" -P ${_expect})
+  # Numeric fluents: plan, validate, print the metric's value.
+  set(_zeno ${CMAKE_SOURCE_DIR}/problems/ipc-numeric/zenotravel)
+  add_test(NAME asymov_task_plan_numeric_prints_metric
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=0
+                   "-DARGS=plan|${_zeno}/domain.pddl|${_zeno}/pfile5.pddl|--search|lama"
+                   "-DMATCH=; metric minimize [(][+] [(][*] 1 [(]total-time[)][)] [(][*] 2 [(]total-fuel-used[)][)][)] = [0-9]+"
+                   -P ${_expect})
+  # deploy/ipc-gen.py's instances are valid PDDL that asymov-task solves (blocksworld, 12 blocks).
+  find_program(PYTHON3 python3)
+  if(PYTHON3)
+    add_test(NAME asymov_task_plans_a_generated_ipc_instance
+             COMMAND bash -c "'${PYTHON3}' '${CMAKE_SOURCE_DIR}/deploy/ipc-gen.py' --domain blocks --size 12 --seed 3 > '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' && '$<TARGET_FILE:asymov-task>' plan '${_ipc}/blocks/domain.pddl' '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' --search lama --time-limit 60")
+  endif()
   add_test(NAME asymov_task_time_limit_exit_code
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=20
                    "-DARGS=plan|${_ipc}/blocks/domain.pddl|${_ipc}/blocks/probBLOCKS-14-0.pddl|--time-limit|0.001"

@@ -4,6 +4,8 @@ add_library(asymov_symbolic
   src/pddl_parser.cpp
   src/grounder.cpp
   src/ground_task.cpp
+  src/numeric.cpp
+  src/numeric_relaxation.cpp
   src/heuristic.cpp
   src/state_registry.cpp
   src/search.cpp
@@ -31,6 +33,7 @@ if(ASYMOV_BUILD_TESTS)
     test/landmarks_test.cpp
     test/validator_test.cpp
     test/ipc_test.cpp
+    test/numeric_test.cpp
     test/input_limits_test.cpp
   )
   target_include_directories(symbolic_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

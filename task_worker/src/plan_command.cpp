@@ -128,8 +128,13 @@ SolveReport solve(const PlanOptions& options) {
   printStats();
   std::string text;
   for (const auto& s : steps) text += s + "\n";
-  text += "; cost = " + formatCost(check.cost) + (t.usesActionCosts() ? " (general cost)" : " (unit cost)") +
+  // With a numeric metric the validator's cost is the plan's length; the metric line follows.
+  text += "; cost = " + formatCost(check.cost) +
+          (check.has_metric      ? " (steps)"
+           : t.usesActionCosts() ? " (general cost)"
+                                 : " (unit cost)") +
           "\n";
+  if (check.has_metric) text += "; metric " + check.metric + " = " + formatCost(check.metric_value) + "\n";
   if (options.print_plan) std::fputs(text.c_str(), stdout);
   if (!options.plan_file.empty()) {
     std::ofstream out(options.plan_file);
@@ -169,7 +174,9 @@ int runValidate(const std::string& domain, const std::string& problem, const std
     std::printf("plan invalid: %s\n", r.message.c_str());
     return kExitPlanInvalid;
   }
-  std::printf("plan valid: %zu steps, cost = %s\n", steps->size(), formatCost(r.cost).c_str());
+  std::printf("plan valid: %zu steps, cost = %s", steps->size(), formatCost(r.cost).c_str());
+  if (r.has_metric) std::printf(", metric %s = %s", r.metric.c_str(), formatCost(r.metric_value).c_str());
+  std::printf("\n");
   return kExitSolved;
 }
 

@@ -164,8 +164,8 @@ StatusOr<Bytes> TaskWorkerApp::handleEvaluate(const RequestContext& context, con
   states.reserve(num_states);
   std::span<const std::uint64_t> words(request->state_words());
   for (std::size_t i = 0; i < num_states; ++i) {
-    auto s =
-        symbolic_rpc::stateFromWords(words.subspan(i * words_per_state, words_per_state), ground.numFacts());
+    auto s = symbolic_rpc::stateFromWords(words.subspan(i * words_per_state, words_per_state),
+                                          ground.numFacts(), ground.numNumericVars());
     if (!s.isOk())
       return invalidArgument("evaluate: state " + std::to_string(i) + ": " + s.status().message());
     states.push_back(std::move(*s));
@@ -211,7 +211,8 @@ static StatusOr<StateQuery> stateQuery(
   if (!request.isOk()) return request.status();
   auto problem = find(request->problem_id());
   if (!problem.isOk()) return problem.status();
-  auto state = symbolic_rpc::stateFromWords(request->state(), (*problem)->task().numFacts());
+  auto state = symbolic_rpc::stateFromWords(request->state(), (*problem)->task().numFacts(),
+                                            (*problem)->task().numNumericVars());
   if (!state.isOk()) return invalidArgument(std::string(what) + ": " + state.status().message());
   return StateQuery{std::move(*problem), std::move(*state), request->action()};
 }

@@ -1,5 +1,7 @@
 // GroundTask: indexes, applicability, successors, lookups; loadTask() wiring parser and grounder.
 #include <algorithm>
+#include <bit>
+#include <cmath>
 
 #include "asymov/symbolic/task.h"
 #include "grounder.h"
@@ -34,6 +36,9 @@ std::string GroundAction::toString() const {
 
 GroundTask::GroundTask(GroundTaskData data) : data_(std::move(data)), initial_(data_.facts.size()) {
   for (FactId f : data_.init) initial_.set(f);
+  fact_words_ = initial_.numWords();
+  data_.num_init.resize(data_.num_vars.size(), std::nan(""));
+  for (double v : data_.num_init) initial_.words().push_back(std::bit_cast<std::uint64_t>(v));
   for (std::size_t i = 0; i < data_.facts.size(); ++i)
     fact_index_[atomKey(data_.facts[i].predicate, data_.facts[i].args)] = static_cast<FactId>(i);
   for (std::size_t i = 0; i < data_.static_facts.size(); ++i)
@@ -89,25 +94,81 @@ GroundTask::GroundTask(GroundTaskData data) : data_(std::move(data)), initial_(d
 
 bool GroundTask::isApplicable(const State& s, ActionId a) const {
   const auto& act = data_.actions[static_cast<std::size_t>(a)];
-  return s.testAll(act.pre) && s.testNone(act.neg_pre);
+  if (!s.testAll(act.pre) || !s.testNone(act.neg_pre)) return false;
+  if (act.num_pre.empty() && act.num_eff.empty()) return true;
+  const std::uint64_t* values = numericWords(s);
+  if (!numericHold(s, act.num_pre)) return false;
+  // An effect reading an undefined value (or dividing by zero) makes the action inapplicable.
+  for (const auto& e : act.num_eff)
+    if (std::isnan(e.amount.eval(values)) ||
+        (e.op != NumericAssign::kAssign && std::isnan(std::bit_cast<double>(values[e.var]))))
+      return false;
+  return true;
+}
+
+bool GroundTask::numericHold(const State& s, const std::vector<std::int32_t>& conditions) const {
+  if (conditions.empty()) return true;
+  const std::uint64_t* values = numericWords(s);
+  for (auto c : conditions)
+    if (!data_.num_conditions[static_cast<std::size_t>(c)].holds(values)) return false;
+  return true;
+}
+
+double GroundTask::numericValue(const State& s, NumVarId v) const {
+  return std::bit_cast<double>(numericWords(s)[static_cast<std::size_t>(v)]);
+}
+
+void GroundTask::numericValues(const State& s, std::vector<double>& out) const {
+  out.resize(data_.num_vars.size());
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = numericValue(s, static_cast<NumVarId>(v));
 }
 
 void GroundTask::applicable(const State& s, std::vector<ActionId>& out) const {
   out.clear();
   for (ActionId a : no_pre_actions_)
-    if (s.testNone(data_.actions[static_cast<std::size_t>(a)].neg_pre)) out.push_back(a);
-  s.forEachTrue([&](FactId f) {
-    for (std::int32_t i = watch_start_[static_cast<std::size_t>(f)];
-         i < watch_start_[static_cast<std::size_t>(f) + 1]; ++i) {
-      ActionId a = watch_actions_[static_cast<std::size_t>(i)];
-      if (isApplicable(s, a)) out.push_back(a);
-    }
-  });
+    if (isApplicable(s, a)) out.push_back(a);
+  s.forEachTrue(
+      [&](FactId f) {
+        for (std::int32_t i = watch_start_[static_cast<std::size_t>(f)];
+             i < watch_start_[static_cast<std::size_t>(f) + 1]; ++i) {
+          ActionId a = watch_actions_[static_cast<std::size_t>(i)];
+          if (isApplicable(s, a)) out.push_back(a);
+        }
+      },
+      fact_words_);
 }
 
 void GroundTask::successorInPlace(const State& s, ActionId a, State& out) const {
   const auto& act = data_.actions[static_cast<std::size_t>(a)];
   out = s;
+  if (!act.num_eff.empty()) {
+    const std::uint64_t* before = numericWords(s);
+    std::uint64_t* after = out.words().data() + fact_words_;
+    for (const auto& e : act.num_eff) {
+      const double amount = e.amount.eval(before);
+      // Amounts are read in the state before the action; two effects on one variable both apply.
+      const double old = std::bit_cast<double>(after[e.var]);
+      double v = amount;
+      switch (e.op) {
+        case NumericAssign::kAssign:
+          break;
+        case NumericAssign::kIncrease:
+          v = old + amount;
+          break;
+        case NumericAssign::kDecrease:
+          v = old - amount;
+          break;
+        case NumericAssign::kScaleUp:
+          v = old * amount;
+          break;
+        case NumericAssign::kScaleDown:
+          v = amount == 0 ? std::nan("") : old / amount;
+          break;
+      }
+      if (v == 0) v = 0;  // -0.0 and 0.0: one state
+      after[e.var] = std::bit_cast<std::uint64_t>(v);
+    }
+  }
   if (act.cond.empty()) {
     for (FactId f : act.del) out.reset(f);
     for (FactId f : act.add) out.set(f);

@@ -32,14 +32,9 @@ using Dnf = std::vector<Clause>;  // {} = false, {{}} = true
 constexpr std::size_t kMaxClauses = 20000;
 
 // Argument: >= 0 object id, < 0 variable slot -(slot + 1).
-struct CFormula {
-  Formula::Kind kind = Formula::Kind::kTrue;
-  int pred = -1;
-  std::vector<int> args;
-  std::vector<CFormula> children;
-  std::vector<int> slots;                        // quantified variable slots
-  std::vector<const std::vector<int>*> domains;  // their objects
-};
+// function id of (total-time) in the metric: the plan's length; its variable id in ground expressions.
+constexpr int kTotalTime = -2;
+constexpr NumVarId kTotalTimeVar = -3;
 
 struct CNum {
   NumExpr::Kind kind = NumExpr::Kind::kNumber;
@@ -49,9 +44,21 @@ struct CNum {
   std::vector<CNum> children;
 };
 
+struct CFormula {
+  Formula::Kind kind = Formula::Kind::kTrue;
+  int pred = -1;
+  std::vector<int> args;
+  std::vector<CFormula> children;
+  std::vector<int> slots;                        // quantified variable slots
+  std::vector<const std::vector<int>*> domains;  // their objects
+  pddl::Comparator cmp = pddl::Comparator::kEq;  // kCompare
+  std::vector<CNum> operands;                    // kCompare (2)
+};
+
 struct CEffect {
   Effect::Kind kind = Effect::Kind::kAnd;
-  int pred = -1;
+  int pred = -1;  // kNumeric: the function assigned
+  pddl::Assign op = pddl::Assign::kIncrease;
   std::vector<int> args;
   std::vector<CEffect> children;
   CFormula condition;
@@ -90,7 +97,9 @@ struct RawAction {
   Clause pre;
   std::vector<int> add, del;
   std::vector<RawCond> cond;
+  std::vector<NumericEffect> num_eff;
   double cost = 0;
+  bool undefined = false;  // an effect reads a function with no value: never applicable
 };
 
 struct PendingClause {
@@ -152,6 +161,8 @@ class Grounder {
     c.kind = f.kind;
     if (f.kind == Formula::Kind::kAtom) c.pred = pred_ids_.at(f.predicate);
     for (const auto& a : f.args) c.args.push_back(termArg(a, vars));
+    c.cmp = f.cmp;
+    for (const auto& o : f.operands) c.operands.push_back(compileNum(o, vars));
     int saved = next_slot;
     for (const auto& v : f.vars) {
       c.slots.push_back(next_slot);
@@ -168,7 +179,10 @@ class Grounder {
     CNum c;
     c.kind = e.kind;
     c.value = e.value;
-    if (e.kind == NumExpr::Kind::kFunction) c.function = function_ids_.at(e.function);
+    if (e.kind == NumExpr::Kind::kFunction)
+      c.function = e.function == "total-time" && !function_ids_.count(e.function)
+                       ? kTotalTime
+                       : function_ids_.at(e.function);
     for (const auto& a : e.args) c.args.push_back(termArg(a, vars));
     for (const auto& ch : e.children) c.children.push_back(compileNum(ch, vars));
     return c;
@@ -181,6 +195,11 @@ class Grounder {
       c.pred = pred_ids_.at(e.predicate);
       fluent_pred_[static_cast<std::size_t>(c.pred)] = 1;
     }
+    if (e.kind == Effect::Kind::kNumeric) {
+      c.pred = function_ids_.at(e.predicate);
+      c.op = e.op;
+      fluent_function_[static_cast<std::size_t>(c.pred)] = 1;
+    }
     for (const auto& a : e.args) c.args.push_back(termArg(a, vars));
     int saved = next_slot;
     for (const auto& v : e.vars) {
@@ -190,7 +209,8 @@ class Grounder {
     }
     max_slot = std::max(max_slot, next_slot);
     if (e.kind == Effect::Kind::kWhen) c.condition = compileFormula(e.condition, vars, next_slot, max_slot);
-    if (e.kind == Effect::Kind::kIncreaseCost) c.amount = compileNum(e.amount, vars);
+    if (e.kind == Effect::Kind::kIncreaseCost || e.kind == Effect::Kind::kNumeric)
+      c.amount = compileNum(e.amount, vars);
     for (const auto& ch : e.children) c.children.push_back(compileEffect(ch, vars, next_slot, max_slot));
     next_slot = saved;
     return c;
@@ -290,6 +310,21 @@ class Grounder {
         out.push_back({id * 2 + (neg ? 1 : 0)});
         return true;
       }
+      case K::kCompare: {
+        bool ok = true;
+        NumericExpr lhs = groundNum(f.operands[0], binding, ok);
+        NumericExpr rhs = groundNum(f.operands[1], binding, ok);
+        NumericCondition c;
+        c.expr = fold(NumericExpr::Op::kSub, std::move(lhs), std::move(rhs));
+        c.cmp = comparator(neg ? pddl::negate(f.cmp) : f.cmp);
+        if (c.expr.op == NumericExpr::Op::kConst) {
+          // Static: decided now (an undefined value satisfies neither the comparison nor its negation).
+          if (c.holds(nullptr)) out.emplace_back();
+          return true;
+        }
+        out.push_back({conditionAtom(std::move(c)) * 2});
+        return true;
+      }
       case K::kNot:
         return dnf(f.children[0], !neg, binding, out);
       case K::kImply: {
@@ -377,6 +412,182 @@ class Grounder {
     }
   }
 
+  // --- numeric fluents -------------------------------------------------------------------------
+  static NumericComparator comparator(pddl::Comparator c) {
+    switch (c) {
+      case pddl::Comparator::kLt:
+        return NumericComparator::kLt;
+      case pddl::Comparator::kLe:
+        return NumericComparator::kLe;
+      case pddl::Comparator::kEq:
+        return NumericComparator::kEq;
+      case pddl::Comparator::kGe:
+        return NumericComparator::kGe;
+      case pddl::Comparator::kGt:
+        return NumericComparator::kGt;
+      case pddl::Comparator::kNe:
+        return NumericComparator::kNe;
+    }
+    return NumericComparator::kEq;
+  }
+
+  static NumericExpr constant(double v) {
+    NumericExpr e;
+    e.value = v;
+    return e;
+  }
+
+  // a op b, folded to a constant when both are.
+  static NumericExpr fold(NumericExpr::Op op, NumericExpr a, NumericExpr b) {
+    NumericExpr e;
+    e.op = op;
+    e.children.push_back(std::move(a));
+    e.children.push_back(std::move(b));
+    if (e.children[0].op == NumericExpr::Op::kConst && e.children[1].op == NumericExpr::Op::kConst)
+      return constant(e.eval(nullptr));
+    return e;
+  }
+
+  // The state variable of a fluent function term, created on first use.
+  NumVarId numVar(const std::vector<int>& key) {
+    auto it = num_var_index_.find(key);
+    if (it != num_var_index_.end()) return it->second;
+    auto id = static_cast<NumVarId>(num_var_keys_.size());
+    num_var_index_.emplace(key, id);
+    num_var_keys_.push_back(key);
+    return id;
+  }
+
+  // Ground expression: fluent function terms become variables, static ones their :init values
+  // (NaN when they have none), constants folded. (total-time) becomes kTotalTimeVar.
+  NumericExpr groundNum(const CNum& n, const std::vector<int>& binding, bool& ok) {
+    switch (n.kind) {
+      case NumExpr::Kind::kNumber:
+        return constant(n.value);
+      case NumExpr::Kind::kFunction: {
+        if (n.function == kTotalTime) {
+          NumericExpr e;
+          e.op = NumericExpr::Op::kVar;
+          e.var = kTotalTimeVar;
+          return e;
+        }
+        std::vector<int> key{n.function};
+        for (int a : n.args) key.push_back(a >= 0 ? a : binding[static_cast<std::size_t>(-(a + 1))]);
+        if (fluent_function_[static_cast<std::size_t>(n.function)]) {
+          NumericExpr e;
+          e.op = NumericExpr::Op::kVar;
+          e.var = numVar(key);
+          return e;
+        }
+        auto it = function_values_.find(key);
+        return constant(it == function_values_.end() ? std::nan("") : it->second);
+      }
+      case NumExpr::Kind::kSub:
+        if (n.children.size() == 1) {
+          NumericExpr c = groundNum(n.children[0], binding, ok);
+          if (c.op == NumericExpr::Op::kConst) return constant(-c.value);
+          NumericExpr e;
+          e.op = NumericExpr::Op::kNeg;
+          e.children.push_back(std::move(c));
+          return e;
+        }
+        [[fallthrough]];
+      case NumExpr::Kind::kAdd:
+      case NumExpr::Kind::kMul:
+      case NumExpr::Kind::kDiv: {
+        const NumericExpr::Op op = n.kind == NumExpr::Kind::kAdd   ? NumericExpr::Op::kAdd
+                                   : n.kind == NumExpr::Kind::kSub ? NumericExpr::Op::kSub
+                                   : n.kind == NumExpr::Kind::kMul ? NumericExpr::Op::kMul
+                                                                   : NumericExpr::Op::kDiv;
+        NumericExpr acc = groundNum(n.children[0], binding, ok);
+        for (std::size_t i = 1; i < n.children.size(); ++i)
+          acc = fold(op, std::move(acc), groundNum(n.children[i], binding, ok));
+        return acc;
+      }
+    }
+    return constant(std::nan(""));
+  }
+
+  bool readsFluent(const CNum& n) const {
+    if (n.kind == NumExpr::Kind::kFunction && n.function >= 0 &&
+        fluent_function_[static_cast<std::size_t>(n.function)])
+      return true;
+    for (const auto& c : n.children)
+      if (readsFluent(c)) return true;
+    return false;
+  }
+
+  // The pseudo-atom standing for a numeric condition in clauses (always "reached" while grounding:
+  // the relaxed reachability of the grounder ignores numbers).
+  int conditionAtom(NumericCondition c) {
+    std::string k = std::to_string(static_cast<int>(c.cmp)) + " " + c.expr.toString({});
+    auto it = condition_index_.find(k);
+    int index;
+    if (it != condition_index_.end()) {
+      index = it->second;
+    } else {
+      index = static_cast<int>(conditions_.size());
+      condition_index_.emplace(std::move(k), index);
+      conditions_.push_back(std::move(c));
+    }
+    int atom = atomId(condition_pred_, {index});
+    if (static_cast<std::size_t>(atom) >= condition_of_atom_.size()) condition_of_atom_.resize(atom + 1, -1);
+    condition_of_atom_[static_cast<std::size_t>(atom)] = index;
+    discover(atom);
+    return atom;
+  }
+  int conditionOf(std::size_t atom) const {
+    return atom < condition_of_atom_.size() ? condition_of_atom_[atom] : -1;
+  }
+
+  // `e` as sum(coef[v] * v) + constant, each term scaled by `scale`; false when not linear.
+  static bool linear(const NumericExpr& e, double scale, std::map<NumVarId, double>& coef,
+                     double& constant_part) {
+    using Op = NumericExpr::Op;
+    switch (e.op) {
+      case Op::kConst:
+        constant_part += scale * e.value;
+        return true;
+      case Op::kVar:
+        coef[e.var] += scale;
+        return true;
+      case Op::kNeg:
+        return linear(e.children[0], -scale, coef, constant_part);
+      case Op::kAdd:
+      case Op::kSub:
+        return linear(e.children[0], scale, coef, constant_part) &&
+               linear(e.children[1], e.op == Op::kSub ? -scale : scale, coef, constant_part);
+      case Op::kMul:
+        if (e.children[0].op == Op::kConst)
+          return linear(e.children[1], scale * e.children[0].value, coef, constant_part);
+        if (e.children[1].op == Op::kConst)
+          return linear(e.children[0], scale * e.children[1].value, coef, constant_part);
+        return false;
+      case Op::kDiv:
+        if (e.children[1].op == Op::kConst && e.children[1].value != 0)
+          return linear(e.children[0], scale / e.children[1].value, coef, constant_part);
+        return false;
+    }
+    return false;
+  }
+
+  static void remapVars(NumericExpr& e, const std::vector<NumVarId>& to) {
+    if (e.op == NumericExpr::Op::kVar) e.var = to[static_cast<std::size_t>(e.var)];
+    for (auto& c : e.children) remapVars(c, to);
+  }
+
+  std::string functionTermName(const std::vector<int>& key) const {
+    std::string s = "(" + function_names_[static_cast<std::size_t>(key[0])];
+    for (std::size_t i = 1; i < key.size(); ++i) s += " " + object_names_[static_cast<std::size_t>(key[i])];
+    return s + ")";
+  }
+
+  // Numeric part of the output: action costs from a linear metric, variables that no condition
+  // reads (directly or through another variable's effects) removed from the state (a counter such as
+  // (fuel-used) only feeds the metric: keeping it would make every path a new state), variables and
+  // conditions renumbered densely.
+  bool finishNumeric(GroundTaskData& out);
+
   // --- effects -------------------------------------------------------------------------------------
   struct EffectGroup {
     Dnf cond;
@@ -459,7 +670,36 @@ class Grounder {
         groups.push_back({std::move(cond), {}, {}});
         return flattenEffect(e.children[0], binding, static_cast<int>(groups.size()) - 1, groups, act);
       }
+      case Effect::Kind::kNumeric: {
+        if (group >= 0) {
+          diag_.error(domain_.file, current_->loc.line, current_->loc.col,
+                      "conditional numeric effects are not supported (action '" + current_->name + "')");
+          return false;
+        }
+        resolve(e.args, binding, args_scratch_);
+        std::vector<int> key{e.pred};
+        key.insert(key.end(), args_scratch_.begin(), args_scratch_.end());
+        NumericEffect ne;
+        ne.var = numVar(key);
+        ne.op = e.op == pddl::Assign::kAssign     ? NumericAssign::kAssign
+                : e.op == pddl::Assign::kIncrease ? NumericAssign::kIncrease
+                : e.op == pddl::Assign::kDecrease ? NumericAssign::kDecrease
+                : e.op == pddl::Assign::kScaleUp  ? NumericAssign::kScaleUp
+                                                  : NumericAssign::kScaleDown;
+        bool ok = true;
+        ne.amount = groundNum(e.amount, binding, ok);
+        if (ne.amount.op == NumericExpr::Op::kConst && std::isnan(ne.amount.value)) act.undefined = true;
+        act.num_eff.push_back(std::move(ne));
+        return true;
+      }
       case Effect::Kind::kIncreaseCost: {
+        if (readsFluent(e.amount)) {
+          diag_.error(domain_.file, current_->loc.line, current_->loc.col,
+                      "action '" + current_->name +
+                          "' increases (total-cost) by an amount that changes from state to state "
+                          "(state-dependent action costs are not supported)");
+          return false;
+        }
         bool ok = true;
         double v = evalNum(e.amount, binding, ok);
         if (!ok) {
@@ -676,7 +916,15 @@ class Grounder {
   std::map<std::string, std::unique_ptr<std::vector<int>>> type_domains_;
   std::vector<std::string> pred_names_, function_names_;
   std::map<std::string, int> pred_ids_, function_ids_;
-  std::vector<char> fluent_pred_;
+  std::vector<char> fluent_pred_, fluent_function_;
+  // Numeric fluents: variables by key (function, args...), conditions (deduplicated by text) and
+  // the pseudo-atoms (predicate condition_pred_, one argument: the condition's index) they use.
+  std::unordered_map<std::vector<int>, NumVarId, VecHash> num_var_index_;
+  std::vector<std::vector<int>> num_var_keys_;
+  std::unordered_map<std::string, int> condition_index_;
+  std::vector<NumericCondition> conditions_;
+  std::vector<int> condition_of_atom_;
+  int condition_pred_ = -1;
   std::unordered_map<std::vector<int>, double, VecHash> function_values_;
   std::vector<int> missing_function_;
 
@@ -726,9 +974,11 @@ bool Grounder::run(GroundTaskData& out) {
     function_ids_[name] = static_cast<int>(function_names_.size());
     function_names_.push_back(name);
   }
-  fluent_pred_.assign(pred_names_.size(), 0);
+  condition_pred_ = static_cast<int>(pred_names_.size());
+  fluent_pred_.assign(pred_names_.size() + 1, 0);
+  fluent_function_.assign(function_names_.size(), 0);
   for (const auto& [atom, value] : problem_.init_numeric) {
-    if (atom.predicate == "total-cost") continue;
+    if (atom.predicate == "total-cost" && domain_.uses_action_costs) continue;
     std::vector<int> key{function_ids_.at(atom.predicate)};
     for (const auto& a : atom.args) key.push_back(object_ids_.at(a));
     function_values_[key] = value;
@@ -756,8 +1006,8 @@ bool Grounder::run(GroundTaskData& out) {
     collectJoin(sc.pre, sc.num_params, sc.join);
     schemas_.push_back(std::move(sc));
   }
-  triggers_.assign(pred_names_.size(), {});
-  reached_by_pred_.assign(pred_names_.size(), {});
+  triggers_.assign(pred_names_.size() + 1, {});
+  reached_by_pred_.assign(pred_names_.size() + 1, {});
   for (int s = 0; s < static_cast<int>(schemas_.size()); ++s)
     for (std::size_t li = 0; li < schemas_[static_cast<std::size_t>(s)].join.size(); ++li)
       triggers_[static_cast<std::size_t>(schemas_[static_cast<std::size_t>(s)].join[li].pred)].push_back(
@@ -823,11 +1073,13 @@ bool Grounder::run(GroundTaskData& out) {
   }
   // Translates a clause; false if it can never hold.
   auto translate = [&](const Clause& c, std::vector<FactId>& pos, std::vector<FactId>& neg,
-                       std::vector<std::int32_t>* statics) {
+                       std::vector<std::int32_t>* statics, std::vector<std::int32_t>& numeric) {
     for (int lit : c) {
       std::size_t atom = static_cast<std::size_t>(lit >> 1);
       bool negated = lit & 1;
-      if (atom >= num_atoms) {  // first seen after reachability (e.g. in the goal): never true
+      if (int cond = conditionOf(atom); cond >= 0) {
+        numeric.push_back(cond);       // always positive: negations were folded into the comparator
+      } else if (atom >= num_atoms) {  // first seen after reachability (e.g. in the goal): never true
         if (!negated) return false;
       } else if (status[atom] == 2) {
         (negated ? neg : pos).push_back(fact_of[atom]);
@@ -850,19 +1102,27 @@ bool Grounder::run(GroundTaskData& out) {
     GroundAction ga;
     ga.name = schemas_[static_cast<std::size_t>(a.schema)].name;
     for (int o : a.args) ga.args.push_back(object_names_[static_cast<std::size_t>(o)]);
-    if (!translate(a.pre, ga.pre, ga.neg_pre, &ga.static_pre)) continue;
+    if (a.undefined || !translate(a.pre, ga.pre, ga.neg_pre, &ga.static_pre, ga.num_pre)) continue;
+    ga.num_eff = a.num_eff;
     fluentList(a.add, ga.add);
     fluentList(a.del, ga.del);
     for (const auto& c : a.cond) {
       if (!c.fired) continue;
       ConditionalEffect ce;
-      if (!translate(c.cond, ce.pre, ce.neg_pre, nullptr)) continue;
+      std::vector<std::int32_t> numeric;
+      if (!translate(c.cond, ce.pre, ce.neg_pre, nullptr, numeric)) continue;
+      if (!numeric.empty()) {
+        diag_.error(domain_.file, schemas_[static_cast<std::size_t>(a.schema)].loc.line,
+                    schemas_[static_cast<std::size_t>(a.schema)].loc.col,
+                    "numeric conditions in conditional effects are not supported (action '" + ga.name + "')");
+        return false;
+      }
       fluentList(c.add, ce.add);
       fluentList(c.del, ce.del);
       if (ce.add.empty() && ce.del.empty()) continue;
       ga.cond.push_back(std::move(ce));
     }
-    if (ga.add.empty() && ga.del.empty() && ga.cond.empty()) continue;
+    if (ga.add.empty() && ga.del.empty() && ga.cond.empty() && ga.num_eff.empty()) continue;
     ga.cost = a.cost;
     out.actions.push_back(std::move(ga));
   }
@@ -882,14 +1142,19 @@ bool Grounder::run(GroundTaskData& out) {
                     "goal is too large to normalise");
       return false;
     }
-    std::vector<std::pair<std::vector<FactId>, std::vector<FactId>>> usable;
-    for (const auto& c : clauses) {
+    struct GoalClause {
       std::vector<FactId> pos, neg;
-      if (translate(c, pos, neg, nullptr)) usable.push_back({std::move(pos), std::move(neg)});
+      std::vector<std::int32_t> numeric;
+    };
+    std::vector<GoalClause> usable;
+    for (const auto& c : clauses) {
+      GoalClause g;
+      if (translate(c, g.pos, g.neg, nullptr, g.numeric)) usable.push_back(std::move(g));
     }
     if (usable.size() == 1) {
-      out.goal_pre = std::move(usable[0].first);
-      out.goal_neg = std::move(usable[0].second);
+      out.goal_pre = std::move(usable[0].pos);
+      out.goal_neg = std::move(usable[0].neg);
+      out.goal_num = std::move(usable[0].numeric);
     } else {
       // No satisfiable disjunct: an unreachable goal fact. Several: one zero-cost action per disjunct.
       FactId g = static_cast<FactId>(out.facts.size());
@@ -899,8 +1164,9 @@ bool Grounder::run(GroundTaskData& out) {
         GroundAction ga;
         ga.name = "reach-goal";
         ga.args = {std::to_string(i)};
-        ga.pre = usable[i].first;
-        ga.neg_pre = usable[i].second;
+        ga.pre = usable[i].pos;
+        ga.neg_pre = usable[i].neg;
+        ga.num_pre = usable[i].numeric;
         ga.add = {g};
         ga.cost = 0;
         ga.internal = true;
@@ -917,8 +1183,109 @@ bool Grounder::run(GroundTaskData& out) {
   out.objects = object_names_;
   for (const auto& t : object_types_) out.object_types.push_back(types_.closure(t));
   out.uses_action_costs = domain_.uses_action_costs;
+  if (!finishNumeric(out)) return false;
   out.domain_name = domain_.name;
   out.problem_name = problem_.name;
+  return true;
+}
+
+bool Grounder::finishNumeric(GroundTaskData& out) {
+  if (problem_.has_metric) out.metric = std::string(problem_.maximize ? "maximize " : "minimize ");
+  // Action costs from the metric: linear in variables each action changes by a constant.
+  if (problem_.has_metric && !domain_.uses_action_costs) {
+    bool ok = true;
+    NumericExpr m = groundNum(compileNum(problem_.metric, {}), {}, ok);
+    std::vector<std::string> names;
+    for (const auto& k : num_var_keys_) names.push_back(functionTermName(k));
+    std::string text = m.toString(names);
+    for (std::size_t p = text.find("(v-3)"); p != std::string::npos; p = text.find("(v-3)"))
+      text.replace(p, 5, "(total-time)");
+    out.metric += text;
+    std::map<NumVarId, double> coef;
+    double constant_part = 0;
+    bool derivable = linear(m, problem_.maximize ? -1.0 : 1.0, coef, constant_part);
+    std::vector<double> costs;
+    for (const auto& a : out.actions) {
+      if (!derivable) break;
+      double c = 0;
+      for (const auto& [v, k] : coef) {
+        if (v == kTotalTimeVar) {
+          if (!a.internal) c += k;
+          continue;
+        }
+        for (const auto& e : a.num_eff) {
+          if (e.var != v) continue;
+          if (e.amount.op != NumericExpr::Op::kConst ||
+              (e.op != NumericAssign::kIncrease && e.op != NumericAssign::kDecrease)) {
+            derivable = false;
+            break;
+          }
+          c += k * (e.op == NumericAssign::kIncrease ? e.amount.value : -e.amount.value);
+        }
+      }
+      if (c < 0) derivable = false;
+      costs.push_back(c);
+    }
+    if (derivable) {
+      for (std::size_t i = 0; i < out.actions.size(); ++i) out.actions[i].cost = costs[i];
+      out.uses_action_costs = true;
+      out.metric_costs = true;
+    }
+  }
+  // Relevant variables: read by a used condition, or by an effect on a relevant variable.
+  const std::size_t nv = num_var_keys_.size();
+  std::vector<char> relevant(nv, 0), condition_used(conditions_.size(), 0);
+  for (const auto& a : out.actions)
+    for (auto c : a.num_pre) condition_used[static_cast<std::size_t>(c)] = 1;
+  for (auto c : out.goal_num) condition_used[static_cast<std::size_t>(c)] = 1;
+  std::vector<NumVarId> vars;
+  for (std::size_t c = 0; c < conditions_.size(); ++c)
+    if (condition_used[c]) conditions_[c].expr.collectVars(vars);
+  for (NumVarId v : vars) relevant[static_cast<std::size_t>(v)] = 1;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& a : out.actions)
+      for (const auto& e : a.num_eff) {
+        if (!relevant[static_cast<std::size_t>(e.var)]) continue;
+        vars.clear();
+        e.amount.collectVars(vars);
+        for (NumVarId v : vars)
+          if (!relevant[static_cast<std::size_t>(v)])
+            relevant[static_cast<std::size_t>(v)] = 1, changed = true;
+      }
+  }
+  std::vector<NumVarId> new_var(nv, -1);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (!relevant[v]) continue;
+    new_var[v] = static_cast<NumVarId>(out.num_vars.size());
+    out.num_vars.push_back(functionTermName(num_var_keys_[v]));
+    auto it = function_values_.find(num_var_keys_[v]);
+    out.num_init.push_back(it == function_values_.end() ? std::nan("") : it->second);
+  }
+  std::vector<std::int32_t> new_cond(conditions_.size(), -1);
+  for (std::size_t c = 0; c < conditions_.size(); ++c) {
+    if (!condition_used[c]) continue;
+    new_cond[c] = static_cast<std::int32_t>(out.num_conditions.size());
+    out.num_conditions.push_back(conditions_[c]);
+    remapVars(out.num_conditions.back().expr, new_var);
+  }
+  std::vector<GroundAction> kept;
+  kept.reserve(out.actions.size());
+  for (auto& a : out.actions) {
+    for (auto& c : a.num_pre) c = new_cond[static_cast<std::size_t>(c)];
+    std::vector<NumericEffect> effects;
+    for (auto& e : a.num_eff) {
+      if (!relevant[static_cast<std::size_t>(e.var)]) continue;
+      e.var = new_var[static_cast<std::size_t>(e.var)];
+      remapVars(e.amount, new_var);
+      effects.push_back(std::move(e));
+    }
+    a.num_eff = std::move(effects);
+    if (a.add.empty() && a.del.empty() && a.cond.empty() && a.num_eff.empty() && !a.internal) continue;
+    kept.push_back(std::move(a));
+  }
+  out.actions = std::move(kept);
+  for (auto& c : out.goal_num) c = new_cond[static_cast<std::size_t>(c)];
   return true;
 }
 

@@ -4,14 +4,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numeric_relaxation.h"
+
 namespace asymov::symbolic {
+
+RelaxedHeuristic::~RelaxedHeuristic() = default;
+RelaxedHeuristic::RelaxedHeuristic(RelaxedHeuristic&&) noexcept = default;
 
 RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind, CostType cost_type)
     : task_(std::move(task)), kind_(kind), cost_type_(cost_type) {
   const auto& actions = task_->actions();
+  nf_ = task_->numFacts();
+  const std::size_t num_conditions = task_->numericConditions().size();
+  if (task_->hasNumeric()) numeric_ = std::make_unique<internal::NumericRelaxation>(*task_);
+  action_op_.assign(actions.size(), -1);
   std::vector<FactId> pre;
-  auto addOp = [&](ActionId a, std::vector<FactId> p, const std::vector<FactId>& eff) {
-    if (eff.empty()) return;
+  auto addOp = [&](ActionId a, std::vector<FactId> p, const std::vector<FactId>& eff, bool main = false) {
+    const bool numeric_effects = main && !actions[static_cast<std::size_t>(a)].num_eff.empty();
+    if (eff.empty() && !numeric_effects) return;
+    if (numeric_effects) action_op_[static_cast<std::size_t>(a)] = static_cast<std::int32_t>(ops_.size());
     std::sort(p.begin(), p.end());
     p.erase(std::unique(p.begin(), p.end()), p.end());
     UnaryOp op;
@@ -26,14 +37,16 @@ RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind 
   };
   for (std::size_t a = 0; a < actions.size(); ++a) {
     const auto& act = actions[a];
-    addOp(static_cast<ActionId>(a), act.pre, act.add);
+    std::vector<FactId> main_pre = act.pre;
+    for (auto c : act.num_pre) main_pre.push_back(static_cast<FactId>(nf_) + c);
+    addOp(static_cast<ActionId>(a), main_pre, act.add, true);
     for (const auto& c : act.cond) {
-      pre = act.pre;
+      pre = main_pre;
       pre.insert(pre.end(), c.pre.begin(), c.pre.end());
       addOp(static_cast<ActionId>(a), pre, c.add);
     }
   }
-  const std::size_t nf = task_->numFacts();
+  const std::size_t nf = nf_ + num_conditions;  // facts and numeric pseudo-facts
   std::vector<std::int32_t> count(nf + 1, 0);
   for (const auto& op : ops_) {
     if (op.pre_begin == op.pre_end) no_pre_ops_.push_back(static_cast<std::int32_t>(&op - ops_.data()));
@@ -50,6 +63,9 @@ RelaxedHeuristic::RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind 
           fill[static_cast<std::size_t>(op_pre_[static_cast<std::size_t>(i)])]++)] =
           static_cast<std::int32_t>(o);
   goal_ = task_->goalFacts();
+  for (auto c : task_->goalNumericConditions()) goal_.push_back(static_cast<FactId>(nf_) + c);
+  op_fired_.assign(ops_.size(), 0);
+  condition_initial_.assign(num_conditions, 0);
   op_pre_count_.resize(ops_.size());
   op_base_cost_.resize(ops_.size());
   op_cost_scratch_.resize(ops_.size());
@@ -137,6 +153,35 @@ void RelaxedHeuristic::fire(std::int32_t o) {
       push(total, e);
     }
   }
+  if (numeric_ && action_op_[static_cast<std::size_t>(op.action)] == o) applyNumeric(o, total);
+}
+
+void RelaxedHeuristic::applyNumeric(std::int32_t o, double total) {
+  op_fired_[static_cast<std::size_t>(o)] = 1;
+  numeric_work_.assign(1, o);
+  // Each re-application widens some interval; bounded all the same (interval widening by assign
+  // chains could in principle go on), after which the relaxation is only less informed.
+  std::size_t budget = 64 + 4 * ops_.size();
+  while (!numeric_work_.empty() && budget-- > 0) {
+    const std::int32_t p = numeric_work_.back();
+    numeric_work_.pop_back();
+    changed_.clear();
+    numeric_->apply(ops_[static_cast<std::size_t>(p)].action, changed_);
+    for (NumVarId v : changed_) {
+      for (auto c : numeric_->conditionsReading(v)) {
+        const auto f = nf_ + static_cast<std::size_t>(c);
+        if (std::isinf(fact_cost_[f]) && numeric_->satisfiable(c)) {
+          fact_cost_[f] = total;
+          supporter_[f] = p;
+          push(total, static_cast<FactId>(f));
+        }
+      }
+      for (ActionId a : numeric_->effectsReading(v)) {
+        const std::int32_t q = action_op_[static_cast<std::size_t>(a)];
+        if (q >= 0 && q != p && op_fired_[static_cast<std::size_t>(q)]) numeric_work_.push_back(q);
+      }
+    }
+  }
 }
 
 void RelaxedHeuristic::process(double c, FactId f) {
@@ -182,10 +227,22 @@ double RelaxedHeuristic::explore(const State& s, std::span<const double> cost_ov
     }
     op_cost_ = op_cost_scratch_.data();
   }
-  s.forEachTrue([&](FactId f) {
-    fact_cost_[static_cast<std::size_t>(f)] = 0;
-    push(0, f);
-  });
+  s.forEachTrue(
+      [&](FactId f) {
+        fact_cost_[static_cast<std::size_t>(f)] = 0;
+        push(0, f);
+      },
+      task_->factWords());
+  if (numeric_) {
+    numeric_->reset(s);
+    std::fill(op_fired_.begin(), op_fired_.end(), 0);
+    for (std::size_t c = 0; c < condition_initial_.size(); ++c) {
+      condition_initial_[c] = numeric_->satisfiable(static_cast<std::int32_t>(c)) ? 1 : 0;
+      if (!condition_initial_[c]) continue;
+      fact_cost_[nf_ + c] = 0;
+      push(0, static_cast<FactId>(nf_ + c));
+    }
+  }
   for (auto o : no_pre_ops_) fire(o);
   // Goal counter: stop once every goal fact is popped.
   goals_left_ = 0;
@@ -212,7 +269,7 @@ void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, 
   stack_.clear();
   std::vector<FactId> marked_list;
   for (FactId g : goal_)
-    if (!s.test(g) && !marked_[static_cast<std::size_t>(g)]) {
+    if (!trueIn(s, g) && !marked_[static_cast<std::size_t>(g)]) {
       marked_[static_cast<std::size_t>(g)] = 1;
       marked_list.push_back(g);
       stack_.push_back(g);
@@ -231,7 +288,7 @@ void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, 
     }
     for (auto i = op.pre_begin; i < op.pre_end; ++i) {
       FactId p = op_pre_[static_cast<std::size_t>(i)];
-      if (!s.test(p) && !marked_[static_cast<std::size_t>(p)]) {
+      if (!trueIn(s, p) && !marked_[static_cast<std::size_t>(p)]) {
         marked_[static_cast<std::size_t>(p)] = 1;
         marked_list.push_back(p);
         stack_.push_back(p);
@@ -258,8 +315,16 @@ void RelaxedHeuristic::extractRelaxedPlan(const State& s, HeuristicResult& out, 
     const UnaryOp& op = ops_[static_cast<std::size_t>(o)];
     bool first_layer = true;
     for (auto i = op.pre_begin; i < op.pre_end && first_layer; ++i)
-      first_layer = s.test(op_pre_[static_cast<std::size_t>(i)]);
+      first_layer = trueIn(s, op_pre_[static_cast<std::size_t>(i)]);
     if (!first_layer) continue;
+    if (static_cast<std::size_t>(f) >= nf_) {  // a numeric condition: its supporter is the helpful action
+      const ActionId a = op.action;
+      if (action_marked_[static_cast<std::size_t>(a)] == 2 || !task_->isApplicable(s, a)) continue;
+      if (!override_.empty() && std::isinf(override_[static_cast<std::size_t>(a)])) continue;
+      action_marked_[static_cast<std::size_t>(a)] = 2;
+      out.helpful_actions.push_back(a);
+      continue;
+    }
     for (ActionId a : task_->achievers(f)) {
       if (action_marked_[static_cast<std::size_t>(a)] == 2) continue;
       if (!override_.empty() && std::isinf(override_[static_cast<std::size_t>(a)])) continue;

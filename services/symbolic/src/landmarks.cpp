@@ -83,7 +83,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task) : landmark_of_(task.numFact
   const RelaxedOps relaxed(task);
   const State& init_state = task.initialState();
   std::vector<FactId> init;
-  init_state.forEachTrue([&](FactId f) { init.push_back(f); });
+  init_state.forEachTrue([&](FactId f) { init.push_back(f); }, task.factWords());
 
   auto add_landmark = [&](FactId f, bool goal) {
     std::int32_t& id = landmark_of_[static_cast<std::size_t>(f)];

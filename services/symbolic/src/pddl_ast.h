@@ -27,17 +27,8 @@ struct TypedName {
   Location loc;
 };
 
-struct Formula {
-  enum class Kind { kTrue, kAtom, kEquals, kNot, kAnd, kOr, kImply, kExists, kForall };
-  Kind kind = Kind::kTrue;
-  std::string predicate;          // kAtom
-  std::vector<Term> args;         // kAtom, kEquals (2)
-  std::vector<Formula> children;  // kNot (1), kAnd, kOr, kImply (2), kExists/kForall (1)
-  std::vector<TypedName> vars;    // kExists, kForall
-  Location loc;
-};
-
-// Numeric expression in an `increase (total-cost) ...` effect.
+// Numeric expression: a number, a function term (f a b), or + - * / over expressions ("-" with
+// one operand is negation). `(total-time)` is the function "total-time" (the plan's length).
 struct NumExpr {
   enum class Kind { kNumber, kFunction, kAdd, kSub, kMul, kDiv };
   Kind kind = Kind::kNumber;
@@ -48,15 +39,38 @@ struct NumExpr {
   Location loc;
 };
 
+// Numeric comparison operators of PDDL 2.1 (kNe only arises from negating an "=").
+enum class Comparator { kLt, kLe, kEq, kGe, kGt, kNe };
+const char* comparatorName(Comparator c);
+Comparator negate(Comparator c);
+
+struct Formula {
+  enum class Kind { kTrue, kAtom, kEquals, kNot, kAnd, kOr, kImply, kExists, kForall, kCompare };
+  Kind kind = Kind::kTrue;
+  std::string predicate;             // kAtom
+  std::vector<Term> args;            // kAtom, kEquals (2)
+  std::vector<Formula> children;     // kNot (1), kAnd, kOr, kImply (2), kExists/kForall (1)
+  std::vector<TypedName> vars;       // kExists, kForall
+  Comparator cmp = Comparator::kEq;  // kCompare: lhs cmp rhs
+  std::vector<NumExpr> operands;     // kCompare (2)
+  Location loc;
+};
+
+// Numeric effect operators (PDDL 2.1 level 2).
+enum class Assign { kAssign, kIncrease, kDecrease, kScaleUp, kScaleDown };
+const char* assignName(Assign a);
+
 struct Effect {
-  enum class Kind { kAnd, kAdd, kDelete, kWhen, kForall, kIncreaseCost };
+  // kIncreaseCost: (increase (total-cost) e) of :action-costs; kNumeric: any other numeric effect.
+  enum class Kind { kAnd, kAdd, kDelete, kWhen, kForall, kIncreaseCost, kNumeric };
   Kind kind = Kind::kAnd;
-  std::string predicate;         // kAdd, kDelete
-  std::vector<Term> args;        // kAdd, kDelete
-  std::vector<Effect> children;  // kAnd, kWhen (1), kForall (1)
-  Formula condition;             // kWhen
-  std::vector<TypedName> vars;   // kForall
-  NumExpr amount;                // kIncreaseCost
+  std::string predicate;          // kAdd, kDelete; kNumeric: the function assigned
+  std::vector<Term> args;         // kAdd, kDelete; kNumeric: the function's arguments
+  std::vector<Effect> children;   // kAnd, kWhen (1), kForall (1)
+  Formula condition;              // kWhen
+  std::vector<TypedName> vars;    // kForall
+  Assign op = Assign::kIncrease;  // kNumeric
+  NumExpr amount;                 // kIncreaseCost, kNumeric
   Location loc;
 };
 
@@ -84,6 +98,7 @@ struct Domain {
   std::map<std::string, PredicateDecl> functions;
   std::vector<ActionSchema> actions;
   bool uses_action_costs = false;
+  bool uses_numeric_fluents = false;  // :numeric-fluents or :fluents
 };
 
 struct GroundAtom {
@@ -103,7 +118,11 @@ struct Problem {
   std::vector<GroundAtom> init;
   std::map<GroundAtom, double> init_numeric;  // (= (f a b) 3)
   Formula goal;
-  bool minimize_total_cost = false;
+  bool minimize_total_cost = false;  // (:metric minimize (total-cost))
+  // Any other (:metric minimize|maximize expr); has_metric false when absent.
+  bool has_metric = false;
+  bool maximize = false;
+  NumExpr metric;
 };
 
 }  // namespace asymov::symbolic::pddl

@@ -21,11 +21,11 @@ const std::set<std::string> kSupportedRequirements = {":strips",
                                                       ":quantified-preconditions",
                                                       ":conditional-effects",
                                                       ":adl",
-                                                      ":action-costs"};
+                                                      ":action-costs",
+                                                      ":numeric-fluents",
+                                                      ":fluents"};
 const std::set<std::string> kUnsupportedRequirements = {":durative-actions",
                                                         ":derived-predicates",
-                                                        ":numeric-fluents",
-                                                        ":fluents",
                                                         ":timed-initial-literals",
                                                         ":preferences",
                                                         ":constraints",
@@ -298,7 +298,9 @@ class BodyParser : public Parser {
       scope.pop_back();
       return ok;
     }
-    if (head.isAtom("=")) {
+    const bool numeric_eq = head.isAtom("=") && e.items.size() == 3 &&
+                            (isNumericOperand(e.items[1]) || isNumericOperand(e.items[2]));
+    if (head.isAtom("=") && !numeric_eq) {
       if (e.items.size() != 3) {
         error(e, "'=' takes exactly two terms");
         return false;
@@ -310,13 +312,41 @@ class BodyParser : public Parser {
       bool b = term(e.items[2], out.args[1], t2);
       return a && b;
     }
-    if (head.isAtom() && (head.atom == "<" || head.atom == ">" || head.atom == "<=" || head.atom == ">=")) {
-      error(e, "unsupported requirement :numeric-fluents (numeric comparison '" + head.atom + "')");
-      return false;
+    if (head.isAtom() &&
+        (numeric_eq || head.atom == "<" || head.atom == ">" || head.atom == "<=" || head.atom == ">=")) {
+      if (!domain_.uses_numeric_fluents) {
+        error(e, "numeric comparison '" + head.atom + "' needs the requirement :numeric-fluents");
+        return false;
+      }
+      if (e.items.size() != 3) {
+        error(e, "'" + head.atom + "' takes exactly two numeric expressions");
+        return false;
+      }
+      out.kind = Formula::Kind::kCompare;
+      out.cmp = head.atom == "<"    ? Comparator::kLt
+                : head.atom == "<=" ? Comparator::kLe
+                : head.atom == "="  ? Comparator::kEq
+                : head.atom == ">=" ? Comparator::kGe
+                                    : Comparator::kGt;
+      out.operands.resize(2);
+      bool a = numExpr(e.items[1], out.operands[0]);
+      bool b = numExpr(e.items[2], out.operands[1]);
+      return a && b;
     }
     out.kind = Formula::Kind::kAtom;
     return atom(e, domain_.predicates, "predicate", out.predicate, out.args);
   }
+
+  // A number or a parenthesised expression: the operand of a numeric "=" (a term is an atom).
+  bool isNumericOperand(const Sexp& e) const {
+    if (e.is_list) return true;
+    char* end = nullptr;
+    std::strtod(e.atom.c_str(), &end);
+    return !e.atom.empty() && end != e.atom.c_str() && *end == '\0';
+  }
+
+  // The metric may also name (total-time) and (total-cost).
+  bool allow_metric_functions = false;
 
   bool numExpr(const Sexp& e, NumExpr& out) {
     out.loc = {e.line, e.col};
@@ -352,8 +382,23 @@ class BodyParser : public Parser {
       return ok;
     }
     out.kind = NumExpr::Kind::kFunction;
-    if (isName(head) && head.atom == "total-cost") {
-      error(e, "unsupported requirement :numeric-fluents (total-cost used inside an expression)");
+    if (isName(head) && e.items.size() == 1 &&
+        ((head.atom == "total-cost" && (allow_metric_functions || !domain_.uses_action_costs)) ||
+         (head.atom == "total-time" && allow_metric_functions))) {
+      if (head.atom == "total-cost" && !domain_.functions.count("total-cost")) {
+        error(e, "undefined function 'total-cost'");
+        return false;
+      }
+      out.function = head.atom;
+      return true;
+    }
+    if (isName(head) && head.atom == "total-cost" && domain_.uses_action_costs) {
+      error(e, "(total-cost) of :action-costs can only be increased, not read in an expression");
+      return false;
+    }
+    if (!domain_.uses_numeric_fluents && !domain_.uses_action_costs) {
+      error(e, "numeric expression over function '" + (head.isAtom() ? head.atom : toString(head)) +
+                   "' needs the requirement :numeric-fluents");
       return false;
     }
     return atom(e, domain_.functions, "function", out.function, out.args);
@@ -406,18 +451,36 @@ class BodyParser : public Parser {
       scope.pop_back();
       return ok;
     }
-    if (head.isAtom("increase")) {
-      if (e.items.size() != 3 || !e.items[1].isListWith("total-cost") || e.items[1].items.size() != 1) {
-        error(e, "unsupported requirement :numeric-fluents (only (increase (total-cost) expr) is supported)");
+    if (head.isAtom() && (head.atom == "increase" || head.atom == "decrease" || head.atom == "assign" ||
+                          head.atom == "scale-up" || head.atom == "scale-down")) {
+      const bool total_cost = e.items.size() == 3 && e.items[1].isListWith("total-cost") &&
+                              e.items[1].items.size() == 1 && domain_.uses_action_costs;
+      if (total_cost && head.atom != "increase") {
+        error(e, "(total-cost) of :action-costs can only be increased ('" + head.atom + "' effect)");
         return false;
       }
-      out.kind = Effect::Kind::kIncreaseCost;
-      return numExpr(e.items[2], out.amount);
-    }
-    if (head.isAtom() && (head.atom == "decrease" || head.atom == "assign" || head.atom == "scale-up" ||
-                          head.atom == "scale-down")) {
-      error(e, "unsupported requirement :numeric-fluents ('" + head.atom + "' effect)");
-      return false;
+      if (!total_cost && !domain_.uses_numeric_fluents) {
+        error(e, "'" + head.atom + "' effect needs the requirement :numeric-fluents" +
+                     (head.atom == "increase" ? " (or :action-costs for (increase (total-cost) expr))" : ""));
+        return false;
+      }
+      if (e.items.size() != 3) {
+        error(e, "expected (" + head.atom + " (function args...) expression)");
+        return false;
+      }
+      if (total_cost) {
+        out.kind = Effect::Kind::kIncreaseCost;
+        return numExpr(e.items[2], out.amount);
+      }
+      out.kind = Effect::Kind::kNumeric;
+      out.op = head.atom == "assign"     ? Assign::kAssign
+               : head.atom == "increase" ? Assign::kIncrease
+               : head.atom == "decrease" ? Assign::kDecrease
+               : head.atom == "scale-up" ? Assign::kScaleUp
+                                         : Assign::kScaleDown;
+      bool a = atom(e.items[1], domain_.functions, "function", out.predicate, out.args);
+      bool b = numExpr(e.items[2], out.amount);
+      return a && b;
     }
     out.kind = Effect::Kind::kAdd;
     return atom(e, domain_.predicates, "predicate", out.predicate, out.args);
@@ -449,6 +512,58 @@ const Sexp* defineBody(Parser& p, std::vector<Sexp>& top, const std::string& tex
 }
 
 }  // namespace
+
+const char* comparatorName(Comparator c) {
+  switch (c) {
+    case Comparator::kLt:
+      return "<";
+    case Comparator::kLe:
+      return "<=";
+    case Comparator::kEq:
+      return "=";
+    case Comparator::kGe:
+      return ">=";
+    case Comparator::kGt:
+      return ">";
+    case Comparator::kNe:
+      return "!=";
+  }
+  return "?";
+}
+
+Comparator negate(Comparator c) {
+  switch (c) {
+    case Comparator::kLt:
+      return Comparator::kGe;
+    case Comparator::kLe:
+      return Comparator::kGt;
+    case Comparator::kEq:
+      return Comparator::kNe;
+    case Comparator::kGe:
+      return Comparator::kLt;
+    case Comparator::kGt:
+      return Comparator::kLe;
+    case Comparator::kNe:
+      return Comparator::kEq;
+  }
+  return c;
+}
+
+const char* assignName(Assign a) {
+  switch (a) {
+    case Assign::kAssign:
+      return "assign";
+    case Assign::kIncrease:
+      return "increase";
+    case Assign::kDecrease:
+      return "decrease";
+    case Assign::kScaleUp:
+      return "scale-up";
+    case Assign::kScaleDown:
+      return "scale-down";
+  }
+  return "?";
+}
 
 bool TypeTable::isSubtype(const std::string& type, const std::string& ancestor) const {
   if (type == ancestor || ancestor == "object") return true;
@@ -571,11 +686,14 @@ bool parseDomain(const std::string& text, const std::string& file, Domain& out, 
     }
   }
   out.uses_action_costs = out.requirements.count(":action-costs") > 0;
+  out.uses_numeric_fluents =
+      out.requirements.count(":numeric-fluents") + out.requirements.count(":fluents") > 0;
   for (const auto& [name, f] : out.functions) {
+    if (out.uses_numeric_fluents) continue;
     if (name == "total-cost") {
       if (!out.uses_action_costs) p.error(f.loc, "function total-cost needs the requirement :action-costs");
     } else if (!out.uses_action_costs) {
-      p.error(f.loc, "unsupported requirement :numeric-fluents (function '" + name + "')");
+      p.error(f.loc, "function '" + name + "' needs the requirement :numeric-fluents");
     }
   }
 
@@ -657,6 +775,7 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
   for (const auto& c : domain.constants) objects[c.name] = c.types;
   const Sexp* init = nullptr;
   const Sexp* goal = nullptr;
+  const Sexp* metric = nullptr;
   std::set<std::string> seen_sections;
   for (std::size_t i = 2; i < def->items.size(); ++i) {
     const Sexp& s = def->items[i];
@@ -695,13 +814,18 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
       goal = &s;
     } else if (h == ":metric") {
       if (s.items.size() == 3 && s.items[1].isAtom("minimize") && s.items[2].isListWith("total-cost") &&
-          s.items[2].items.size() == 1) {
+          s.items[2].items.size() == 1 && domain.uses_action_costs) {
         out.minimize_total_cost = true;
-        if (!domain.uses_action_costs)
-          p.error(s, "(:metric minimize (total-cost)) needs the requirement :action-costs in the domain");
+      } else if (!domain.uses_numeric_fluents) {
+        p.error(s, domain.uses_action_costs
+                       ? "unsupported metric '" + toString(s) +
+                             "': only (:metric minimize (total-cost)) without :numeric-fluents"
+                       : "(:metric ...) needs the requirement :action-costs or "
+                         ":numeric-fluents in the domain");
+      } else if (s.items.size() != 3 || !(s.items[1].isAtom("minimize") || s.items[1].isAtom("maximize"))) {
+        p.error(s, "expected (:metric minimize|maximize expression)");
       } else {
-        p.error(
-            s, "unsupported metric '" + toString(s) + "': only (:metric minimize (total-cost)) is supported");
+        metric = &s;
       }
     } else if (h == ":constraints") {
       p.error(s, "unsupported requirement :constraints (section :constraints)");
@@ -755,6 +879,12 @@ bool parseProblem(const std::string& text, const std::string& file, const Domain
     }
   } else {
     p.error(*def, "problem has no :init section");
+  }
+  if (metric) {
+    body.allow_metric_functions = true;
+    out.has_metric = body.numExpr(metric->items[2], out.metric);
+    out.maximize = metric->items[1].isAtom("maximize");
+    body.allow_metric_functions = false;
   }
   if (goal) {
     if (goal->items.size() != 2)

@@ -88,6 +88,26 @@ class Simulator {
         return false;
       case Formula::Kind::kImply:
         return !holds(f.children[0], b) || holds(f.children[1], b);
+      case Formula::Kind::kCompare: {
+        std::string error;  // an undefined value satisfies no comparison
+        const double l = eval(f.operands[0], b, error), r = eval(f.operands[1], b, error);
+        if (!error.empty()) return false;
+        switch (f.cmp) {
+          case pddl::Comparator::kLt:
+            return l < r;
+          case pddl::Comparator::kLe:
+            return l <= r;
+          case pddl::Comparator::kEq:
+            return l == r;
+          case pddl::Comparator::kGe:
+            return l >= r;
+          case pddl::Comparator::kGt:
+            return l > r;
+          case pddl::Comparator::kNe:
+            return l != r;
+        }
+        return false;
+      }
       case Formula::Kind::kForall: {
         bool stop = false;
         Binding copy = b;
@@ -122,12 +142,45 @@ class Simulator {
         return "(or ...)";
       case Formula::Kind::kImply:
         return "(imply ...)";
+      case Formula::Kind::kCompare: {
+        std::string error;
+        std::ostringstream o;
+        o << "(" << pddl::comparatorName(f.cmp) << " " << showNum(f.operands[0], b) << " "
+          << showNum(f.operands[1], b) << ")";
+        const double l = eval(f.operands[0], b, error), r = eval(f.operands[1], b, error);
+        if (!error.empty())
+          o << " [" << error << "]";
+        else
+          o << " [" << l << " " << pddl::comparatorName(f.cmp) << " " << r << " is false]";
+        return o.str();
+      }
       case Formula::Kind::kForall:
         return "(forall ...)";
       case Formula::Kind::kExists:
         return "(exists ...)";
     }
     return "?";
+  }
+
+  std::string showNum(const NumExpr& e, const Binding& b) const {
+    switch (e.kind) {
+      case NumExpr::Kind::kNumber: {
+        std::ostringstream o;
+        o << e.value;
+        return o.str();
+      }
+      case NumExpr::Kind::kFunction:
+        return key(e.function, values(e.args, b));
+      default: {
+        const char* op = e.kind == NumExpr::Kind::kAdd   ? "+"
+                         : e.kind == NumExpr::Kind::kSub ? "-"
+                         : e.kind == NumExpr::Kind::kMul ? "*"
+                                                         : "/";
+        std::string s = std::string("(") + op;
+        for (const auto& c : e.children) s += " " + showNum(c, b);
+        return s + ")";
+      }
+    }
   }
 
   // The first failing conjunct of a failing formula.
@@ -143,6 +196,9 @@ class Simulator {
       case NumExpr::Kind::kNumber:
         return e.value;
       case NumExpr::Kind::kFunction: {
+        if (e.function == "total-time" && e.args.empty() && !domain_.functions.count("total-time"))
+          return static_cast<double>(steps_done_);
+        if (e.function == "total-cost" && e.args.empty() && domain_.uses_action_costs) return cost_so_far_;
         auto it = numeric_.find(key(e.function, values(e.args, b)));
         if (it == numeric_.end()) {
           error = key(e.function, values(e.args, b)) + " has no value";
@@ -168,19 +224,39 @@ class Simulator {
       }
       case NumExpr::Kind::kDiv: {
         double s = eval(e.children[0], b, error);
-        for (std::size_t i = 1; i < e.children.size(); ++i) s /= eval(e.children[i], b, error);
+        for (std::size_t i = 1; i < e.children.size(); ++i) {
+          const double d = eval(e.children[i], b, error);
+          if (d == 0 && error.empty()) error = "division by zero in " + showNum(e, b);
+          s /= d;
+        }
         return s;
       }
     }
     return 0;
   }
 
+  struct NumericUpdate {
+    std::string target;
+    pddl::Assign op;
+    double amount;
+  };
+
   void collect(const Effect& e, Binding& b, std::set<std::string>& add, std::set<std::string>& del,
-               double& cost, std::string& error) const {
+               double& cost, std::vector<NumericUpdate>& updates, std::string& error) const {
     switch (e.kind) {
       case Effect::Kind::kAnd:
-        for (const auto& c : e.children) collect(c, b, add, del, cost, error);
+        for (const auto& c : e.children) collect(c, b, add, del, cost, updates, error);
         return;
+      case Effect::Kind::kNumeric: {
+        const std::string target = key(e.predicate, values(e.args, b));
+        const double amount = eval(e.amount, b, error);  // in the state before the action
+        if (e.op != pddl::Assign::kAssign && !numeric_.count(target) && error.empty())
+          error = target + " has no value (" + pddl::assignName(e.op) + " of an undefined value)";
+        if (e.op == pddl::Assign::kScaleDown && amount == 0 && error.empty())
+          error = "scale-down of " + target + " by zero";
+        updates.push_back({target, e.op, amount});
+        return;
+      }
       case Effect::Kind::kAdd:
         add.insert(key(e.predicate, values(e.args, b)));
         return;
@@ -188,7 +264,7 @@ class Simulator {
         del.insert(key(e.predicate, values(e.args, b)));
         return;
       case Effect::Kind::kWhen:
-        if (holds(e.condition, b)) collect(e.children[0], b, add, del, cost, error);
+        if (holds(e.condition, b)) collect(e.children[0], b, add, del, cost, updates, error);
         return;
       case Effect::Kind::kForall: {
         bool stop = false;
@@ -196,7 +272,7 @@ class Simulator {
         forAll(
             e.vars, 0, copy,
             [&](Binding& bb) {
-              collect(e.children[0], bb, add, del, cost, error);
+              collect(e.children[0], bb, add, del, cost, updates, error);
               return true;
             },
             stop);
@@ -267,17 +343,53 @@ class Simulator {
       std::set<std::string> add, del;
       double step_cost = 0;
       std::string error;
-      collect(act->effect, b, add, del, step_cost, error);
+      std::vector<NumericUpdate> updates;
+      collect(act->effect, b, add, del, step_cost, updates, error);
       if (timedOut(i)) return r;
       if (!error.empty()) {
-        r.message = where + "cannot compute the action cost: " + error;
+        r.message = where +
+                    (updates.empty() ? "cannot compute the action cost: " : "cannot apply the effects: ") +
+                    error;
         return r;
       }
       for (const auto& d : del) state_.erase(d);
       for (const auto& a : add) state_.insert(a);
+      for (const auto& u : updates) {
+        double& v = numeric_[u.target];
+        switch (u.op) {
+          case pddl::Assign::kAssign:
+            v = u.amount;
+            break;
+          case pddl::Assign::kIncrease:
+            v += u.amount;
+            break;
+          case pddl::Assign::kDecrease:
+            v -= u.amount;
+            break;
+          case pddl::Assign::kScaleUp:
+            v *= u.amount;
+            break;
+          case pddl::Assign::kScaleDown:
+            v /= u.amount;
+            break;
+        }
+      }
       cost += domain_.uses_action_costs ? step_cost : 1.0;
+      cost_so_far_ = cost;
+      steps_done_ = i + 1;
     }
     r.cost = cost;
+    if (problem_.has_metric) {
+      r.has_metric = true;
+      r.metric = std::string(problem_.maximize ? "maximize " : "minimize ") + showNum(problem_.metric, {});
+      std::string error;
+      r.metric_value = eval(problem_.metric, {}, error);
+      if (!error.empty()) {
+        r.failed_step = static_cast<int>(steps.size());
+        r.message = "the metric cannot be computed after the plan: " + error;
+        return r;
+      }
+    }
     Binding empty;
     const bool reached = holds(problem_.goal, empty);
     if (timedOut(steps.size())) return r;
@@ -299,6 +411,8 @@ class Simulator {
   std::map<std::string, std::vector<std::string>> objects_;
   std::set<std::string> state_;
   std::map<std::string, double> numeric_;
+  double cost_so_far_ = 0;
+  std::size_t steps_done_ = 0;
   Deadline deadline_;
   mutable std::uint64_t assignments_ = 0;
   mutable bool timed_out_ = false;

@@ -86,7 +86,7 @@ TEST(ParserErrors, UnsupportedRequirementsAreRefusedByName) {
   std::string e4 = loadErrors(
       domainWith("(:action m :parameters (?x - loc) :effect (and (at ?x) (decrease (total-cost) 1)))"),
       kProblem);
-  EXPECT_NE(e4.find("unsupported requirement :numeric-fluents"), std::string::npos) << e4;
+  EXPECT_NE(e4.find("'decrease' effect needs the requirement :numeric-fluents"), std::string::npos) << e4;
 }
 
 TEST(ParserErrors, ProblemForAnotherDomain) {

@@ -1,7 +1,10 @@
 // Delete-relaxation heuristics h_add, h_max (Bonet & Geffner 2001) and h_FF with helpful actions
 // (Hoffmann & Nebel 2001, "The FF planning system", JAIR 14, sections 4.2-4.3), computed by a
 // generalised Dijkstra over unary operators with unsatisfied-precondition counters (Fast Downward).
-// Negative preconditions are ignored by the relaxation.
+// Negative preconditions are ignored by the relaxation. Numeric conditions are pseudo-facts reached
+// when the interval relaxation of the numeric fluents (src/numeric_relaxation.h) makes them
+// satisfiable: their cost is that of the action whose effects first did so (Metric-FF's idea of
+// numeric conditions as facts of the relaxed planning graph, without its repetition counts).
 #pragma once
 
 #include <limits>
@@ -12,6 +15,10 @@
 #include "asymov/symbolic/task.h"
 
 namespace asymov::symbolic {
+
+namespace internal {
+class NumericRelaxation;
+}
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -35,7 +42,8 @@ class RelaxedHeuristic {
   enum class Kind { kAdd, kMax, kFF };
   RelaxedHeuristic(std::shared_ptr<const GroundTask> task, Kind kind,
                    CostType cost_type = CostType::kActionCost);
-  virtual ~RelaxedHeuristic() = default;
+  virtual ~RelaxedHeuristic();
+  RelaxedHeuristic(RelaxedHeuristic&&) noexcept;
 
   // `cost_override` (size = number of actions, or empty) replaces each action's cost for this
   // evaluation (before cost_type is applied); +inf makes an action unusable.
@@ -69,9 +77,23 @@ class RelaxedHeuristic {
   void fire(std::int32_t op);
   void process(double c, FactId f);
   void extractRelaxedPlan(const State& s, HeuristicResult& out, bool helpful);
+  // Numeric effects of op o (fired at cost `total`): widens the intervals, reaches the conditions
+  // they make satisfiable, re-applies fired effects that read a widened variable.
+  void applyNumeric(std::int32_t o, double total);
+  // Fact or numeric pseudo-fact (>= numFacts) true in the evaluated state.
+  bool trueIn(const State& s, FactId f) const {
+    return static_cast<std::size_t>(f) < nf_ ? s.test(f)
+                                             : condition_initial_[static_cast<std::size_t>(f) - nf_];
+  }
   double opCost(const UnaryOp& op, std::span<const double> cost_override) const;
 
   std::shared_ptr<const GroundTask> task_;
+  std::size_t nf_ = 0;  // the task's facts; numeric condition c is pseudo-fact nf_ + c
+  std::unique_ptr<internal::NumericRelaxation> numeric_;  // null without numeric conditions
+  std::vector<std::int32_t> action_op_;                   // action -> its main op (numeric effects), or -1
+  std::vector<std::uint8_t> op_fired_, condition_initial_;
+  std::vector<std::int32_t> numeric_work_;
+  std::vector<NumVarId> changed_;
   Kind kind_;
   CostType cost_type_;
   std::vector<UnaryOp> ops_;

@@ -36,10 +36,12 @@ class State {
     for (auto w : words_) n += static_cast<std::size_t>(std::popcount(w));
     return n;
   }
-  // Calls fn(FactId) for every set fact, in increasing order.
+  // Calls fn(FactId) for every set fact, in increasing order, over the first `fact_words` words
+  // (a task with numeric fluents stores their values after the fact bits: GroundTask::factWords()).
   template <typename Fn>
-  void forEachTrue(Fn&& fn) const {
-    for (std::size_t i = 0; i < words_.size(); ++i) {
+  void forEachTrue(Fn&& fn, std::size_t fact_words = static_cast<std::size_t>(-1)) const {
+    const std::size_t n = fact_words < words_.size() ? fact_words : words_.size();
+    for (std::size_t i = 0; i < n; ++i) {
       std::uint64_t w = words_[i];
       while (w) {
         fn(static_cast<FactId>(i * 64 + static_cast<std::size_t>(std::countr_zero(w))));

@@ -31,12 +31,51 @@ struct ConditionalEffect {
   std::vector<FactId> pre, neg_pre, add, del;
 };
 
+// Numeric state variable: a ground function term some action changes, e.g. "(fuel plane1)".
+using NumVarId = std::int32_t;
+
+// Ground numeric expression over state variables (static functions already replaced by their values).
+struct NumericExpr {
+  enum class Op : std::uint8_t { kConst, kVar, kAdd, kSub, kMul, kDiv, kNeg };
+  Op op = Op::kConst;
+  double value = 0;                   // kConst
+  NumVarId var = -1;                  // kVar
+  std::vector<NumericExpr> children;  // binary ops: 2, kNeg: 1
+  // Value over `values`, the variables' doubles as bit patterns (a state's numeric words); NaN when
+  // a variable read has no value (undefined in PDDL 2.1) or on division by zero.
+  double eval(const std::uint64_t* values) const;
+  // "(* (distance a b) 2)" with variable names from `var_names`.
+  std::string toString(std::span<const std::string> var_names) const;
+  // Adds the variables read to `out`.
+  void collectVars(std::vector<NumVarId>& out) const;
+};
+
+enum class NumericComparator : std::uint8_t { kLt, kLe, kEq, kGe, kGt, kNe };
+
+// `expr cmp 0` (a comparison lhs cmp rhs is stored as (lhs - rhs) cmp 0). False when undefined.
+struct NumericCondition {
+  NumericExpr expr;
+  NumericComparator cmp = NumericComparator::kGe;
+  bool holds(const std::uint64_t* values) const;
+};
+
+enum class NumericAssign : std::uint8_t { kAssign, kIncrease, kDecrease, kScaleUp, kScaleDown };
+
+// `var op amount`, the amount evaluated in the state before the action (PDDL 2.1 simultaneity).
+struct NumericEffect {
+  NumVarId var = -1;
+  NumericAssign op = NumericAssign::kAssign;
+  NumericExpr amount;
+};
+
 struct GroundAction {
   std::string name;                            // schema name, lower-case
   std::vector<std::string> args;               // the schema parameters' objects
   std::vector<FactId> pre, neg_pre, add, del;  // fluent facts only
   std::vector<ConditionalEffect> cond;
   std::vector<std::int32_t> static_pre;  // indices into GroundTask::staticFacts() the action relied on
+  std::vector<std::int32_t> num_pre;     // indices into GroundTask::numericConditions()
+  std::vector<NumericEffect> num_eff;
   double cost = 1;
   bool internal = false;  // added by normalisation (disjunctive goal); never printed in plans
   // "(goto f1 p1 p2 ti)".
@@ -50,6 +89,16 @@ struct GroundTaskData {
   std::vector<FactInfo> static_facts;
   std::vector<FactId> init;  // fluent facts true initially
   std::vector<FactId> goal_pre, goal_neg;
+  // Numeric fluents (PDDL 2.1 level 2): variables, their initial values (NaN = undefined), every
+  // distinct condition (actions and goal refer to them by index), the goal's conditions.
+  std::vector<std::string> num_vars;  // "(fuel plane1)"
+  std::vector<double> num_init;
+  std::vector<NumericCondition> num_conditions;
+  std::vector<std::int32_t> goal_num;
+  // The metric (:metric minimize|maximize expr) when it is not (total-cost): its text, and whether
+  // action costs were derived from it (every action changing it by a state-independent amount).
+  std::string metric;
+  bool metric_costs = false;
   std::vector<std::string> objects;
   std::vector<std::vector<std::string>> object_types;  // per object: declared type(s) and ancestors
   bool uses_action_costs = false;
@@ -69,7 +118,24 @@ class GroundTask {
   const State& initialState() const { return initial_; }
   const std::vector<FactId>& goalFacts() const { return data_.goal_pre; }
   const std::vector<FactId>& goalNegatedFacts() const { return data_.goal_neg; }
-  bool isGoal(const State& s) const { return s.testAll(data_.goal_pre) && s.testNone(data_.goal_neg); }
+  bool isGoal(const State& s) const {
+    return s.testAll(data_.goal_pre) && s.testNone(data_.goal_neg) && numericHold(s, data_.goal_num);
+  }
+
+  // Numeric fluents: variables, conditions, values in a state (stored after the fact bits as the
+  // bit patterns of doubles, so that packed states, hashing and equality cover them).
+  std::size_t numNumericVars() const { return data_.num_vars.size(); }
+  const std::vector<std::string>& numericVarNames() const { return data_.num_vars; }
+  const std::vector<NumericCondition>& numericConditions() const { return data_.num_conditions; }
+  const std::vector<std::int32_t>& goalNumericConditions() const { return data_.goal_num; }
+  bool hasNumeric() const { return !data_.num_vars.empty() || !data_.num_conditions.empty(); }
+  double numericValue(const State& s, NumVarId v) const;
+  // The state's numeric words (bit patterns of the variables' doubles), for NumericExpr::eval.
+  const std::uint64_t* numericWords(const State& s) const { return s.words().data() + fact_words_; }
+  // Every variable's value in `s` (into `out`, resized).
+  void numericValues(const State& s, std::vector<double>& out) const;
+  bool numericHold(const State& s, const std::vector<std::int32_t>& conditions) const;
+  const std::string& metric() const { return data_.metric; }
 
   // Preconditions (positive and negative) hold in `s`.
   bool isApplicable(const State& s, ActionId a) const;
@@ -99,6 +165,8 @@ class GroundTask {
   bool usesActionCosts() const { return data_.uses_action_costs; }
   const std::string& domainName() const { return data_.domain_name; }
   const std::string& problemName() const { return data_.problem_name; }
+  // Words of fact bits at the start of a state (the numeric variables' words follow).
+  std::size_t factWords() const { return fact_words_; }
   // Bytes a packed state occupies.
   std::size_t bytesPerState() const { return initial_.numWords() * sizeof(std::uint64_t); }
   // Sum over a plan of the action costs.
@@ -107,6 +175,7 @@ class GroundTask {
  private:
   GroundTaskData data_;
   State initial_;
+  std::size_t fact_words_ = 0;  // words of fact bits in a state; the numeric words follow
   std::unordered_map<std::string, FactId> fact_index_;
   std::unordered_map<std::string, std::int32_t> static_index_;
   std::unordered_map<std::string, std::int32_t> object_index_;

@@ -15,10 +15,13 @@ namespace asymov::symbolic {
 
 struct ValidationResult {
   bool valid = false;
-  std::string message;     // first failing step and why, or "plan valid"
-  double cost = 0;         // total-cost metric (number of steps without :action-costs)
-  int failed_step = -1;    // 0-based, -1 when none
-  bool timed_out = false;  // the deadline passed before the plan was checked (valid = false)
+  std::string message;      // first failing step and why, or "plan valid"
+  double cost = 0;          // total-cost metric (number of steps without :action-costs)
+  bool has_metric = false;  // the problem has a (:metric ...) other than (total-cost)
+  std::string metric;       // "minimize (fuel-used)"
+  double metric_value = 0;  // its value after the plan ((total-time) = number of steps)
+  int failed_step = -1;     // 0-based, -1 when none
+  bool timed_out = false;   // the deadline passed before the plan was checked (valid = false)
 };
 
 // `plan_steps` like "(goto f1 a b ti)". Input errors go into `diagnostics` (valid = false). Past

@@ -35,7 +35,9 @@ using transport::encodeMessage;
 
 // A state from `words` (which must be `words_per_state` long, with no bit set at or beyond
 // `num_facts`); INVALID_ARGUMENT otherwise.
-StatusOr<symbolic::State> stateFromWords(std::span<const std::uint64_t> words, std::size_t num_facts);
+// A task with numeric fluents has `num_numeric` words of values after the fact bits.
+StatusOr<symbolic::State> stateFromWords(std::span<const std::uint64_t> words, std::size_t num_facts,
+                                         std::size_t num_numeric = 0);
 inline std::vector<std::uint64_t> wordsOf(const symbolic::State& s) { return s.words(); }
 
 }  // namespace asymov::symbolic_rpc

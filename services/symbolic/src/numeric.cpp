@@ -1,0 +1,82 @@
+// Ground numeric expressions, conditions and effects (PDDL 2.1 level 2) over a state's numeric words.
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "asymov/symbolic/task.h"
+
+namespace asymov::symbolic {
+
+double NumericExpr::eval(const std::uint64_t* values) const {
+  switch (op) {
+    case Op::kConst:
+      return value;
+    case Op::kVar:
+      return std::bit_cast<double>(values[static_cast<std::size_t>(var)]);
+    case Op::kNeg:
+      return -children[0].eval(values);
+    case Op::kAdd:
+      return children[0].eval(values) + children[1].eval(values);
+    case Op::kSub:
+      return children[0].eval(values) - children[1].eval(values);
+    case Op::kMul:
+      return children[0].eval(values) * children[1].eval(values);
+    case Op::kDiv: {
+      const double d = children[1].eval(values);
+      if (d == 0) return std::numeric_limits<double>::quiet_NaN();  // undefined, as VAL has it
+      return children[0].eval(values) / d;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string NumericExpr::toString(std::span<const std::string> var_names) const {
+  switch (op) {
+    case Op::kConst: {
+      std::ostringstream o;
+      o << value;
+      return o.str();
+    }
+    case Op::kVar:
+      return static_cast<std::size_t>(var) < var_names.size() ? var_names[static_cast<std::size_t>(var)]
+                                                              : "(v" + std::to_string(var) + ")";
+    case Op::kNeg:
+      return "(- " + children[0].toString(var_names) + ")";
+    case Op::kAdd:
+    case Op::kSub:
+    case Op::kMul:
+    case Op::kDiv: {
+      const char* name = op == Op::kAdd ? "+" : op == Op::kSub ? "-" : op == Op::kMul ? "*" : "/";
+      return std::string("(") + name + " " + children[0].toString(var_names) + " " +
+             children[1].toString(var_names) + ")";
+    }
+  }
+  return "?";
+}
+
+void NumericExpr::collectVars(std::vector<NumVarId>& out) const {
+  if (op == Op::kVar) out.push_back(var);
+  for (const auto& c : children) c.collectVars(out);
+}
+
+bool NumericCondition::holds(const std::uint64_t* values) const {
+  const double v = expr.eval(values);
+  switch (cmp) {  // NaN compares false: an undefined value never satisfies a condition
+    case NumericComparator::kLt:
+      return v < 0;
+    case NumericComparator::kLe:
+      return v <= 0;
+    case NumericComparator::kEq:
+      return v == 0;
+    case NumericComparator::kGe:
+      return v >= 0;
+    case NumericComparator::kGt:
+      return v > 0;
+    case NumericComparator::kNe:
+      return v != 0 && !std::isnan(v);
+  }
+  return false;
+}
+
+}  // namespace asymov::symbolic
