@@ -28,7 +28,7 @@ seed() {  # seed corpus of a target, from the shipped problems
   [ -n "$(ls -A "$dir")" ] && return 0
   case "$t" in
     pddl)
-      for d in problems/*/domain.pddl problems/ipc/*/domain.pddl; do
+      for d in problems/*/domain.pddl problems/ipc/*/domain.pddl problems/ipc-numeric/*/domain.pddl; do
         for p in "$(dirname "$d")"/*.pddl; do
           [ "$p" = "$d" ] && continue
           { cat "$d"; printf '\0'; cat "$p"; } > "$dir/$(echo "$p" | tr / _)"

@@ -110,6 +110,10 @@ if(ASYMOV_BUILD_TESTS)
     add_test(NAME asymov_task_plans_a_generated_ipc_instance
              COMMAND bash -c "'${PYTHON3}' '${CMAKE_SOURCE_DIR}/deploy/ipc-gen.py' --domain blocks --size 12 --seed 3 > '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' && '$<TARGET_FILE:asymov-task>' plan '${_ipc}/blocks/domain.pddl' '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' --search lama --time-limit 60")
   endif()
+  add_test(NAME asymov_task_memory_limit_exit_code
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=21
+                   "-DARGS=plan|${_gripper}|--memory-limit|1"
+                   "-DMATCH=memory limit reached: [0-9]+ MiB resident, limit 1 MiB" -P ${_expect})
   add_test(NAME asymov_task_time_limit_exit_code
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=20
                    "-DARGS=plan|${_ipc}/blocks/domain.pddl|${_ipc}/blocks/probBLOCKS-14-0.pddl|--time-limit|0.001"

@@ -5,6 +5,7 @@ add_library(asymov_core
   src/status.cpp
   src/diagnostics.cpp
   src/data_paths.cpp
+  src/process_memory.cpp
 )
 add_library(asymov::core ALIAS asymov_core)
 target_include_directories(asymov_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

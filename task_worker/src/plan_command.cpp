@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "asymov/core/exit_codes.h"
+#include "asymov/core/process_memory.h"
 #include "asymov/symbolic/task.h"
 #include "asymov/symbolic/validator.h"
 
@@ -71,6 +72,7 @@ SolveReport solve(const PlanOptions& options) {
         rep.bytes_per_state, rep.ground_seconds);
   SearchOptions so;
   so.algorithm = *algorithm;
+  so.memory_limit_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : physicalMegabytes() / 4 * 3;
   auto result = symbolic::search(*task, so, deadline);
   rep.expansions = result.expansions;
   rep.evaluations = result.evaluations;
@@ -94,6 +96,9 @@ SolveReport solve(const PlanOptions& options) {
     switch (result.status.code()) {
       case StatusCode::kNotFound:
         rep.exit_code = kExitUnsolvable;
+        break;
+      case StatusCode::kResourceExhausted:
+        rep.exit_code = kExitMemoryLimit;
         break;
       case StatusCode::kDeadlineExceeded:
       case StatusCode::kCancelled:

@@ -12,6 +12,7 @@ struct PlanOptions {
   std::string domain, problem, plan_file;
   std::string search = "ehc";
   double time_limit = 1800;
+  std::size_t memory_limit_mb = 0;  // 0: 3/4 of the machine's physical memory
   bool print_plan = true;
 };
 

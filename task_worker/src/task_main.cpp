@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
       ->default_val(1800)
       ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
   plan_cmd->add_option("-o,--output", plan.plan_file, "also write the plan to this file");
+  plan_cmd
+      ->add_option("--memory-limit", plan.memory_limit_mb,
+                   "MiB of resident memory at which the search stops (exit 21); default 3/4 of RAM")
+      ->check(CLI::PositiveNumber);
 
   std::string v_domain, v_problem, v_plan;
   auto* val_cmd = app.add_subcommand("validate", "validate a plan file");

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "asymov/core/process_memory.h"
 #include "asymov/symbolic/search.h"
 
 namespace asymov::symbolic::internal {
@@ -27,9 +28,19 @@ struct SearchContext {
   bool usable(ActionId a) const {
     return options.cost_override.empty() || !std::isinf(options.cost_override[static_cast<std::size_t>(a)]);
   }
-  // Checks the deadline every 32 calls; sets result.status when it stops the search.
+  // Checks the deadline every 32 calls and the memory limit on the first and every 4,096th; sets
+  // result.status when it stops the search.
   bool stopRequested() {
-    if ((++tick & 31U) != 0) return false;
+    if ((++tick & 4095U) == 1 && options.memory_limit_mb > 0) {
+      const std::size_t rss = residentMegabytes();
+      if (rss > options.memory_limit_mb) {
+        result.status =
+            resourceExhausted("memory limit reached: " + std::to_string(rss) + " MiB resident, limit " +
+                              std::to_string(options.memory_limit_mb) + " MiB");
+        return true;
+      }
+    }
+    if ((tick & 31U) != 0) return false;
     if (!deadline.expired()) return false;
     result.status =
         deadline.cancelled() ? cancelled("search cancelled") : deadlineExceeded("search time limit reached");

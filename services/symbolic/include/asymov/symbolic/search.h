@@ -24,10 +24,13 @@ struct SearchOptions {
   // EHC gives up (and falls back) when one breadth-first plateau search exceeds this many expansions.
   std::uint64_t ehc_plateau_limit = 5000;
   std::vector<double> cost_override;  // empty, or one cost per action (+inf = unusable)
+  // The search stops with RESOURCE_EXHAUSTED when the process's resident memory exceeds this many
+  // MiB (looked at on the first expansion and every 4,096 after); 0: no limit.
+  std::size_t memory_limit_mb = 0;
 };
 
 struct SearchResult {
-  Status status;  // ok | NOT_FOUND (unsolvable) | DEADLINE_EXCEEDED | CANCELLED
+  Status status;  // ok | NOT_FOUND (unsolvable) | DEADLINE_EXCEEDED | CANCELLED | RESOURCE_EXHAUSTED
   std::vector<ActionId> plan;
   double cost = 0;
   std::uint64_t expansions = 0, evaluations = 0, generated = 0;
