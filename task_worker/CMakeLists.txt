@@ -110,6 +110,11 @@ if(ASYMOV_BUILD_TESTS)
     add_test(NAME asymov_task_plans_a_generated_ipc_instance
              COMMAND bash -c "'${PYTHON3}' '${CMAKE_SOURCE_DIR}/deploy/ipc-gen.py' --domain blocks --size 12 --seed 3 > '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' && '$<TARGET_FILE:asymov-task>' plan '${_ipc}/blocks/domain.pddl' '${CMAKE_CURRENT_BINARY_DIR}/gen-blocks-12.pddl' --search lama --time-limit 60")
   endif()
+  add_test(NAME asymov_task_plan_improves_the_cost_while_time_remains
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=0
+                   "-DARGS=plan|${_ipc}/gripper/domain.pddl|${_ipc}/gripper/prob05.pddl|--search|lama|--improve|120"
+                   "-DMATCH=; cost = 35 [(]unit cost[)].*; improved: cost 45 -> [0-9 >-]*35 [(][0-9]+ weighted A[*] runs, w = 1 found nothing better[)]"
+                   -P ${_expect})
   add_test(NAME asymov_task_memory_limit_exit_code
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:asymov-task> -DEXPECT=21
                    "-DARGS=plan|${_gripper}|--memory-limit|1"

@@ -72,6 +72,7 @@ SolveReport solve(const PlanOptions& options) {
         rep.bytes_per_state, rep.ground_seconds);
   SearchOptions so;
   so.algorithm = *algorithm;
+  so.improve_seconds = options.improve_seconds;
   so.memory_limit_mb = options.memory_limit_mb > 0 ? options.memory_limit_mb : physicalMegabytes() / 4 * 3;
   auto result = symbolic::search(*task, so, deadline);
   rep.expansions = result.expansions;
@@ -88,6 +89,12 @@ SolveReport solve(const PlanOptions& options) {
         static_cast<unsigned long long>(result.evaluations),
         result.seconds > 0 ? static_cast<double>(result.evaluations) / result.seconds : 0.0,
         result.states_stored, result.seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+    if (result.improve_iterations > 0) {
+      std::string costs;
+      for (double c : result.improvements) costs += (costs.empty() ? "" : " -> ") + formatCost(c);
+      std::fprintf(stderr, "; improved: cost %s (%d weighted A* runs%s)\n", costs.c_str(),
+                   result.improve_iterations, result.improve_complete ? ", w = 1 found nothing better" : "");
+    }
   };
   if (!result.status.isOk()) {
     printStats();

@@ -13,6 +13,7 @@ struct PlanOptions {
   std::string search = "ehc";
   double time_limit = 1800;
   std::size_t memory_limit_mb = 0;  // 0: 3/4 of the machine's physical memory
+  double improve_seconds = 0;       // anytime weighted A* after the first plan (SearchOptions)
   bool print_plan = true;
 };
 

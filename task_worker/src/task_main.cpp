@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Validator(asymov::checkTimeLimitText, "SECONDS"));
   plan_cmd->add_option("-o,--output", plan.plan_file, "also write the plan to this file");
   plan_cmd
+      ->add_option("--improve", plan.improve_seconds,
+                   "after the first plan, lower its cost for up to SECONDS (LAMA's restarting weighted A*)")
+      ->check(CLI::NonNegativeNumber);
+  plan_cmd
       ->add_option("--memory-limit", plan.memory_limit_mb,
                    "MiB of resident memory at which the search stops (exit 21); default 3/4 of RAM")
       ->check(CLI::PositiveNumber);

@@ -13,6 +13,48 @@ StatusOr<SearchOptions::Algorithm> parseAlgorithm(std::string_view name) {
   return invalidArgument("unknown search '" + std::string(name) + "' (expected ehc, gbfs, wastar or lama)");
 }
 
+namespace {
+
+// LAMA's restarting weighted A*: lazy (deferred evaluation, h_FF with preferred operators and
+// boosting), w = 5, 3, 2, 1 over the incumbent's cost bound. A run that
+// exhausts its (pruned) space moves to the next weight; w = 1 exhausting it ends the phase (no
+// better plan within what h_FF lets weighted A* see; while it finds better ones it runs again); the
+// time budget or deadline ends the phase too.
+void improve(const std::shared_ptr<const GroundTask>& task, const SearchOptions& options,
+             const Deadline& deadline, SearchResult& result) {
+  const Deadline budget = deadline.within(std::chrono::duration<double>(options.improve_seconds));
+  result.improvements.push_back(result.cost);
+  const double weights[] = {5.0, 3.0, 2.0, 1.0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double w = weights[i];
+    if (budget.expired()) return;
+    SearchOptions o = options;
+    o.weight = w;
+    o.cost_bound = result.cost;
+    o.improve_seconds = 0;
+    SearchResult r;
+    internal::SearchContext ctx{task, o, budget, r};
+    ++result.improve_iterations;
+    internal::runGreedyBestFirst(ctx, w);
+    result.expansions += r.expansions;
+    result.evaluations += r.evaluations;
+    result.generated += r.generated;
+    result.states_stored = std::max(result.states_stored, r.states_stored);
+    if (r.status.code() == StatusCode::kResourceExhausted) return;  // keep the incumbent
+    if (!r.status.isOk()) continue;  // exhausted under the bound, or the budget ran out
+    const double cost = task->planCost(r.plan);
+    if (cost < result.cost) {
+      result.plan = std::move(r.plan);
+      result.cost = cost;
+      result.improvements.push_back(cost);
+      if (w == 1.0) --i;  // w = 1 runs again under the new bound until it finds nothing better
+    }
+  }
+  result.improve_complete = !budget.expired();
+}
+
+}  // namespace
+
 SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
                     const Deadline& deadline) {
   auto start = Clock::now();
@@ -43,6 +85,7 @@ SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions&
     internal::runWeightedAStar(ctx);
   }
   if (result.status.isOk()) result.cost = task->planCost(result.plan);
+  if (result.status.isOk() && options.improve_seconds > 0) improve(task, options, deadline, result);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

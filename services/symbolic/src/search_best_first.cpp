@@ -9,13 +9,14 @@
 #include "state_registry.h"
 
 namespace asymov::symbolic::internal {
-void runGreedyBestFirst(SearchContext& ctx) {
+void runGreedyBestFirst(SearchContext& ctx, double weight) {
   const GroundTask& task = *ctx.task;
   FFHeuristic heuristic(ctx.task, ctx.heuristicCostType(false));
   StateRegistry registry(task.initialState().numWords());
   std::vector<std::int32_t> parent;
   std::vector<ActionId> via;
   std::vector<std::uint8_t> closed;
+  std::vector<double> g;  // cost of the best path found to each registered state
   LazyQueue open, preferred;
   std::uint64_t order = 0;
   int open_priority = 0, preferred_priority = 0;
@@ -39,9 +40,12 @@ void runGreedyBestFirst(SearchContext& ctx) {
       open.pop();
       ++open_priority;
     }
+    double new_g = 0;
     if (e.parent < 0) {
       state = task.initialState();
     } else {
+      new_g = g[static_cast<std::size_t>(e.parent)] + ctx.actionCost(e.action);
+      if (new_g >= ctx.options.cost_bound) continue;  // cannot improve on the incumbent
       registry.unpack(e.parent, state);
       task.successorInPlace(state, e.action, succ);
       std::swap(state, succ);
@@ -51,6 +55,13 @@ void runGreedyBestFirst(SearchContext& ctx) {
       parent.push_back(e.parent);
       via.push_back(e.action);
       closed.push_back(0);
+      g.push_back(new_g);
+    } else if (weight > 0 && new_g < g[static_cast<std::size_t>(id)]) {
+      // Weighted A*: a cheaper path re-opens the state.
+      parent[static_cast<std::size_t>(id)] = e.parent;
+      via[static_cast<std::size_t>(id)] = e.action;
+      g[static_cast<std::size_t>(id)] = new_g;
+      closed[static_cast<std::size_t>(id)] = 0;
     }
     if (closed[static_cast<std::size_t>(id)]) continue;
     closed[static_cast<std::size_t>(id)] = 1;
@@ -74,7 +85,8 @@ void runGreedyBestFirst(SearchContext& ctx) {
     for (ActionId a : applicable) {
       if (!ctx.usable(a)) continue;
       ++ctx.result.generated;
-      LazyEntry child{r.h, order++, id, a};
+      const double key = weight > 0 ? new_g + ctx.actionCost(a) + weight * r.h : r.h;
+      LazyEntry child{key, order++, id, a};
       if (is_helpful[static_cast<std::size_t>(a)])
         preferred.push(child);
       else
@@ -123,7 +135,6 @@ void runWeightedAStar(SearchContext& ctx) {
     return;
   }
   open.push({w * h0, h0, order++, root, 0});
-  const auto& actions = task.actions();
   while (!open.empty()) {
     if (ctx.stopRequested()) return;
     Entry e = open.top();
@@ -140,13 +151,11 @@ void runWeightedAStar(SearchContext& ctx) {
     task.applicable(state, applicable);
     for (ActionId a : applicable) {
       if (!ctx.usable(a)) continue;
-      double cost = ctx.options.cost_override.empty()
-                        ? actions[static_cast<std::size_t>(a)].cost
-                        : ctx.options.cost_override[static_cast<std::size_t>(a)];
-      if (!task.usesActionCosts() && ctx.options.cost_override.empty()) cost = 1;
+      const double cost = ctx.actionCost(a);
       task.successorInPlace(state, a, succ);
       ++ctx.result.generated;
       double new_g = e.g + cost;
+      if (new_g >= ctx.options.cost_bound) continue;  // cannot improve on the incumbent
       auto [sid, is_new] = registry.insert(succ);
       if (is_new) {
         parent.push_back(e.id);

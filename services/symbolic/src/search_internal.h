@@ -46,6 +46,11 @@ struct SearchContext {
         deadline.cancelled() ? cancelled("search cancelled") : deadlineExceeded("search time limit reached");
     return true;
   }
+  // What an action adds to g: its cost (or the override), 1 each in a task without action costs.
+  double actionCost(ActionId a) const {
+    if (!options.cost_override.empty()) return options.cost_override[static_cast<std::size_t>(a)];
+    return task->usesActionCosts() ? task->actions()[static_cast<std::size_t>(a)].cost : 1.0;
+  }
   CostType heuristicCostType(bool for_wastar) const {
     if (!task->usesActionCosts()) return CostType::kUnit;
     return for_wastar ? CostType::kActionCost : CostType::kPlusOne;
@@ -83,8 +88,10 @@ enum class EhcOutcome {
 };
 // Enforced hill-climbing with helpful actions.
 EhcOutcome runEnforcedHillClimbing(SearchContext& ctx);
-// Lazy greedy best-first search with helpful-action queue (FF's fallback, Fast Downward's lazy GBFS).
-void runGreedyBestFirst(SearchContext& ctx);
+// Lazy greedy best-first search with helpful-action queue (FF's fallback, Fast Downward's lazy GBFS);
+// with weight > 0, lazy weighted A* (key g + weight * h, cheaper paths re-open states; LAMA's
+// improvement iterations), both pruning paths whose g reaches options.cost_bound.
+void runGreedyBestFirst(SearchContext& ctx, double weight = 0);
 // Eager weighted A* with re-opening.
 void runWeightedAStar(SearchContext& ctx);
 // LAMA's first search: lazy GBFS alternating h_FF and landmark-count queues with preferred operators.

@@ -2,6 +2,7 @@
 // each search and every plan passes the independent validator. (asymov-task bench runs them all.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "asymov/symbolic/search.h"
@@ -91,6 +92,42 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
     });
+
+}  // namespace
+}  // namespace asymov::symbolic
+
+namespace asymov::symbolic {
+namespace {
+
+// LAMA's anytime phase: gripper prob05's first lama plan (45 steps) is improved by restarting
+// weighted A* down to 35 (the optimum), and the phase ends on its own when w = 1 finds nothing
+// better, long before its budget.
+TEST(IpcImprove, RestartingWeightedAStarLowersTheCostAndEndsOnItsOwn) {
+  fs::path problem = fs::path(kIpc) / "gripper" / "prob05.pddl";
+  Diagnostics d;
+  auto t = loadTask(domainFor(problem), problem.string(), d);
+  ASSERT_TRUE(t.isOk()) << d.toString();
+  SearchOptions o;
+  o.algorithm = SearchOptions::Algorithm::kLama;
+  auto first = search(*t, o, Deadline::in(std::chrono::seconds(60)));
+  ASSERT_TRUE(first.status.isOk());
+  EXPECT_TRUE(first.improvements.empty());
+  o.improve_seconds = 300;
+  auto r = search(*t, o, Deadline::in(std::chrono::seconds(600)));
+  ASSERT_TRUE(r.status.isOk()) << r.status.toString();
+  ASSERT_GE(r.improvements.size(), 2u);
+  EXPECT_EQ(r.improvements.front(), first.cost);
+  EXPECT_EQ(r.improvements.back(), r.cost);
+  EXPECT_TRUE(std::is_sorted(r.improvements.rbegin(), r.improvements.rend()));
+  EXPECT_LT(r.cost, first.cost);
+  EXPECT_EQ(r.cost, 35);
+  EXPECT_TRUE(r.improve_complete);  // ended by w = 1 exhausting its pruned space, not by the budget
+  std::vector<std::string> steps;
+  for (ActionId a : r.plan) steps.push_back((*t)->actions()[static_cast<std::size_t>(a)].toString());
+  auto v = validatePlan(domainFor(problem), problem.string(), steps, d);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.cost, 35);
+}
 
 }  // namespace
 }  // namespace asymov::symbolic

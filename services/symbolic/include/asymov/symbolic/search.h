@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,6 +28,14 @@ struct SearchOptions {
   // The search stops with RESOURCE_EXHAUSTED when the process's resident memory exceeds this many
   // MiB (looked at on the first expansion and every 4,096 after); 0: no limit.
   std::size_t memory_limit_mb = 0;
+  // Anytime improvement (LAMA's second phase, Richter & Westphal 2010, section 3.4): after the
+  // first plan, lazy weighted A* (h_FF, preferred operators) restarts with w = 5, 3, 2, 1, each
+  // pruning states whose g reaches the
+  // best plan's cost, for at most this many seconds (and within the deadline); every better plan
+  // replaces the incumbent. 0: off.
+  double improve_seconds = 0;
+  // Weighted A* prunes successors whose g is >= this (the incumbent's cost while improving).
+  double cost_bound = std::numeric_limits<double>::infinity();
 };
 
 struct SearchResult {
@@ -37,6 +46,10 @@ struct SearchResult {
   double seconds = 0;
   std::size_t states_stored = 0;
   bool used_fallback = false;  // EHC failed and GBFS found the plan
+  // Anytime improvement: the cost of the first plan and of each better one, in order (empty when off).
+  std::vector<double> improvements;
+  int improve_iterations = 0;     // weighted A* runs started
+  bool improve_complete = false;  // the phase ended because w = 1 found nothing better (not the budget)
 };
 
 SearchResult search(std::shared_ptr<const GroundTask> task, const SearchOptions& options,
