@@ -45,6 +45,11 @@ std::vector<ProblemFiles> problemFiles() {
       {"briefcase1", ipc + "/briefcaseworld/domain.pddl", ipc + "/briefcaseworld/pfile1.pddl"},
       {"b1", std::string(ASYMOV_PROBLEMS_DIR) + "/b1/domain.pddl",
        std::string(ASYMOV_PROBLEMS_DIR) + "/b1/problem.pddl"},
+      // Numeric fluents: the values travel after the fact bits of each state.
+      {"zenotravel5", std::string(ASYMOV_PROBLEMS_DIR) + "/ipc-numeric/zenotravel/domain.pddl",
+       std::string(ASYMOV_PROBLEMS_DIR) + "/ipc-numeric/zenotravel/pfile5.pddl"},
+      {"b8", std::string(ASYMOV_PROBLEMS_DIR) + "/b8/domain.pddl",
+       std::string(ASYMOV_PROBLEMS_DIR) + "/b8/problem.pddl"},
   };
 }
 

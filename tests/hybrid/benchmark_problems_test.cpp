@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "asymov/hybrid/planning_pipeline.h"
@@ -95,6 +96,33 @@ TEST(BenchmarkProblems, B4NonMonotonicBaysSolvedAndValid) {
                        source("problems/b4/problem.pddl"), {}, 1, 60);
   expectSolved(s, 24, 80);
   EXPECT_GT(s.outcome.stats.back_propagations, 0u);
+}
+
+TEST(BenchmarkProblems, B8BatteriesAreRechargedOrSpentAndTheTeamStillMovesAtOnce) {
+  // B1's scene and relay with numeric fluents: a motion costs one unit of the driver's battery
+  // (2 of 4 at the start); B1's plan has F2 drive four times. The plan passes the validator, which
+  // replays the batteries (no motion below 1 unit), and the pipeline's team schedule still lets F1
+  // and F2 move at once: it orders only the actions that use one battery.
+  PlanningRequest request;
+  request.scene_file = source("problems/b1/scene.yaml");
+  request.domain_file = source("problems/b8/domain.pddl");
+  request.problem_file = source("problems/b8/problem.pddl");
+  request.world.seed = 1;
+  const PlanningResult r = runPlanningPipeline(request);
+  ASSERT_TRUE(r.plan.has_value()) << r.status.toString();
+  const auto report = plan::validatePlan(*r.plan);
+  EXPECT_TRUE(report.valid) << report.toString();
+  std::map<std::string, int> motions;
+  int recharges = 0;
+  for (const auto& a : r.plan->actions) {
+    if (a.pddl.rfind("(recharge ", 0) == 0) ++recharges;
+    if (a.kind == "goto") ++motions[a.pddl.substr(a.pddl.rfind(' ') + 1)];  // the battery: last argument
+  }
+  EXPECT_GE(r.plan->actions.size(), 12u);
+  // Without a recharge a battery drives at most twice.
+  for (const auto& [battery, n] : motions) EXPECT_LE(n, 2 + 4 * recharges) << battery;
+  EXPECT_EQ(r.schedule_warning, "");
+  EXPECT_LT(r.plan->makespan(), 0.95 * r.sequential_duration);
 }
 
 TEST(BenchmarkProblems, B7OctoMapSolvedAndValidAgainstThePrimitives) {

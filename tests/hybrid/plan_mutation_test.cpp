@@ -52,6 +52,9 @@ std::map<std::string, RealPlan> realPlanInputs() {
     inputs[name] = {source(base + scene), source(base + "domain.pddl"), source(base + "problem.pddl"), 1};
   }
   inputs["b2"].seed = 9;  // solved in 1-2 s (benchmark_problems_test)
+  // B8: B1's scene with batteries (numeric fluents).
+  inputs["b8"] = {source("problems/b1/scene.yaml"), source("problems/b8/domain.pddl"),
+                  source("problems/b8/problem.pddl"), 1};
   const auto b6 = workDir() / "b6-4-8-4";
   inputs["b6"] = {(b6 / "scene.yaml").string(), (b6 / "domain.pddl").string(), (b6 / "problem.pddl").string(),
                   1};
@@ -472,6 +475,24 @@ std::vector<Mutation> mutations() {
         a["pddl"] = "(open-door f1 p_key_f1 d1)";
       },
       "symbolic:");
+  // Numeric fluents: a recharge of F2's battery moved onto the next motion that battery drives.
+  add(
+      "B8RechargeOverlapsAMotionOfItsBattery", "b8",
+      [](json& d) {
+        auto& actions = d["actions"];
+        for (std::size_t i = 0; i < actions.size(); ++i) {
+          if (actions[i]["pddl"].get<std::string>().rfind("(recharge f2", 0) != 0) continue;
+          for (std::size_t k = i + 1; k < actions.size(); ++k) {
+            const std::string pddl = actions[k]["pddl"];
+            if (actions[k]["kind"] != "goto" || pddl.find(" f2)") == std::string::npos) continue;
+            actions[i]["start"] = actions[k]["start"];
+            actions[i]["end"] = actions[k]["end"];
+            return;
+          }
+        }
+        ADD_FAILURE() << "no recharge of f2 followed by a motion on its battery";
+      },
+      "while the other uses it");
   // --scene: a plan checked against another scene than its own.
   m.push_back({"B5AgainstTheSceneOfB1", "b5", [](json&) {},
                "obstacle beam of the scene is missing from the plan", false,
@@ -532,12 +553,16 @@ TEST_P(RealPlanTest, CarriesTheRobotsLimitsAndThePlacesOfItsSymbolicActions) {
   }
   for (const auto& a : doc["actions"]) {
     if (a["kind"] != "symbolic") continue;
-    EXPECT_EQ(a["robot"], "f1") << a["pddl"];
+    if (GetParam() == "b8") {  // B8 recharges at a charger that is no specific position: no place
+      EXPECT_TRUE(!a.contains("places") || a["places"].empty()) << a["pddl"];
+      continue;
+    }
+    EXPECT_EQ(a["robot"], "f1") << a["pddl"];  // B5's take-key and open-door
     ASSERT_EQ(a["places"].size(), 1u) << a["pddl"];
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Planner, RealPlanTest, ::testing::Values("b1", "b1car", "b2", "b5", "b6"));
+INSTANTIATE_TEST_SUITE_P(Planner, RealPlanTest, ::testing::Values("b1", "b1car", "b2", "b5", "b6", "b8"));
 
 TEST(RealPlans, B6PlanIsConcurrent) {
   const json& doc = realPlan("b6");

@@ -145,13 +145,14 @@ bool intersects(const std::vector<symbolic::FactId>& a, const std::vector<symbol
   return false;
 }
 
-// Must j (later) wait for i? Causal link (i adds what j needs), threat (j deletes what i needs) or
-// competing effects.
-bool causal(const symbolic::GroundAction* i, const symbolic::GroundAction* j) {
+// Must j (later) wait for i? Causal link (i adds what j needs), threat (j deletes what i needs),
+// competing effects, or a numeric variable one changes and the other uses.
+bool causal(const symbolic::GroundTask& task, const symbolic::GroundAction* i,
+            const symbolic::GroundAction* j) {
   if (i == nullptr || j == nullptr) return true;
   return intersects(i->add, j->pre) || intersects(i->del, j->neg_pre) || intersects(j->del, i->pre) ||
          intersects(j->add, i->neg_pre) || intersects(i->add, j->del) || intersects(i->del, j->add) ||
-         !i->cond.empty() || !j->cond.empty();
+         !i->cond.empty() || !j->cond.empty() || task.numericConflict(*i, *j) >= 0;
 }
 
 bool sharesChain(const TrackPart& part, const Occupancy& other) {
@@ -238,7 +239,7 @@ TeamSchedule scheduleTeam(const WorldModel& model, const plan::PlanFile& plan,
     for (std::size_t i = 0; i < j; ++i) {
       bool shared = false;
       for (const auto& b : occ[j].bodies) shared |= occ[i].bodies.count(b) != 0;
-      if (shared || causal(ground[i], ground[j])) {
+      if (shared || causal(model.task(), ground[i], ground[j])) {
         s.predecessors[j].push_back(static_cast<int>(i));
         t = std::max(t, end[i]);
       } else if (interfere(model.world(), occ[i], occ[j])) {

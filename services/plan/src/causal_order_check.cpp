@@ -67,6 +67,16 @@ void checkCausalOrder(const PlanFile& plan, const symbolic::GroundTask& task,
     };
     for (auto f : ground.pre) threatened(f, falsifiers, "false");
     for (auto f : ground.neg_pre) threatened(f, verifiers, "true");
+    // Numeric fluents: overlapping actions must not change a variable the other uses.
+    for (std::size_t k = i + 1; k < n; ++k) {
+      const PlanAction& b = plan.actions[k];
+      if (!(b.start < a.end - tol && a.start < b.end - tol)) continue;
+      const auto v = task.numericConflict(ground, task.actions()[static_cast<std::size_t>(steps[k])]);
+      if (v >= 0)
+        error(actionLabel(plan, i) + " [t=" + num(a.start) + ", " + num(a.end) + "] overlaps " +
+              actionLabel(plan, k) + " [t=" + num(b.start) + ", " + num(b.end) + "], and one changes " +
+              task.numericVarNames()[static_cast<std::size_t>(v)] + " while the other uses it");
+    }
   }
 }
 

@@ -79,4 +79,36 @@ bool NumericCondition::holds(const std::uint64_t* values) const {
   return false;
 }
 
+namespace {
+
+void readsAndWrites(const GroundTask& task, const GroundAction& a, std::vector<NumVarId>& reads,
+                    std::vector<NumVarId>& writes) {
+  for (auto c : a.num_pre) task.numericConditions()[static_cast<std::size_t>(c)].expr.collectVars(reads);
+  for (const auto& e : a.num_eff) {
+    e.amount.collectVars(reads);
+    if (e.op != NumericAssign::kAssign) reads.push_back(e.var);
+    writes.push_back(e.var);
+  }
+}
+
+}  // namespace
+
+NumVarId GroundTask::numericConflict(const GroundAction& a, const GroundAction& b) const {
+  if (a.num_eff.empty() && b.num_eff.empty()) return -1;
+  std::vector<NumVarId> ra, wa, rb, wb;
+  readsAndWrites(*this, a, ra, wa);
+  readsAndWrites(*this, b, rb, wb);
+  auto meet = [](const std::vector<NumVarId>& x, const std::vector<NumVarId>& y) -> NumVarId {
+    for (NumVarId v : x)
+      for (NumVarId u : y)
+        if (u == v) return v;
+    return -1;
+  };
+  for (const auto* pair : {&rb, &wb})
+    if (NumVarId v = meet(wa, *pair); v >= 0) return v;
+  for (const auto* pair : {&ra, &wa})
+    if (NumVarId v = meet(wb, *pair); v >= 0) return v;
+  return -1;
+}
+
 }  // namespace asymov::symbolic

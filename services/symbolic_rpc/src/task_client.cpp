@@ -90,7 +90,11 @@ std::future<StatusOr<ProblemInfo>> TaskServiceClient::load(
         info.num_static_facts = decoded->num_static_facts();
         info.words_per_state = decoded->words_per_state();
         info.uses_action_costs = decoded->uses_action_costs();
-        auto initial = stateFromWords(decoded->initial_state(), info.num_facts);
+        // Words beyond the fact bits hold the numeric fluents' values.
+        const std::size_t fact_words = (info.num_facts + 63) / 64;
+        auto initial =
+            stateFromWords(decoded->initial_state(), info.num_facts,
+                           info.words_per_state > fact_words ? info.words_per_state - fact_words : 0);
         if (!initial.isOk()) return initial.status();
         info.initial_state = std::move(*initial);
         return info;

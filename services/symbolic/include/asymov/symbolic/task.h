@@ -136,6 +136,10 @@ class GroundTask {
   void numericValues(const State& s, std::vector<double>& out) const;
   bool numericHold(const State& s, const std::vector<std::int32_t>& conditions) const;
   const std::string& metric() const { return data_.metric; }
+  // A numeric variable one of the actions changes and the other reads (in a condition or an
+  // effect's amount, or by changing it relative to its value) or changes too: they cannot run at
+  // the same time, nor swap. -1 when there is none.
+  NumVarId numericConflict(const GroundAction& a, const GroundAction& b) const;
 
   // Preconditions (positive and negative) hold in `s`.
   bool isApplicable(const State& s, ActionId a) const;
