@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <queue>
@@ -67,6 +68,37 @@ struct LazyEntry {
   bool operator>(const LazyEntry& o) const { return key != o.key ? key > o.key : order > o.order; }
 };
 using LazyQueue = std::priority_queue<LazyEntry, std::vector<LazyEntry>, std::greater<>>;
+
+// The same order as LazyQueue (lowest key first, FIFO among equal keys) for integral keys >= 0,
+// in 8 bytes an entry instead of 24: one FIFO bucket per key (LAMA's queues: unit-cost h_FF and
+// landmark counts are integers). Memory per generated successor is what limits lazy search.
+class BucketLazyQueue {
+ public:
+  struct Item {
+    std::int32_t parent;
+    ActionId action;
+  };
+  bool empty() const { return size_ == 0; }
+  void push(double key, std::int32_t parent, ActionId action) {
+    const auto k = static_cast<std::size_t>(key);
+    if (k >= buckets_.size()) buckets_.resize(k + 1);
+    buckets_[k].push_back({parent, action});
+    if (k < lowest_) lowest_ = k;
+    ++size_;
+  }
+  // The first entry of the lowest key (queue must not be empty).
+  Item pop() {
+    while (buckets_[lowest_].empty()) ++lowest_;
+    Item item = buckets_[lowest_].front();
+    buckets_[lowest_].pop_front();
+    --size_;
+    return item;
+  }
+
+ private:
+  std::vector<std::deque<Item>> buckets_;
+  std::size_t lowest_ = 0, size_ = 0;
+};
 
 // The plan to state `id`, following parent ids back to the root (parent -1).
 inline std::vector<ActionId> tracePlan(const std::vector<std::int32_t>& parent,

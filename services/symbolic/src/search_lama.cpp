@@ -34,25 +34,23 @@ void runLandmarkGreedy(SearchContext& ctx) {
   StateRegistry registry(task.initialState().numWords());
   std::vector<std::int32_t> parent;
   std::vector<ActionId> via;
-  std::vector<std::uint64_t> reached_store;  // lm.words() words per registered state
-  std::array<LazyQueue, kNumQueues> queues;
+  std::vector<std::uint64_t> reached_store;        // lm.words() words per registered state
+  std::array<BucketLazyQueue, kNumQueues> queues;  // keys: unit-cost h_FF and landmark counts
   std::array<int, kNumQueues> priority{};
-  std::uint64_t order = 0;
   double best_ff = kInfinity, best_lm = kInfinity;
   std::vector<ActionId> applicable, lm_preferred;
   std::vector<std::uint8_t> preferred(task.numActions(), 0);
   State state, succ;
   const std::size_t words = lm.words();
 
-  queues[kFf].push({0, order++, -1, -1});
+  queues[kFf].push(0, -1, -1);
   while (true) {
     if (ctx.stopRequested()) return;
     std::size_t pick = kNumQueues;
     for (std::size_t q = 0; q < kNumQueues; ++q)
       if (!queues[q].empty() && (pick == kNumQueues || priority[q] < priority[pick])) pick = q;
     if (pick == kNumQueues) break;
-    const LazyEntry e = queues[pick].top();
-    queues[pick].pop();
+    const BucketLazyQueue::Item e = queues[pick].pop();
     ++priority[pick];
 
     LandmarkSet reached;
@@ -100,13 +98,12 @@ void runLandmarkGreedy(SearchContext& ctx) {
     for (ActionId a : applicable) {
       if (!ctx.usable(a)) continue;
       ++ctx.result.generated;
-      queues[kFf].push({r.h, order, id, a});
-      queues[kLm].push({h_lm, order, id, a});
+      queues[kFf].push(r.h, id, a);
+      queues[kLm].push(h_lm, id, a);
       if (preferred[static_cast<std::size_t>(a)]) {
-        queues[kFfPreferred].push({r.h, order, id, a});
-        queues[kLmPreferred].push({h_lm, order, id, a});
+        queues[kFfPreferred].push(r.h, id, a);
+        queues[kLmPreferred].push(h_lm, id, a);
       }
-      ++order;
     }
     for (ActionId a : r.helpful_actions) preferred[static_cast<std::size_t>(a)] = 0;
     for (ActionId a : lm_preferred) preferred[static_cast<std::size_t>(a)] = 0;
