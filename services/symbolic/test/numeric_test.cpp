@@ -214,7 +214,11 @@ TEST(Numeric, InputErrorsNameTheConstruct) {
   EXPECT_NE(e3.find("expected (:metric minimize|maximize expression)"), std::string::npos) << e3;
 }
 
-// The IPC 2002 numeric track (problems/ipc-numeric): every problem solved by lama and validated.
+// The IPC 2002 numeric track (problems/ipc-numeric): every problem solved by lama and validated —
+// but satellite/pfile5, where lama expands 660,055 states (20 s in a release build, more than a
+// minute under the sanitizers: fuel consumed makes states that differ only in fuel distinct;
+// docs/benchmarks.md). It is solved by ehc here (32 expansions), and by lama in
+// `asymov-task bench problems/ipc-numeric --search lama`.
 TEST(Numeric, Ipc2002NumericDomainsAreSolvedAndValidated) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(ASYMOV_PROBLEMS_DIR) / "ipc-numeric";
@@ -227,9 +231,10 @@ TEST(Numeric, Ipc2002NumericDomainsAreSolvedAndValidated) {
       Diagnostics d;
       auto t = loadTask(domain, f.path().string(), d);
       ASSERT_TRUE(t.isOk()) << f.path() << "\n" << d.toString();
+      const bool slow_for_lama = dir.path().filename() == "satellite" && f.path().filename() == "pfile5.pddl";
       SearchOptions options;
-      options.algorithm = SearchOptions::Algorithm::kLama;
-      auto result = search(*t, options, Deadline::in(std::chrono::seconds(60)));
+      options.algorithm = slow_for_lama ? SearchOptions::Algorithm::kEhc : SearchOptions::Algorithm::kLama;
+      auto result = search(*t, options, Deadline::in(std::chrono::seconds(120)));
       ASSERT_TRUE(result.status.isOk()) << f.path() << ": " << result.status.toString();
       std::vector<std::string> steps;
       for (ActionId a : result.plan)
