@@ -316,7 +316,7 @@ class Grounder {
         NumericExpr rhs = groundNum(f.operands[1], binding, ok);
         NumericCondition c;
         c.expr = fold(NumericExpr::Op::kSub, std::move(lhs), std::move(rhs));
-        c.cmp = comparator(neg ? pddl::negate(f.cmp) : f.cmp);
+        c.cmp = neg ? negate(f.cmp) : f.cmp;
         if (c.expr.op == NumericExpr::Op::kConst) {
           // Static: decided now (an undefined value satisfies neither the comparison nor its negation).
           if (c.holds(nullptr)) out.emplace_back();
@@ -413,24 +413,6 @@ class Grounder {
   }
 
   // --- numeric fluents -------------------------------------------------------------------------
-  static NumericComparator comparator(pddl::Comparator c) {
-    switch (c) {
-      case pddl::Comparator::kLt:
-        return NumericComparator::kLt;
-      case pddl::Comparator::kLe:
-        return NumericComparator::kLe;
-      case pddl::Comparator::kEq:
-        return NumericComparator::kEq;
-      case pddl::Comparator::kGe:
-        return NumericComparator::kGe;
-      case pddl::Comparator::kGt:
-        return NumericComparator::kGt;
-      case pddl::Comparator::kNe:
-        return NumericComparator::kNe;
-    }
-    return NumericComparator::kEq;
-  }
-
   static NumericExpr constant(double v) {
     NumericExpr e;
     e.value = v;
@@ -681,11 +663,7 @@ class Grounder {
         key.insert(key.end(), args_scratch_.begin(), args_scratch_.end());
         NumericEffect ne;
         ne.var = numVar(key);
-        ne.op = e.op == pddl::Assign::kAssign     ? NumericAssign::kAssign
-                : e.op == pddl::Assign::kIncrease ? NumericAssign::kIncrease
-                : e.op == pddl::Assign::kDecrease ? NumericAssign::kDecrease
-                : e.op == pddl::Assign::kScaleUp  ? NumericAssign::kScaleUp
-                                                  : NumericAssign::kScaleDown;
+        ne.op = e.op;
         bool ok = true;
         ne.amount = groundNum(e.amount, binding, ok);
         if (ne.amount.op == NumericExpr::Op::kConst && std::isnan(ne.amount.value)) act.undefined = true;

@@ -8,6 +8,58 @@
 
 namespace asymov::symbolic {
 
+const char* comparatorName(NumericComparator c) {
+  switch (c) {
+    case NumericComparator::kLt:
+      return "<";
+    case NumericComparator::kLe:
+      return "<=";
+    case NumericComparator::kEq:
+      return "=";
+    case NumericComparator::kGe:
+      return ">=";
+    case NumericComparator::kGt:
+      return ">";
+    case NumericComparator::kNe:
+      return "!=";
+  }
+  return "?";
+}
+
+NumericComparator negate(NumericComparator c) {
+  switch (c) {
+    case NumericComparator::kLt:
+      return NumericComparator::kGe;
+    case NumericComparator::kLe:
+      return NumericComparator::kGt;
+    case NumericComparator::kEq:
+      return NumericComparator::kNe;
+    case NumericComparator::kGe:
+      return NumericComparator::kLt;
+    case NumericComparator::kGt:
+      return NumericComparator::kLe;
+    case NumericComparator::kNe:
+      return NumericComparator::kEq;
+  }
+  return c;
+}
+
+const char* assignName(NumericAssign a) {
+  switch (a) {
+    case NumericAssign::kAssign:
+      return "assign";
+    case NumericAssign::kIncrease:
+      return "increase";
+    case NumericAssign::kDecrease:
+      return "decrease";
+    case NumericAssign::kScaleUp:
+      return "scale-up";
+    case NumericAssign::kScaleDown:
+      return "scale-down";
+  }
+  return "?";
+}
+
 double NumericExpr::eval(const std::uint64_t* values) const {
   switch (op) {
     case Op::kConst:

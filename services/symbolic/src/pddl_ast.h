@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "asymov/symbolic/numeric_ops.h"
+
 namespace asymov::symbolic::pddl {
 
 struct Location {
@@ -39,10 +41,12 @@ struct NumExpr {
   Location loc;
 };
 
-// Numeric comparison operators of PDDL 2.1 (kNe only arises from negating an "=").
-enum class Comparator { kLt, kLe, kEq, kGe, kGt, kNe };
-const char* comparatorName(Comparator c);
-Comparator negate(Comparator c);
+// Numeric comparison and effect operators of PDDL 2.1 (the ground task's own).
+using Comparator = NumericComparator;
+using Assign = NumericAssign;
+using symbolic::assignName;
+using symbolic::comparatorName;
+using symbolic::negate;
 
 struct Formula {
   enum class Kind { kTrue, kAtom, kEquals, kNot, kAnd, kOr, kImply, kExists, kForall, kCompare };
@@ -55,10 +59,6 @@ struct Formula {
   std::vector<NumExpr> operands;     // kCompare (2)
   Location loc;
 };
-
-// Numeric effect operators (PDDL 2.1 level 2).
-enum class Assign { kAssign, kIncrease, kDecrease, kScaleUp, kScaleDown };
-const char* assignName(Assign a);
 
 struct Effect {
   // kIncreaseCost: (increase (total-cost) e) of :action-costs; kNumeric: any other numeric effect.

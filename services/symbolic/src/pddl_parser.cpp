@@ -513,58 +513,6 @@ const Sexp* defineBody(Parser& p, std::vector<Sexp>& top, const std::string& tex
 
 }  // namespace
 
-const char* comparatorName(Comparator c) {
-  switch (c) {
-    case Comparator::kLt:
-      return "<";
-    case Comparator::kLe:
-      return "<=";
-    case Comparator::kEq:
-      return "=";
-    case Comparator::kGe:
-      return ">=";
-    case Comparator::kGt:
-      return ">";
-    case Comparator::kNe:
-      return "!=";
-  }
-  return "?";
-}
-
-Comparator negate(Comparator c) {
-  switch (c) {
-    case Comparator::kLt:
-      return Comparator::kGe;
-    case Comparator::kLe:
-      return Comparator::kGt;
-    case Comparator::kEq:
-      return Comparator::kNe;
-    case Comparator::kGe:
-      return Comparator::kLt;
-    case Comparator::kGt:
-      return Comparator::kLe;
-    case Comparator::kNe:
-      return Comparator::kEq;
-  }
-  return c;
-}
-
-const char* assignName(Assign a) {
-  switch (a) {
-    case Assign::kAssign:
-      return "assign";
-    case Assign::kIncrease:
-      return "increase";
-    case Assign::kDecrease:
-      return "decrease";
-    case Assign::kScaleUp:
-      return "scale-up";
-    case Assign::kScaleDown:
-      return "scale-down";
-  }
-  return "?";
-}
-
 bool TypeTable::isSubtype(const std::string& type, const std::string& ancestor) const {
   if (type == ancestor || ancestor == "object") return true;
   std::vector<std::string> todo{type};

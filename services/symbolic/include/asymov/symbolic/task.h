@@ -14,6 +14,7 @@
 #include "asymov/core/deadline.h"
 #include "asymov/core/diagnostics.h"
 #include "asymov/core/status.h"
+#include "asymov/symbolic/numeric_ops.h"
 #include "asymov/symbolic/state.h"
 
 namespace asymov::symbolic {
@@ -50,16 +51,12 @@ struct NumericExpr {
   void collectVars(std::vector<NumVarId>& out) const;
 };
 
-enum class NumericComparator : std::uint8_t { kLt, kLe, kEq, kGe, kGt, kNe };
-
 // `expr cmp 0` (a comparison lhs cmp rhs is stored as (lhs - rhs) cmp 0). False when undefined.
 struct NumericCondition {
   NumericExpr expr;
   NumericComparator cmp = NumericComparator::kGe;
   bool holds(const std::uint64_t* values) const;
 };
-
-enum class NumericAssign : std::uint8_t { kAssign, kIncrease, kDecrease, kScaleUp, kScaleDown };
 
 // `var op amount`, the amount evaluated in the state before the action (PDDL 2.1 simultaneity).
 struct NumericEffect {
