@@ -311,9 +311,8 @@ class Grounder {
         return true;
       }
       case K::kCompare: {
-        bool ok = true;
-        NumericExpr lhs = groundNum(f.operands[0], binding, ok);
-        NumericExpr rhs = groundNum(f.operands[1], binding, ok);
+        NumericExpr lhs = groundNum(f.operands[0], binding);
+        NumericExpr rhs = groundNum(f.operands[1], binding);
         NumericCondition c;
         c.expr = fold(NumericExpr::Op::kSub, std::move(lhs), std::move(rhs));
         c.cmp = neg ? negate(f.cmp) : f.cmp;
@@ -442,7 +441,7 @@ class Grounder {
 
   // Ground expression: fluent function terms become variables, static ones their :init values
   // (NaN when they have none), constants folded. (total-time) becomes kTotalTimeVar.
-  NumericExpr groundNum(const CNum& n, const std::vector<int>& binding, bool& ok) {
+  NumericExpr groundNum(const CNum& n, const std::vector<int>& binding) {
     switch (n.kind) {
       case NumExpr::Kind::kNumber:
         return constant(n.value);
@@ -466,7 +465,7 @@ class Grounder {
       }
       case NumExpr::Kind::kSub:
         if (n.children.size() == 1) {
-          NumericExpr c = groundNum(n.children[0], binding, ok);
+          NumericExpr c = groundNum(n.children[0], binding);
           if (c.op == NumericExpr::Op::kConst) return constant(-c.value);
           NumericExpr e;
           e.op = NumericExpr::Op::kNeg;
@@ -481,9 +480,9 @@ class Grounder {
                                    : n.kind == NumExpr::Kind::kSub ? NumericExpr::Op::kSub
                                    : n.kind == NumExpr::Kind::kMul ? NumericExpr::Op::kMul
                                                                    : NumericExpr::Op::kDiv;
-        NumericExpr acc = groundNum(n.children[0], binding, ok);
+        NumericExpr acc = groundNum(n.children[0], binding);
         for (std::size_t i = 1; i < n.children.size(); ++i)
-          acc = fold(op, std::move(acc), groundNum(n.children[i], binding, ok));
+          acc = fold(op, std::move(acc), groundNum(n.children[i], binding));
         return acc;
       }
     }
@@ -568,7 +567,7 @@ class Grounder {
   // reads (directly or through another variable's effects) removed from the state (a counter such as
   // (fuel-used) only feeds the metric: keeping it would make every path a new state), variables and
   // conditions renumbered densely.
-  bool finishNumeric(GroundTaskData& out);
+  void finishNumeric(GroundTaskData& out);
 
   // --- effects -------------------------------------------------------------------------------------
   struct EffectGroup {
@@ -664,8 +663,7 @@ class Grounder {
         NumericEffect ne;
         ne.var = numVar(key);
         ne.op = e.op;
-        bool ok = true;
-        ne.amount = groundNum(e.amount, binding, ok);
+        ne.amount = groundNum(e.amount, binding);
         if (ne.amount.op == NumericExpr::Op::kConst && std::isnan(ne.amount.value)) act.undefined = true;
         act.num_eff.push_back(std::move(ne));
         return true;
@@ -1161,24 +1159,16 @@ bool Grounder::run(GroundTaskData& out) {
   out.objects = object_names_;
   for (const auto& t : object_types_) out.object_types.push_back(types_.closure(t));
   out.uses_action_costs = domain_.uses_action_costs;
-  if (!finishNumeric(out)) return false;
+  finishNumeric(out);
   out.domain_name = domain_.name;
   out.problem_name = problem_.name;
   return true;
 }
 
-bool Grounder::finishNumeric(GroundTaskData& out) {
-  if (problem_.has_metric) out.metric = std::string(problem_.maximize ? "maximize " : "minimize ");
+void Grounder::finishNumeric(GroundTaskData& out) {
   // Action costs from the metric: linear in variables each action changes by a constant.
   if (problem_.has_metric && !domain_.uses_action_costs) {
-    bool ok = true;
-    NumericExpr m = groundNum(compileNum(problem_.metric, {}), {}, ok);
-    std::vector<std::string> names;
-    for (const auto& k : num_var_keys_) names.push_back(functionTermName(k));
-    std::string text = m.toString(names);
-    for (std::size_t p = text.find("(v-3)"); p != std::string::npos; p = text.find("(v-3)"))
-      text.replace(p, 5, "(total-time)");
-    out.metric += text;
+    NumericExpr m = groundNum(compileNum(problem_.metric, {}), {});
     std::map<NumVarId, double> coef;
     double constant_part = 0;
     bool derivable = linear(m, problem_.maximize ? -1.0 : 1.0, coef, constant_part);
@@ -1207,7 +1197,6 @@ bool Grounder::finishNumeric(GroundTaskData& out) {
     if (derivable) {
       for (std::size_t i = 0; i < out.actions.size(); ++i) out.actions[i].cost = costs[i];
       out.uses_action_costs = true;
-      out.metric_costs = true;
     }
   }
   // Relevant variables: read by a used condition, or by an effect on a relevant variable.
@@ -1264,7 +1253,6 @@ bool Grounder::finishNumeric(GroundTaskData& out) {
   }
   out.actions = std::move(kept);
   for (auto& c : out.goal_num) c = new_cond[static_cast<std::size_t>(c)];
-  return true;
 }
 
 }  // namespace

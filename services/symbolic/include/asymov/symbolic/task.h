@@ -92,10 +92,6 @@ struct GroundTaskData {
   std::vector<double> num_init;
   std::vector<NumericCondition> num_conditions;
   std::vector<std::int32_t> goal_num;
-  // The metric (:metric minimize|maximize expr) when it is not (total-cost): its text, and whether
-  // action costs were derived from it (every action changing it by a state-independent amount).
-  std::string metric;
-  bool metric_costs = false;
   std::vector<std::string> objects;
   std::vector<std::vector<std::string>> object_types;  // per object: declared type(s) and ancestors
   bool uses_action_costs = false;
@@ -132,7 +128,6 @@ class GroundTask {
   // Every variable's value in `s` (into `out`, resized).
   void numericValues(const State& s, std::vector<double>& out) const;
   bool numericHold(const State& s, const std::vector<std::int32_t>& conditions) const;
-  const std::string& metric() const { return data_.metric; }
   // A numeric variable one of the actions changes and the other reads (in a condition or an
   // effect's amount, or by changing it relative to its value) or changes too: they cannot run at
   // the same time, nor swap. -1 when there is none.
