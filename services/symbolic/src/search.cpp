@@ -28,10 +28,8 @@ void improve(const std::shared_ptr<const GroundTask>& task, const SearchOptions&
   for (std::size_t i = 0; i < 4; ++i) {
     const double w = weights[i];
     if (budget.expired()) return;
-    SearchOptions o = options;
-    o.weight = w;
+    SearchOptions o = options;  // the weight goes to the engine itself
     o.cost_bound = result.cost;
-    o.improve_seconds = 0;
     SearchResult r;
     internal::SearchContext ctx{task, o, budget, r};
     ++result.improve_iterations;
